@@ -1,0 +1,9 @@
+//! stickslip: heave-driven axial stick-slip of a drill string hung in slips during a
+//! connection on a floating rig, and the tool concepts that keep it rotating.
+//!
+//! Data flows one way: [`input::load`] reads and checks a study, [`mechanics::analyse`]
+//! and the other layers compute serialisable results, renderers only read them.
+
+pub mod input;
+pub mod mechanics;
+pub mod units;

@@ -1,0 +1,421 @@
+//! The mechanics core: torque & drag, critical displacement, heave windows, twist and the
+//! minimum top-drive RPM (thesis chapters 4 and 5). Pure functions of a [`Study`].
+
+pub mod heave;
+pub mod stick_slip;
+pub mod string;
+pub mod torque_drag;
+pub mod trajectory;
+
+use serde::Serialize;
+
+use crate::input::{Study, Wave, WindowMethod};
+use heave::{heave_windows, thesis_grid_windows, WindowRegime, Windows};
+use string::Section;
+use torque_drag::{build_grid, torque_and_drag, twist_profile, Forces, Grid, Motion};
+
+/// Everything the torque & drag pass produces for one study.
+#[derive(Clone, Debug)]
+pub struct Solution {
+    pub sections: Vec<Section>,
+    pub grid: Grid,
+    pub hoisting: Forces,
+    pub lowering: Forces,
+    pub statik: Forces,
+    /// twist under the thesis-basis torque (hoisting normal forces) [rad], per node
+    pub twist: Vec<f64>,
+}
+
+/// Solve torque & drag for the three motions and the twist profile.
+pub fn solve(study: &Study) -> Result<Solution, String> {
+    let sections = study.sections()?;
+    let grid = build_grid(&study.trajectory, &sections, study.total_depth, study.step, study.buoyancy_factor, study.gravity);
+    let hoisting = torque_and_drag(&grid, &sections, study.friction, Motion::Hoisting);
+    let lowering = torque_and_drag(&grid, &sections, study.friction, Motion::Lowering);
+    let statik = torque_and_drag(&grid, &sections, study.friction, Motion::Static);
+    let twist = twist_profile(&grid, &sections, &hoisting.torque, study.steel.shear_modulus);
+    Ok(Solution { sections, grid, hoisting, lowering, statik, twist })
+}
+
+/// A labelled point of Table 2.
+#[derive(Clone, Debug, Serialize)]
+pub struct KeyPoint {
+    pub label: String,
+    pub md_m: f64,
+    pub tension_n: f64,
+    pub torque_nm: f64,
+    /// normal force per length of the element just above the point [N/m] (hoisting)
+    pub normal_above_n_per_m: Option<f64>,
+    /// … and just below it
+    pub normal_below_n_per_m: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct DragReductionPoint {
+    pub rpm: f64,
+    /// fraction of the axial drag removed [-]
+    pub reduction: f64,
+}
+
+/// Where the lowering case puts the string in compression.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Compression {
+    pub shallowest_md_m: f64,
+    pub deepest_md_m: f64,
+    /// most compressive tension [N] (negative)
+    pub min_tension_n: f64,
+}
+
+/// The result of `stickslip mechanics`: SI, stable names (other tools read them).
+#[derive(Clone, Debug, Serialize)]
+pub struct MechanicsResult {
+    pub study: String,
+    pub total_depth_m: f64,
+    pub kick_off_md_m: f64,
+    pub end_of_build_md_m: f64,
+    pub top_of_bha_md_m: f64,
+    pub surface_tension_hoist_n: f64,
+    pub surface_tension_lower_n: f64,
+    pub surface_tension_static_n: f64,
+    /// thesis basis: friction torque over the hoisting normal forces
+    pub surface_torque_nm: f64,
+    /// pure off-bottom rotation: normal forces from the static tension
+    pub surface_torque_rotating_nm: f64,
+    /// friction torque over the lowering normal forces
+    pub surface_torque_lower_nm: f64,
+    /// μ·Σ|N| with the hoisting normal forces [N]
+    pub total_drag_n: f64,
+    /// the thesis's k: E·A of the top (drill-pipe) section over the whole string length
+    pub axial_stiffness_n_per_m: f64,
+    /// eq. 5.17 with the thesis's k
+    pub critical_displacement_m: f64,
+    /// eq. 5.21 with the thesis's k and the top section's contact radius
+    pub critical_displacement_torque_method_m: f64,
+    /// the whole tapered string as springs in series
+    pub axial_stiffness_series_n_per_m: f64,
+    /// eq. 5.17 with the series stiffness
+    pub critical_displacement_series_m: f64,
+    pub heave_height_m: f64,
+    pub heave_period_s: f64,
+    pub peak_heave_velocity_m_s: f64,
+    /// method behind t1_s, t2_s, min_rpm_*
+    pub window_method: WindowMethod,
+    pub t1_s: Option<f64>,
+    pub t2_s: Option<f64>,
+    pub window_regime: WindowRegime,
+    pub t1_exact_s: Option<f64>,
+    pub t2_exact_s: Option<f64>,
+    pub t1_thesis_grid_s: Option<f64>,
+    pub t2_thesis_grid_s: Option<f64>,
+    /// eq. 5.28 at the thesis-basis surface torque [rad]
+    pub twist_rad: f64,
+    pub min_rpm_t1: Option<f64>,
+    pub min_rpm_t2: Option<f64>,
+    pub min_rpm_t1_exact: Option<f64>,
+    pub min_rpm_t2_exact: Option<f64>,
+    pub min_rpm_t1_thesis_grid: Option<f64>,
+    pub min_rpm_t2_thesis_grid: Option<f64>,
+    pub restore_fraction: f64,
+    /// fraction of axial drag removed at 100 rpm and peak heave velocity (Fig. 5)
+    pub drag_reduction_at_100_rpm: f64,
+    pub drag_reduction_curve: Vec<DragReductionPoint>,
+    pub key_points: Vec<KeyPoint>,
+    /// present when lowering puts part of the string in compression
+    pub lowering_compression: Option<Compression>,
+    pub sections: Vec<Section>,
+    pub notes: Vec<String>,
+}
+
+/// Both window methods for `x_crit` [m], and the one the study chose.
+pub fn windows_for(x_crit: f64, wave: &Wave, method: WindowMethod) -> (Windows, Windows, Windows) {
+    let exact = heave_windows(x_crit, wave);
+    let grid = thesis_grid_windows(x_crit, wave);
+    let chosen = match method {
+        WindowMethod::Exact => exact,
+        WindowMethod::ThesisGrid => grid,
+    };
+    (chosen, exact, grid)
+}
+
+fn key_points(sol: &Solution, study: &Study, top_of_bha: f64) -> Vec<KeyPoint> {
+    let g = &sol.grid;
+    let node_at = |md: f64| -> usize {
+        let i = g.md.partition_point(|&x| x < md - 1e-6);
+        i.min(g.md.len() - 1)
+    };
+    let mut pts = vec![("Surface".to_string(), 0.0)];
+    let kop = study.trajectory.kick_off_md();
+    let eob = study.trajectory.end_of_build_md();
+    if kop > 0.0 && kop < study.total_depth {
+        pts.push(("KOP".into(), kop));
+    }
+    if eob > kop && eob < study.total_depth {
+        pts.push(("EOB".into(), eob));
+    }
+    for s in sol.sections.iter().rev().skip(1) {
+        let label = if s.top_md == top_of_bha { "Top of BHA".to_string() } else { format!("Top of {}", s.name) };
+        pts.push((label, s.top_md));
+    }
+    pts.push(("TD".into(), study.total_depth));
+    pts.sort_by(|a, b| a.1.total_cmp(&b.1));
+    pts.into_iter()
+        .map(|(label, md)| {
+            let i = node_at(md);
+            KeyPoint {
+                label,
+                md_m: g.md[i],
+                tension_n: sol.hoisting.tension[i],
+                torque_nm: sol.hoisting.torque[i],
+                normal_above_n_per_m: if i > 0 { Some(sol.hoisting.normal[i - 1]) } else { None },
+                normal_below_n_per_m: sol.hoisting.normal.get(i).copied(),
+            }
+        })
+        .collect()
+}
+
+/// Axial drag per section [N] (hoisting normal forces), for the drag-reduction split.
+fn drag_by_section(sol: &Solution, mu: f64) -> Vec<f64> {
+    let mut d = vec![0.0; sol.sections.len()];
+    for (e, n) in sol.grid.elements.iter().zip(&sol.hoisting.normal) {
+        d[e.section] += mu * n.abs() * e.length;
+    }
+    d
+}
+
+/// Run the whole mechanics core for a study.
+pub fn analyse(study: &Study) -> Result<MechanicsResult, String> {
+    let sol = solve(study)?;
+    let top = sol.sections.last().ok_or("the string has no sections")?;
+    let top_of_bha = top.bottom_md;
+    let e = study.steel.youngs_modulus;
+    let surface_torque = sol.hoisting.torque[0];
+    let total_drag = study.friction * sol.hoisting.total_normal;
+    let k = stick_slip::axial_stiffness(e, top.area(), study.total_depth);
+    let k_series = stick_slip::axial_stiffness_series(e, &sol.sections);
+    let x_crit = stick_slip::critical_displacement(total_drag, k);
+    let x_crit_torque = stick_slip::critical_displacement_torque_method(surface_torque, k, top.contact_radius());
+    let x_series = stick_slip::critical_displacement(total_drag, k_series);
+    let (chosen, exact, grid) = windows_for(x_crit, &study.heave, study.windows);
+    let twist = sol.twist[0];
+    let rf = study.restore_fraction;
+    let rpm = |w: Option<f64>| if chosen.regime == WindowRegime::NoWallContact { None } else { stick_slip::minimum_rpm(twist, w, rf) };
+
+    let drags = drag_by_section(&sol, study.friction);
+    let radii: Vec<f64> = sol.sections.iter().map(Section::contact_radius).collect();
+    let v_axial = heave::peak_velocity(&study.heave);
+    let drag_reduction_curve: Vec<DragReductionPoint> =
+        (0..=30).map(|i| i as f64 * 10.0).map(|rpm| DragReductionPoint { rpm, reduction: stick_slip::drag_reduction(&drags, &radii, v_axial, rpm) }).collect();
+
+    let lowering_compression = {
+        let mut c: Option<Compression> = None;
+        for (i, &f) in sol.lowering.tension.iter().enumerate() {
+            if f < 0.0 {
+                let md = sol.grid.md[i];
+                let entry = c.get_or_insert(Compression { shallowest_md_m: md, deepest_md_m: md, min_tension_n: f });
+                entry.shallowest_md_m = entry.shallowest_md_m.min(md);
+                entry.deepest_md_m = entry.deepest_md_m.max(md);
+                entry.min_tension_n = entry.min_tension_n.min(f);
+            }
+        }
+        c
+    };
+
+    let mut notes = Vec::new();
+    notes.push(format!("Window regime: {}.", chosen.regime.describe()));
+    if let (Some(a), Some(b)) = (exact.t1, grid.t1) {
+        if a > 0.0 && (b - a).abs() / a > 0.005 {
+            notes.push(format!(
+                "The thesis's 0.05 s grid search gives T1 = {b:.2} s against the exact {a:.3} s ({:+.1} %); its minimum RPM is off by the inverse ratio.",
+                (b / a - 1.0) * 100.0
+            ));
+        }
+    }
+    if let Some(c) = &lowering_compression {
+        notes.push(format!(
+            "Lowering puts the string in compression between {:.0} m and {:.0} m MD (down to {:.1} kN): where μ·sin θ > cos θ the string cannot slide down under its own weight.",
+            c.shallowest_md_m,
+            c.deepest_md_m,
+            c.min_tension_n / 1e3
+        ));
+    }
+    if sol.sections.len() > 1 {
+        notes.push(format!(
+            "x_crit uses the thesis's stiffness (top section's area over the whole length, {:.0} N/m); the whole tapered string in series is {:.0} N/m and gives x_crit = {:.3} m.",
+            k, k_series, x_series
+        ));
+    }
+
+    Ok(MechanicsResult {
+        study: study.name.clone(),
+        total_depth_m: study.total_depth,
+        kick_off_md_m: study.trajectory.kick_off_md().min(study.total_depth),
+        end_of_build_md_m: study.trajectory.end_of_build_md().min(study.total_depth),
+        top_of_bha_md_m: top_of_bha,
+        surface_tension_hoist_n: sol.hoisting.tension[0],
+        surface_tension_lower_n: sol.lowering.tension[0],
+        surface_tension_static_n: sol.statik.tension[0],
+        surface_torque_nm: surface_torque,
+        surface_torque_rotating_nm: sol.statik.torque[0],
+        surface_torque_lower_nm: sol.lowering.torque[0],
+        total_drag_n: total_drag,
+        axial_stiffness_n_per_m: k,
+        critical_displacement_m: x_crit,
+        critical_displacement_torque_method_m: x_crit_torque,
+        axial_stiffness_series_n_per_m: k_series,
+        critical_displacement_series_m: x_series,
+        heave_height_m: study.heave.height,
+        heave_period_s: study.heave.period,
+        peak_heave_velocity_m_s: v_axial,
+        window_method: study.windows,
+        t1_s: chosen.t1,
+        t2_s: chosen.t2,
+        window_regime: chosen.regime,
+        t1_exact_s: exact.t1,
+        t2_exact_s: exact.t2,
+        t1_thesis_grid_s: grid.t1,
+        t2_thesis_grid_s: grid.t2,
+        twist_rad: twist,
+        min_rpm_t1: rpm(chosen.t1),
+        min_rpm_t2: rpm(chosen.t2),
+        min_rpm_t1_exact: rpm(exact.t1),
+        min_rpm_t2_exact: rpm(exact.t2),
+        min_rpm_t1_thesis_grid: rpm(grid.t1),
+        min_rpm_t2_thesis_grid: rpm(grid.t2),
+        restore_fraction: rf,
+        drag_reduction_at_100_rpm: stick_slip::drag_reduction(&drags, &radii, v_axial, 100.0),
+        drag_reduction_curve,
+        key_points: key_points(&sol, study, top_of_bha),
+        lowering_compression,
+        sections: sol.sections.clone(),
+        notes,
+    })
+}
+
+/// One row of `stickslip profile` (Fig. 9, Table 2).
+#[derive(Clone, Debug, Serialize)]
+pub struct ProfileRow {
+    pub md_m: f64,
+    pub tvd_m: f64,
+    pub inclination_deg: f64,
+    pub azimuth_deg: f64,
+    pub section: String,
+    pub tension_hoist_n: f64,
+    pub tension_lower_n: f64,
+    pub tension_static_n: f64,
+    /// hoisting normal force per length of the element below the node (above, at the bit)
+    pub normal_force_n_per_m: f64,
+    pub normal_force_static_n_per_m: f64,
+    pub torque_nm: f64,
+    pub torque_rotating_nm: f64,
+    /// angle of the string at this depth relative to the bit, at the thesis-basis torque
+    pub twist_rad: f64,
+}
+
+/// Per-node profile.
+pub fn profile(study: &Study) -> Result<Vec<ProfileRow>, String> {
+    let sol = solve(study)?;
+    let g = &sol.grid;
+    let n = g.md.len();
+    let mut rows = Vec::with_capacity(n);
+    let mut tvd = 0.0;
+    for i in 0..n {
+        if i > 0 {
+            tvd += trajectory::minimum_curvature_step(g.md[i] - g.md[i - 1], g.inclination[i - 1], g.azimuth[i - 1], g.inclination[i], g.azimuth[i])[2];
+        }
+        let e = if i < n - 1 { i } else { i - 1 };
+        rows.push(ProfileRow {
+            md_m: g.md[i],
+            tvd_m: tvd,
+            inclination_deg: g.inclination[i].to_degrees(),
+            azimuth_deg: g.azimuth[i].to_degrees(),
+            section: sol.sections[g.elements[e].section].name.clone(),
+            tension_hoist_n: sol.hoisting.tension[i],
+            tension_lower_n: sol.lowering.tension[i],
+            tension_static_n: sol.statik.tension[i],
+            normal_force_n_per_m: sol.hoisting.normal[e],
+            normal_force_static_n_per_m: sol.statik.normal[e],
+            torque_nm: sol.hoisting.torque[i],
+            torque_rotating_nm: sol.statik.torque[i],
+            twist_rad: sol.twist[i],
+        });
+    }
+    Ok(rows)
+}
+
+/// One row of `stickslip sweep lengths` (Table 5, Figs. 18 and 20).
+#[derive(Clone, Debug, Serialize)]
+pub struct LengthRow {
+    pub length_m: f64,
+    pub length_ft: f64,
+    pub surface_torque_nm: f64,
+    pub total_drag_n: f64,
+    pub critical_displacement_m: f64,
+    pub window_regime: WindowRegime,
+    pub t1_s: Option<f64>,
+    pub t2_s: Option<f64>,
+    pub t1_exact_s: Option<f64>,
+    pub t2_exact_s: Option<f64>,
+    pub t1_thesis_grid_s: Option<f64>,
+    pub t2_thesis_grid_s: Option<f64>,
+    pub twist_rad: f64,
+    pub min_rpm_t1: Option<f64>,
+    pub min_rpm_t2: Option<f64>,
+    pub min_rpm_t1_exact: Option<f64>,
+    pub min_rpm_t1_thesis_grid: Option<f64>,
+}
+
+fn length_row(r: &MechanicsResult) -> LengthRow {
+    LengthRow {
+        length_m: r.total_depth_m,
+        length_ft: r.total_depth_m / crate::units::M_PER_FT,
+        surface_torque_nm: r.surface_torque_nm,
+        total_drag_n: r.total_drag_n,
+        critical_displacement_m: r.critical_displacement_m,
+        window_regime: r.window_regime,
+        t1_s: r.t1_s,
+        t2_s: r.t2_s,
+        t1_exact_s: r.t1_exact_s,
+        t2_exact_s: r.t2_exact_s,
+        t1_thesis_grid_s: r.t1_thesis_grid_s,
+        t2_thesis_grid_s: r.t2_thesis_grid_s,
+        twist_rad: r.twist_rad,
+        min_rpm_t1: r.min_rpm_t1,
+        min_rpm_t2: r.min_rpm_t2,
+        min_rpm_t1_exact: r.min_rpm_t1_exact,
+        min_rpm_t1_thesis_grid: r.min_rpm_t1_thesis_grid,
+    }
+}
+
+/// The sweep lengths, or the thesis's 8,000–22,000 ft when the study gives none.
+fn lengths_of(study: &Study) -> Vec<f64> {
+    if study.sweep_lengths.is_empty() {
+        (4..=11).map(|k| 2000.0 * k as f64 * crate::units::M_PER_FT).collect()
+    } else {
+        study.sweep_lengths.clone()
+    }
+}
+
+/// Sweep over string length (section 5.3.2: vertical and build fixed, tangent varies).
+pub fn sweep_lengths(study: &Study) -> Result<Vec<LengthRow>, String> {
+    lengths_of(study).into_iter().map(|l| Ok(length_row(&analyse(&study.with_total_depth(l)?)?))).collect()
+}
+
+/// One wave of `stickslip sweep waves` (Table 7, Figs. 21 and 22).
+#[derive(Clone, Debug, Serialize)]
+pub struct WaveSweep {
+    pub height_m: f64,
+    pub period_s: f64,
+    pub rows: Vec<LengthRow>,
+}
+
+/// Sweep over waves × lengths.
+pub fn sweep_waves(study: &Study) -> Result<Vec<WaveSweep>, String> {
+    let waves = if study.sweep_waves.is_empty() { vec![study.heave] } else { study.sweep_waves.clone() };
+    waves
+        .into_iter()
+        .map(|w| {
+            let s = study.with_wave(w);
+            Ok(WaveSweep { height_m: w.height, period_s: w.period, rows: sweep_lengths(&s)? })
+        })
+        .collect()
+}

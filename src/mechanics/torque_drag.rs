@@ -1,0 +1,209 @@
+//! Soft-string torque & drag (Johancsik, Friesen & Dawson 1984, SPE-11380-PA; thesis
+//! section 4.1.3, eqs. 4.3–4.9), from the bit to the surface.
+//!
+//! The string is cut into elements of the study's step, with extra nodes at every section
+//! boundary, the kick-off and end of build (and survey stations), so that no element spans
+//! two sections. For each element, going up from the bit with the tension `F` at its lower
+//! end:
+//!
+//! ```text
+//! N_v = w·ΔL·sin θ̄ + F·Δθ          low-side component (eq. 4.6)
+//! N_h = F·Δφ·sin θ̄                 lateral component
+//! |N| = √(N_v² + N_h²)              eq. 4.5
+//! F  += w·ΔL·cos θ̄ ± μ·|N|          eq. 4.3 (+ hoisting, − lowering, 0 static)
+//! M  += μ·r·|N|                     eq. 4.4
+//! ```
+//!
+//! with Δθ = θ_top − θ_bottom (negative in a build: tension pulls the string to the high
+//! side), w the buoyed weight per length and r the contact radius of the element's section.
+
+use serde::Serialize;
+
+use super::string::Section;
+use super::trajectory::Trajectory;
+
+/// One element of the discretised string, between node `i` (upper) and `i + 1` (lower).
+#[derive(Clone, Copy, Debug)]
+pub struct Element {
+    /// [m]
+    pub length: f64,
+    /// index into the resolved sections
+    pub section: usize,
+    /// sin and cos of the mean inclination θ̄
+    pub sin_mean: f64,
+    pub cos_mean: f64,
+    /// θ_top − θ_bottom [rad]
+    pub delta_inclination: f64,
+    /// φ_top − φ_bottom, wrapped to [−π, π] [rad]
+    pub delta_azimuth: f64,
+    /// buoyed weight per length w_b [N/m]
+    pub buoyed_weight: f64,
+}
+
+/// The discretised well and string: nodes from the surface (index 0) to the bit.
+#[derive(Clone, Debug)]
+pub struct Grid {
+    /// node measured depths [m], ascending from 0 to TD
+    pub md: Vec<f64>,
+    /// node inclinations [rad]
+    pub inclination: Vec<f64>,
+    /// node azimuths [rad]
+    pub azimuth: Vec<f64>,
+    /// `md.len() − 1` elements
+    pub elements: Vec<Element>,
+}
+
+/// Build the grid. `step` [m] is counted from the bit upward, as in the thesis scripts;
+/// `buoyancy_factor` [-] and `gravity` [m/s²] turn the sections' mass per length into buoyed
+/// weight per length.
+pub fn build_grid(trajectory: &Trajectory, sections: &[Section], total_depth: f64, step: f64, buoyancy_factor: f64, gravity: f64) -> Grid {
+    // breakpoints strictly inside (0, TD), ascending
+    let mut breaks: Vec<f64> = trajectory.breakpoints();
+    breaks.extend(sections.iter().map(|s| s.top_md));
+    breaks.retain(|&b| b > 0.0 && b < total_depth);
+    breaks.sort_by(f64::total_cmp);
+    let tol = 1e-6 * step;
+    breaks.dedup_by(|a, b| (*a - *b).abs() < tol);
+
+    let regular = (total_depth / step).floor() as usize;
+    let mut md = Vec::with_capacity(regular + breaks.len() + 2);
+    md.push(0.0);
+    // regular nodes ascending: TD − k·step for k = regular .. 0
+    let mut bi = 0;
+    for k in (0..=regular).rev() {
+        let x = total_depth - k as f64 * step;
+        if x <= tol {
+            continue;
+        }
+        while bi < breaks.len() && breaks[bi] < x - tol {
+            if breaks[bi] > md[md.len() - 1] + tol {
+                md.push(breaks[bi]);
+            }
+            bi += 1;
+        }
+        if bi < breaks.len() && (breaks[bi] - x).abs() <= tol {
+            bi += 1;
+        }
+        if x > md[md.len() - 1] + tol {
+            md.push(x);
+        }
+    }
+    let n = md.len();
+    if let Some(last) = md.last_mut() {
+        *last = total_depth;
+    }
+
+    let mut inclination = Vec::with_capacity(n);
+    let mut azimuth = Vec::with_capacity(n);
+    for &x in &md {
+        let (i, a) = trajectory.direction(x);
+        inclination.push(i);
+        azimuth.push(a);
+    }
+
+    let mut elements = Vec::with_capacity(n.saturating_sub(1));
+    let mut section = sections.len().saturating_sub(1); // top section at the surface
+    let mut last_mean = f64::NAN;
+    let (mut sin_mean, mut cos_mean) = (0.0, 1.0);
+    for i in 0..n.saturating_sub(1) {
+        let mid = 0.5 * (md[i] + md[i + 1]);
+        while section > 0 && mid > sections[section].bottom_md {
+            section -= 1;
+        }
+        let mean = 0.5 * (inclination[i] + inclination[i + 1]);
+        if mean != last_mean {
+            (sin_mean, cos_mean) = mean.sin_cos();
+            last_mean = mean;
+        }
+        let mut d_azi = azimuth[i] - azimuth[i + 1];
+        if d_azi > std::f64::consts::PI {
+            d_azi -= 2.0 * std::f64::consts::PI;
+        } else if d_azi < -std::f64::consts::PI {
+            d_azi += 2.0 * std::f64::consts::PI;
+        }
+        elements.push(Element {
+            length: md[i + 1] - md[i],
+            section,
+            sin_mean,
+            cos_mean,
+            delta_inclination: inclination[i] - inclination[i + 1],
+            delta_azimuth: d_azi,
+            buoyed_weight: sections[section].weight_per_length * gravity * buoyancy_factor,
+        });
+    }
+    Grid { md, inclination, azimuth, elements }
+}
+
+/// Direction of axial motion, for the sign of the friction term in eq. 4.3.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Motion {
+    /// pulling up (upward heave): friction adds to tension
+    Hoisting,
+    /// running in (downward heave): friction subtracts
+    Lowering,
+    /// no axial motion: no axial friction (off-bottom rotation)
+    Static,
+}
+
+/// Tension, normal force and torque along the string for one motion.
+#[derive(Clone, Debug, Default)]
+pub struct Forces {
+    /// tension at each node [N], index 0 at the surface
+    pub tension: Vec<f64>,
+    /// torque at each node [N·m]
+    pub torque: Vec<f64>,
+    /// signed normal force per length of each element [N/m] (+ low side, − high side;
+    /// the sign of the in-plane component N_v)
+    pub normal: Vec<f64>,
+    /// Σ|N|·ΔL over the string [N]
+    pub total_normal: f64,
+}
+
+/// Soft-string torque & drag (eqs. 4.3–4.9) for `motion`, with friction factor `mu` [-],
+/// the sections' contact radii and zero weight and torque on bit (off bottom, section 4.1.1).
+pub fn torque_and_drag(grid: &Grid, sections: &[Section], mu: f64, motion: Motion) -> Forces {
+    let n = grid.md.len();
+    let sign = match motion {
+        Motion::Hoisting => 1.0,
+        Motion::Lowering => -1.0,
+        Motion::Static => 0.0,
+    };
+    let radius: Vec<f64> = sections.iter().map(Section::contact_radius).collect();
+    let mut tension = vec![0.0; n];
+    let mut torque = vec![0.0; n];
+    let mut normal = vec![0.0; n.saturating_sub(1)];
+    let mut f = 0.0;
+    let mut m = 0.0;
+    let mut total_normal = 0.0;
+    for i in (0..n.saturating_sub(1)).rev() {
+        let e = &grid.elements[i];
+        let w = e.buoyed_weight * e.length;
+        let nv = w * e.sin_mean + f * e.delta_inclination;
+        let nh = f * e.delta_azimuth * e.sin_mean;
+        let abs_n = if nh == 0.0 { nv.abs() } else { nv.hypot(nh) };
+        f += w * e.cos_mean + sign * mu * abs_n;
+        m += mu * radius[e.section] * abs_n;
+        total_normal += abs_n;
+        normal[i] = if e.length > 0.0 { abs_n.copysign(nv) / e.length } else { 0.0 };
+        tension[i] = f;
+        torque[i] = m;
+    }
+    Forces { tension, torque, normal, total_normal }
+}
+
+/// Twist of the string under a torque profile (eq. 5.28): Σ ΔL·T̄/(J·G) per element with
+/// the element's mean torque, returned as the angle at each node relative to the bit [rad].
+/// `shear_modulus` G [Pa].
+pub fn twist_profile(grid: &Grid, sections: &[Section], torque: &[f64], shear_modulus: f64) -> Vec<f64> {
+    let n = grid.md.len();
+    let stiffness: Vec<f64> = sections.iter().map(|s| s.polar_moment() * shear_modulus).collect();
+    let mut twist = vec![0.0; n];
+    let mut acc = 0.0;
+    for i in (0..n.saturating_sub(1)).rev() {
+        let e = &grid.elements[i];
+        acc += e.length * 0.5 * (torque[i] + torque[i + 1]) / stiffness[e.section];
+        twist[i] = acc;
+    }
+    twist
+}
