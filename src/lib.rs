@@ -6,4 +6,6 @@
 
 pub mod input;
 pub mod mechanics;
+pub mod report;
+pub mod study;
 pub mod units;

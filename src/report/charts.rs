@@ -1,0 +1,562 @@
+//! Charts as inline SVG, drawn with plotters' SVG backend (no system fonts: text is left to
+//! the viewer as `sans-serif`). Every chart reads only the [`StudyResult`]; the table beside
+//! it in the report shows the same numbers.
+
+use plotters::prelude::*;
+use serde::Serialize;
+
+use crate::mechanics::LengthRow;
+use crate::study::StudyResult;
+
+/// One palette for every chart (colour-blind-safe, Okabe–Ito).
+const PALETTE: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(90, 90, 90),
+];
+const GREY: RGBColor = RGBColor(120, 120, 120);
+
+/// Width and height of every chart [px]: readable at A4 width.
+pub const SIZE: (u32, u32) = (720, 380);
+
+/// A rendered chart: the SVG and what it shows.
+#[derive(Clone, Debug, Serialize)]
+pub struct Chart {
+    pub id: String,
+    pub title: String,
+    /// one line: what the chart shows and which thesis figure it corresponds to
+    pub caption: String,
+    pub svg: String,
+}
+
+/// A curve of an XY chart.
+#[derive(Clone, Debug)]
+pub struct Line {
+    pub name: String,
+    pub points: Vec<(f64, f64)>,
+    pub color: usize,
+    pub dashed: bool,
+    pub markers: bool,
+    pub width: u32,
+}
+
+impl Line {
+    pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>, color: usize) -> Self {
+        Line {
+            name: name.into(),
+            points,
+            color,
+            dashed: false,
+            markers: false,
+            width: 2,
+        }
+    }
+    pub fn dashed(mut self) -> Self {
+        self.dashed = true;
+        self
+    }
+    pub fn markers(mut self) -> Self {
+        self.markers = true;
+        self
+    }
+    pub fn width(mut self, w: u32) -> Self {
+        self.width = w;
+        self
+    }
+}
+
+/// An XY line chart with optional reference lines.
+#[derive(Clone, Debug, Default)]
+pub struct Plot {
+    pub x_label: String,
+    pub y_label: String,
+    pub lines: Vec<Line>,
+    /// vertical reference lines (x, label)
+    pub vlines: Vec<(f64, String)>,
+    /// horizontal reference lines (y, label)
+    pub hlines: Vec<(f64, String)>,
+    pub y_from_zero: bool,
+}
+
+fn finite_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    values
+        .filter(|v| v.is_finite())
+        .fold(None, |acc, v| match acc {
+            None => Some((v, v)),
+            Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
+        })
+}
+
+fn padded(lo: f64, hi: f64, pad: f64) -> (f64, f64) {
+    if hi - lo <= f64::EPSILON * hi.abs().max(1.0) {
+        let d = if lo == 0.0 { 1.0 } else { lo.abs() * 0.1 };
+        return (lo - d, hi + d);
+    }
+    let d = (hi - lo) * pad;
+    (lo - d, hi + d)
+}
+
+/// Tick labels without float noise ("1500", "0.25").
+fn tick(v: f64) -> String {
+    let a = v.abs();
+    let s = if a >= 100.0 || a == 0.0 {
+        format!("{v:.0}")
+    } else if a >= 10.0 {
+        format!("{v:.1}")
+    } else if a >= 1.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    };
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+impl Plot {
+    /// Draw to an SVG string.
+    pub fn svg(&self) -> Result<String, String> {
+        let xs = finite_range(
+            self.lines
+                .iter()
+                .flat_map(|l| l.points.iter().map(|p| p.0))
+                .chain(self.vlines.iter().map(|v| v.0)),
+        );
+        let ys = finite_range(
+            self.lines
+                .iter()
+                .flat_map(|l| l.points.iter().map(|p| p.1))
+                .chain(self.hlines.iter().map(|h| h.0)),
+        );
+        let ((x0, x1), (y0, y1)) = match (xs, ys) {
+            (Some(x), Some(y)) => (x, y),
+            _ => ((0.0, 1.0), (0.0, 1.0)),
+        };
+        let (x0, x1) = padded(x0, x1, 0.02);
+        let (mut y0, y1) = padded(if self.y_from_zero { y0.min(0.0) } else { y0 }, y1, 0.06);
+        if self.y_from_zero && y0 < 0.0 && ys.is_some_and(|(lo, _)| lo >= 0.0) {
+            y0 = 0.0;
+        }
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, SIZE).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| e.to_string())?;
+            let mut chart = ChartBuilder::on(&root)
+                .margin(12)
+                .x_label_area_size(42)
+                .y_label_area_size(64)
+                .build_cartesian_2d(x0..x1, y0..y1)
+                .map_err(|e| e.to_string())?;
+            let fx = |v: &f64| tick(*v);
+            let fy = |v: &f64| tick(*v);
+            chart
+                .configure_mesh()
+                .x_desc(self.x_label.as_str())
+                .y_desc(self.y_label.as_str())
+                .x_label_formatter(&fx)
+                .y_label_formatter(&fy)
+                .label_style(("sans-serif", 13))
+                .axis_desc_style(("sans-serif", 14))
+                .light_line_style(RGBColor(238, 238, 238))
+                .bold_line_style(RGBColor(215, 215, 215))
+                .draw()
+                .map_err(|e| e.to_string())?;
+            for (x, label) in &self.vlines {
+                let style = GREY.stroke_width(1);
+                chart
+                    .draw_series(DashedLineSeries::new(vec![(*x, y0), (*x, y1)], 4, 4, style))
+                    .map_err(|e| e.to_string())?;
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        label.clone(),
+                        (*x, y1),
+                        ("sans-serif", 12).into_font().color(&GREY),
+                    )))
+                    .map_err(|e| e.to_string())?;
+            }
+            for (y, label) in &self.hlines {
+                let style = GREY.stroke_width(1);
+                chart
+                    .draw_series(DashedLineSeries::new(vec![(x0, *y), (x1, *y)], 6, 4, style))
+                    .map_err(|e| e.to_string())?;
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        label.clone(),
+                        (x0, *y),
+                        ("sans-serif", 12).into_font().color(&GREY),
+                    )))
+                    .map_err(|e| e.to_string())?;
+            }
+            for line in &self.lines {
+                let color = PALETTE[line.color % PALETTE.len()];
+                let style = color.stroke_width(line.width);
+                let pts: Vec<(f64, f64)> = line
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|p| p.0.is_finite() && p.1.is_finite())
+                    .collect();
+                if line.width == 0 {
+                    // points only
+                    let anno = chart
+                        .draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))
+                        .map_err(|e| e.to_string())?;
+                    if !line.name.is_empty() {
+                        anno.label(line.name.clone())
+                            .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+                    }
+                    continue;
+                }
+                let anno = if line.dashed {
+                    chart
+                        .draw_series(DashedLineSeries::new(pts.clone(), 7, 5, style))
+                        .map_err(|e| e.to_string())?
+                } else {
+                    chart
+                        .draw_series(LineSeries::new(pts.clone(), style))
+                        .map_err(|e| e.to_string())?
+                };
+                if !line.name.is_empty() {
+                    let dashed = line.dashed;
+                    anno.label(line.name.clone()).legend(move |(x, y)| {
+                        let end = if dashed { x + 8 } else { x + 20 };
+                        PathElement::new(vec![(x, y), (end, y)], color.stroke_width(2))
+                    });
+                }
+                if line.markers {
+                    chart
+                        .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                        .map_err(|e| e.to_string())?;
+                }
+            }
+            if self.lines.iter().any(|l| !l.name.is_empty()) {
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::UpperRight)
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(RGBColor(200, 200, 200))
+                    .label_font(("sans-serif", 13))
+                    .draw()
+                    .map_err(|e| e.to_string())?;
+            }
+            root.present().map_err(|e| e.to_string())?;
+        }
+        Ok(out)
+    }
+}
+
+fn chart(id: &str, title: &str, caption: &str, plot: Plot) -> Result<Chart, String> {
+    let svg = plot.svg().map_err(|e| format!("chart {id}: {e}"))?;
+    Ok(Chart {
+        id: id.into(),
+        title: title.into(),
+        caption: caption.into(),
+        svg,
+    })
+}
+
+fn depth_markers(r: &StudyResult) -> Vec<(f64, String)> {
+    let m = &r.mechanics;
+    let mut v = Vec::new();
+    if m.kick_off_md_m > 0.0 && m.kick_off_md_m < m.total_depth_m {
+        v.push((m.kick_off_md_m, "KOP".to_string()));
+    }
+    if m.end_of_build_md_m > m.kick_off_md_m && m.end_of_build_md_m < m.total_depth_m {
+        v.push((m.end_of_build_md_m, "EOB".to_string()));
+    }
+    if m.top_of_bha_md_m > 0.0 && m.top_of_bha_md_m < m.total_depth_m {
+        v.push((m.top_of_bha_md_m, "Top of BHA".to_string()));
+    }
+    v
+}
+
+fn ft_series(rows: &[LengthRow], f: impl Fn(&LengthRow) -> Option<f64>) -> Vec<(f64, f64)> {
+    rows.iter()
+        .filter_map(|r| f(r).map(|v| (r.length_ft, v)))
+        .collect()
+}
+
+/// Every chart of sections 3, 4 and 8, in report order.
+pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
+    let p = &r.profile.rows;
+    let md = |f: &dyn Fn(&crate::mechanics::ProfileRow) -> f64| -> Vec<(f64, f64)> {
+        p.iter().map(|row| (row.md_m, f(row))).collect()
+    };
+    let markers = depth_markers(r);
+    let mut charts = Vec::new();
+
+    charts.push(chart(
+        "tension",
+        "Axial tension along the string",
+        "Tension vs measured depth for hoisting, lowering and static string (Fig. 9/19); negative is compression.",
+        Plot {
+            x_label: "Measured depth [m]".into(),
+            y_label: "Tension [kN]".into(),
+            lines: vec![
+                Line::new("hoisting", md(&|row| row.tension_hoist_n / 1e3), 0),
+                Line::new("static", md(&|row| row.tension_static_n / 1e3), 2),
+                Line::new("lowering", md(&|row| row.tension_lower_n / 1e3), 1).dashed(),
+            ],
+            vlines: markers.clone(),
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+    charts.push(chart(
+        "normal",
+        "Normal force per length",
+        "Signed wall contact force per metre, hoisting and static (Fig. 9/19); negative is the high side.",
+        Plot {
+            x_label: "Measured depth [m]".into(),
+            y_label: "Normal force [N/m]".into(),
+            lines: vec![Line::new("hoisting", md(&|row| row.normal_force_n_per_m), 0), Line::new("static", md(&|row| row.normal_force_static_n_per_m), 2).dashed()],
+            vlines: markers.clone(),
+            hlines: vec![],
+            y_from_zero: false,
+        },
+    )?);
+    charts.push(chart(
+        "torque",
+        "Torque along the string",
+        "Friction torque vs measured depth: thesis basis (hoisting normal forces) and off-bottom rotation (Fig. 9/19).",
+        Plot {
+            x_label: "Measured depth [m]".into(),
+            y_label: "Torque [kN·m]".into(),
+            lines: vec![
+                Line::new("thesis basis (hoisting N)", md(&|row| row.torque_nm / 1e3), 0),
+                Line::new("off-bottom rotation (static N)", md(&|row| row.torque_rotating_nm / 1e3), 2).dashed(),
+            ],
+            vlines: markers,
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+
+    // Heave with the windows drawn on it.
+    let h = &r.heave;
+    let mut lines = vec![Line::new(
+        "rig heave Y(t)",
+        h.samples
+            .iter()
+            .map(|s| (s.time_s, s.displacement_m))
+            .collect(),
+        6,
+    )
+    .width(1)];
+    for (k, w) in h.windows.iter().enumerate() {
+        let mut pts: Vec<(f64, f64)> = h
+            .samples
+            .iter()
+            .filter(|s| s.time_s > w.start_s && s.time_s < w.end_s)
+            .map(|s| (s.time_s, s.displacement_m))
+            .collect();
+        pts.insert(0, (w.start_s, w.start_m));
+        pts.push((w.end_s, w.end_m));
+        lines.push(
+            Line::new(
+                format!("{} = {:.2} s", w.label, w.end_s - w.start_s),
+                pts,
+                k,
+            )
+            .width(4),
+        );
+        lines.push(
+            Line::new("", vec![(w.start_s, w.start_m), (w.end_s, w.end_m)], k)
+                .markers()
+                .width(1)
+                .dashed(),
+        );
+    }
+    charts.push(chart(
+        "heave",
+        "Heave and the critical windows",
+        "Rig heave over two periods with T1 (across mean sea level) and T2 (over the crest) where the BHA stays stuck (Figs. 11, 12, 16).",
+        Plot {
+            x_label: "Time [s]".into(),
+            y_label: "Heave [m]".into(),
+            lines,
+            vlines: vec![],
+            hlines: vec![(h.amplitude_m, "A".into()), (-h.amplitude_m, "-A".into()), (h.amplitude_m - h.critical_displacement_m, "A - x_crit".into())],
+            y_from_zero: false,
+        },
+    )?);
+
+    let s = &r.length_sweep;
+    let amp = r.mechanics.heave_height_m / 2.0;
+    charts.push(chart(
+        "xcrit_length",
+        "Critical displacement vs string length",
+        "x_crit vs string length against the heave amplitude and height (Fig. 18, Table 5).",
+        Plot {
+            x_label: "String length [ft]".into(),
+            y_label: "x_crit [m]".into(),
+            lines: vec![Line::new(
+                "x_crit",
+                ft_series(s, |r| Some(r.critical_displacement_m)),
+                0,
+            )
+            .markers()],
+            vlines: vec![],
+            hlines: vec![(amp, "amplitude A".into()), (2.0 * amp, "height 2A".into())],
+            y_from_zero: true,
+        },
+    )?);
+    charts.push(chart(
+        "windows_length",
+        "Critical windows vs string length",
+        "T1 and T2 vs string length, exact (solid) and with the thesis's grid search (dashed); missing points are unbounded windows (Fig. 18, Table 5).",
+        Plot {
+            x_label: "String length [ft]".into(),
+            y_label: "Window [s]".into(),
+            lines: vec![
+                Line::new("T1 exact", ft_series(s, |r| r.t1_exact_s), 0).markers(),
+                Line::new("T2 exact", ft_series(s, |r| r.t2_exact_s), 1).markers(),
+                Line::new("T1 thesis grid", ft_series(s, |r| r.t1_thesis_grid_s), 0).dashed(),
+                Line::new("T2 thesis grid", ft_series(s, |r| r.t2_thesis_grid_s), 1).dashed(),
+            ],
+            vlines: vec![],
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+    charts.push(chart(
+        "rpm_length",
+        "Minimum top-drive speed vs string length",
+        "Minimum RPM to restore the twist within T1 and T2 (eq. 5.30), and T1 with the thesis's grid (Fig. 20).",
+        Plot {
+            x_label: "String length [ft]".into(),
+            y_label: "Minimum speed [rpm]".into(),
+            lines: vec![
+                Line::new("RPM1 (T1)", ft_series(s, |r| r.min_rpm_t1), 0).markers(),
+                Line::new("RPM2 (T2)", ft_series(s, |r| r.min_rpm_t2), 1).markers(),
+                Line::new("RPM1 thesis grid", ft_series(s, |r| r.min_rpm_t1_thesis_grid), 0).dashed(),
+            ],
+            vlines: vec![],
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+    charts.push(chart(
+        "twist_length",
+        "Twist vs string length",
+        "Surface-to-bit twist at the surface torque, eq. 5.28 summed per step with each section's J (Fig. 20, appendix K).",
+        Plot {
+            x_label: "String length [ft]".into(),
+            y_label: "Twist [rad]".into(),
+            lines: vec![Line::new("twist", ft_series(s, |r| Some(r.twist_rad)), 2).markers()],
+            vlines: vec![],
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+    let wave_name =
+        |w: &crate::mechanics::WaveSweep| format!("{:.1} m / {:.0} s", w.height_m, w.period_s);
+    charts.push(chart(
+        "rpm_waves",
+        "Minimum speed for several waves",
+        "RPM1 vs string length for each wave of the sweep; a curve ends where x_crit reaches twice the amplitude (Figs. 21, 22).",
+        Plot {
+            x_label: "String length [ft]".into(),
+            y_label: "RPM1 [rpm]".into(),
+            lines: r.wave_sweeps.iter().enumerate().map(|(k, w)| Line::new(wave_name(w), ft_series(&w.rows, |r| r.min_rpm_t1), k).markers()).collect(),
+            vlines: vec![],
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+    charts.push(chart(
+        "t1_waves",
+        "T1 for several waves",
+        "The fastest window T1 vs string length for each wave of the sweep (Table 7, Fig. 21).",
+        Plot {
+            x_label: "String length [ft]".into(),
+            y_label: "T1 [s]".into(),
+            lines: r
+                .wave_sweeps
+                .iter()
+                .enumerate()
+                .map(|(k, w)| Line::new(wave_name(w), ft_series(&w.rows, |r| r.t1_s), k).markers())
+                .collect(),
+            vlines: vec![],
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+    charts.push(chart(
+        "drag_reduction",
+        "Axial drag removed by rotation",
+        "Share of the axial drag rotated out at peak heave velocity vs top-drive speed (section 2.6.2, Fig. 5).",
+        Plot {
+            x_label: "Top-drive speed [rpm]".into(),
+            y_label: "Axial drag reduction [%]".into(),
+            lines: vec![Line::new("reduction", r.mechanics.drag_reduction_curve.iter().map(|p| (p.rpm, p.reduction * 100.0)).collect(), 0)],
+            vlines: vec![(100.0, "100 rpm".into())],
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+
+    // Validation: Table 5 x_crit, thesis points beside ours.
+    let v = &r.validation.rows;
+    let table5 =
+        |f: &dyn Fn(&crate::study::validation::ValidationRow) -> Option<f64>| -> Vec<(f64, f64)> {
+            v.iter()
+                .filter(|row| row.source == "Table 5" && row.quantity.ends_with("x_crit"))
+                .filter_map(|row| {
+                    let ft: f64 = row.quantity.split(' ').next()?.parse().ok()?;
+                    f(row).map(|y| (ft, y))
+                })
+                .collect()
+        };
+    charts.push(chart(
+        "validation_xcrit",
+        "Table 5 reproduced",
+        "x_crit vs string length: the thesis's Table 5 (points) and this model (line), embedded base case.",
+        Plot {
+            x_label: "String length [ft]".into(),
+            y_label: "x_crit [m]".into(),
+            lines: vec![Line::new("this model", table5(&|row| row.ours), 0), Line::new("thesis Table 5", table5(&|row| row.thesis), 1).markers().width(0)],
+            vlines: vec![],
+            hlines: vec![],
+            y_from_zero: true,
+        },
+    )?);
+    Ok(charts)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_have_no_float_noise() {
+        assert_eq!(tick(1500.0), "1500");
+        assert_eq!(tick(0.25), "0.25");
+        assert_eq!(tick(12.5), "12.5");
+        assert_eq!(tick(0.30000000000000004), "0.3");
+    }
+
+    #[test]
+    fn a_plot_escapes_its_labels() {
+        let plot = Plot {
+            x_label: "x <b>".into(),
+            y_label: "y & z".into(),
+            lines: vec![Line::new(
+                "<script>alert(1)</script>",
+                vec![(0.0, 0.0), (1.0, 1.0)],
+                0,
+            )],
+            ..Plot::default()
+        };
+        let svg = plot.svg().unwrap();
+        assert!(svg.starts_with("<svg"));
+        assert!(!svg.contains("<script>"));
+        assert!(svg.contains("&lt;script&gt;"));
+    }
+}

@@ -1,0 +1,168 @@
+//! Renderers over the one [`StudyResult`]: HTML (inline SVG + CSS), `study.json`, CSV
+//! tables. Rendering happens in memory; [`write_report`] then writes every file into a
+//! temporary directory beside the target and renames it into place, so a failed run never
+//! leaves a half-written report or touches the previous one.
+
+pub mod charts;
+pub mod data;
+pub mod html;
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use crate::study::StudyResult;
+
+/// Output formats besides `study.json` and `tables/`, which are always written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    Html,
+    Pdf,
+}
+
+/// A rendered report: relative path → bytes, and how long each part took.
+#[derive(Debug, Default)]
+pub struct Rendered {
+    pub files: Vec<(PathBuf, Vec<u8>)>,
+    pub charts_time: Duration,
+    pub html_time: Duration,
+    pub data_time: Duration,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// a problem with what the user asked for (exit code 1)
+    #[error("{0}")]
+    User(String),
+    /// a bug or an environment failure (exit code 2)
+    #[error("{0}")]
+    Internal(String),
+}
+
+/// Render every requested format in memory.
+pub fn render(result: &StudyResult, formats: &[Format]) -> Result<Rendered, ReportError> {
+    let mut out = Rendered::default();
+    if formats.contains(&Format::Pdf) {
+        return Err(ReportError::User(
+            "--format pdf is not available in this build: the PDF backend is not implemented yet (see docs/readme/report.md); use --format html".into(),
+        ));
+    }
+    if formats.contains(&Format::Html) {
+        let t = Instant::now();
+        let charts = charts::all(result).map_err(ReportError::Internal)?;
+        out.charts_time = t.elapsed();
+        let t = Instant::now();
+        let page = html::render(result, &charts).map_err(ReportError::Internal)?;
+        out.html_time = t.elapsed();
+        out.files.push(("report.html".into(), page.into_bytes()));
+    }
+    let t = Instant::now();
+    out.files.push((
+        "study.json".into(),
+        data::json(result)
+            .map_err(ReportError::Internal)?
+            .into_bytes(),
+    ));
+    for (name, text) in data::tables(result) {
+        out.files
+            .push((Path::new("tables").join(name), text.into_bytes()));
+    }
+    out.data_time = t.elapsed();
+    Ok(out)
+}
+
+/// `reports/<stem>`: the study file's stem, or `thesis-base` for the embedded default.
+pub fn default_out_dir(study_path: Option<&Path>) -> PathBuf {
+    let stem = study_path
+        .and_then(|p| p.file_stem())
+        .and_then(|s| s.to_str())
+        .unwrap_or("thesis-base");
+    Path::new("reports").join(stem)
+}
+
+/// Is `dir` safe to replace: missing, empty, or a previous stickslip report?
+fn replaceable(dir: &Path) -> Result<bool, ReportError> {
+    if !dir.exists() {
+        return Ok(true);
+    }
+    if !dir.is_dir() {
+        return Err(ReportError::User(format!(
+            "--out {}: exists and is not a directory",
+            dir.display()
+        )));
+    }
+    let mut entries = std::fs::read_dir(dir)
+        .map_err(|e| ReportError::User(format!("--out {}: {e}", dir.display())))?;
+    if entries.next().is_none() {
+        return Ok(true);
+    }
+    let previous = std::fs::read_to_string(dir.join("study.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .and_then(|v| {
+            v.get("generator")
+                .and_then(|g| g.as_str())
+                .map(|g| g.starts_with("stickslip"))
+        })
+        .unwrap_or(false);
+    Ok(previous)
+}
+
+/// Write `files` as the directory `out`, replacing a previous report there atomically.
+/// Refuses a non-directory, and a non-empty directory that is not a stickslip report (so
+/// `--out .` cannot wipe a working directory).
+pub fn write_report(out: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<(), ReportError> {
+    if !replaceable(out)? {
+        return Err(ReportError::User(format!(
+            "--out {}: the directory is not empty and holds no stickslip report (no study.json from stickslip); choose another directory",
+            out.display()
+        )));
+    }
+    let name = out.file_name().and_then(|n| n.to_str()).ok_or_else(|| {
+        ReportError::User(format!("--out {}: not a directory name", out.display()))
+    })?;
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent)
+        .map_err(|e| ReportError::User(format!("cannot create {}: {e}", parent.display())))?;
+    let tag = format!(
+        "{}-{}",
+        std::process::id(),
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map(|d| d.as_nanos())
+            .unwrap_or(0)
+    );
+    let tmp = parent.join(format!(".{name}.tmp-{tag}"));
+    let io = |what: &Path, e: std::io::Error| {
+        ReportError::Internal(format!("writing {}: {e}", what.display()))
+    };
+    let result = (|| {
+        std::fs::create_dir(&tmp).map_err(|e| io(&tmp, e))?;
+        for (rel, bytes) in files {
+            let path = tmp.join(rel);
+            if let Some(dir) = path.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+            }
+            std::fs::write(&path, bytes).map_err(|e| io(&path, e))?;
+        }
+        if out.exists() {
+            let old = parent.join(format!(".{name}.old-{tag}"));
+            std::fs::rename(out, &old).map_err(|e| io(out, e))?;
+            if let Err(e) = std::fs::rename(&tmp, out) {
+                // put the previous report back
+                let _ = std::fs::rename(&old, out);
+                return Err(io(out, e));
+            }
+            std::fs::remove_dir_all(&old).map_err(|e| io(&old, e))?;
+        } else {
+            std::fs::rename(&tmp, out).map_err(|e| io(out, e))?;
+        }
+        Ok(())
+    })();
+    if result.is_err() && tmp.exists() {
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+    result
+}

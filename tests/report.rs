@@ -1,0 +1,370 @@
+//! The report of issue 6: one StudyResult rendered to HTML, study.json and CSV tables,
+//! written atomically, with every name from the study escaped.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use stickslip::input::{self, Source};
+use stickslip::report::{self, Format};
+use stickslip::study::{self, StudyResult};
+
+fn result_with(overrides: &[&str]) -> StudyResult {
+    let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let s = input::load(Source::Default, &overrides).unwrap();
+    study::run(&s, &mut |_| {}).unwrap()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "stickslip-report-test-{}-{name}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn html_of(result: &StudyResult) -> String {
+    let r = report::render(result, &[Format::Html]).unwrap();
+    let (_, bytes) = r
+        .files
+        .iter()
+        .find(|(p, _)| p == Path::new("report.html"))
+        .unwrap();
+    String::from_utf8(bytes.clone()).unwrap()
+}
+
+/// Every file under `dir` with its bytes.
+fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                out.insert(
+                    p.strip_prefix(dir).unwrap().to_path_buf(),
+                    std::fs::read(&p).unwrap(),
+                );
+            }
+        }
+    }
+    out
+}
+
+const CHARTS: &[&str] = &[
+    "tension",
+    "normal",
+    "torque",
+    "heave",
+    "xcrit_length",
+    "windows_length",
+    "rpm_length",
+    "twist_length",
+    "rpm_waves",
+    "t1_waves",
+    "drag_reduction",
+    "validation_xcrit",
+];
+
+#[test]
+fn the_default_report_has_every_section_chart_and_table() {
+    let r = result_with(&[]);
+    let html = html_of(&r);
+    for id in [
+        "summary",
+        "inputs",
+        "torque-drag",
+        "axial",
+        "validation",
+        "table2",
+        "length-sweep",
+        "wave-sweep",
+        "validation-table",
+        "corrections",
+    ] {
+        assert!(html.contains(&format!("id=\"{id}\"")), "missing #{id}");
+    }
+    for id in CHARTS {
+        assert!(
+            html.contains(&format!("<figure id=\"fig-{id}\">\n<svg")),
+            "missing chart {id}"
+        );
+    }
+    assert_eq!(html.matches("<svg").count(), CHARTS.len());
+    // Table 2 (thesis: 904.1 kN, 22.4 kN·m at the surface) as the page shows it
+    assert!(
+        html.contains("<tr><td class=\"t\">Surface</td><td>0</td><td>904.2</td>"),
+        "Table 2 surface row"
+    );
+    // the recommendation follows from the mechanics: 141 rpm for T1 = 2.525 s at 18,000 ft
+    assert!(
+        r.summary.recommendation.contains("141 rpm"),
+        "{}",
+        r.summary.recommendation
+    );
+    assert!(html.contains(&r.summary.recommendation));
+    // axis labels carry units
+    for label in [
+        "Measured depth [m]",
+        "Tension [kN]",
+        "Time [s]",
+        "String length [ft]",
+        "Minimum speed [rpm]",
+    ] {
+        assert!(html.contains(label), "axis label {label}");
+    }
+}
+
+#[test]
+fn the_page_has_no_external_url() {
+    let html = html_of(&result_with(&[]));
+    // the only URL is the SVG namespace name, which nothing fetches
+    let cleaned = html.replace("xmlns=\"http://www.w3.org/2000/svg\"", "");
+    for needle in [
+        "http://",
+        "https://",
+        "src=",
+        "<link",
+        "@import",
+        "url(",
+        "//cdn",
+        "<script src",
+    ] {
+        assert!(!cleaned.contains(needle), "found {needle:?}");
+    }
+}
+
+#[test]
+fn study_json_round_trips_and_is_the_written_file() {
+    let r = result_with(&[]);
+    let json = report::data::json(&r).unwrap();
+    let back: StudyResult = serde_json::from_str(&json).unwrap();
+    assert_eq!(report::data::json(&back).unwrap(), json);
+    // and it renders the same page
+    assert_eq!(html_of(&back), html_of(&r));
+    let rendered = report::render(&r, &[Format::Html]).unwrap();
+    let (_, bytes) = rendered
+        .files
+        .iter()
+        .find(|(p, _)| p == Path::new("study.json"))
+        .unwrap();
+    assert_eq!(bytes, json.as_bytes());
+    // the stable keys other tools read
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    for key in [
+        "surface_torque_nm",
+        "critical_displacement_m",
+        "t1_s",
+        "t2_s",
+        "min_rpm_t1",
+        "twist_rad",
+    ] {
+        assert!(v["mechanics"].get(key).is_some(), "mechanics.{key}");
+    }
+    assert!(
+        v["mechanics"]["t2_s"].is_null(),
+        "T2 is unbounded at 18,000 ft"
+    );
+}
+
+#[test]
+fn names_from_the_study_render_as_text() {
+    let r = result_with(&[
+        "name=\"<script>alert(1)</script>\"",
+        "string.1.name=\"DP <b>&\"",
+    ]);
+    let html = html_of(&r);
+    assert!(!html.contains("<script>alert(1)</script>"));
+    assert!(
+        !html.contains("<script"),
+        "no script element at all in a report without scoring"
+    );
+    assert!(
+        html.contains("<h1>&lt;script&gt;alert(1)&lt;&#x2f;script&gt;</h1>")
+            || html.contains("<h1>&lt;script&gt;alert(1)&lt;/script&gt;</h1>"),
+        "escaped title"
+    );
+    assert!(!html.contains("DP <b>&"));
+    assert!(html.contains("DP &lt;b&gt;&amp;"));
+    // CSV quotes what needs quoting
+    let tables = report::data::tables(&r);
+    let (_, profile) = tables.iter().find(|(n, _)| n == "profile.csv").unwrap();
+    assert!(profile.contains(",DP <b>&,"));
+}
+
+#[test]
+fn csv_tables_hold_the_numbers_the_page_shows() {
+    let r = result_with(&[]);
+    let tables: BTreeMap<String, String> = report::data::tables(&r).into_iter().collect();
+    for name in [
+        "key_numbers.csv",
+        "table2_key_points.csv",
+        "profile.csv",
+        "length_sweep.csv",
+        "wave_sweeps.csv",
+        "heave.csv",
+        "heave_windows.csv",
+        "drag_reduction.csv",
+        "validation.csv",
+    ] {
+        assert!(tables.contains_key(name), "{name}");
+    }
+    let t2 = &tables["table2_key_points.csv"];
+    let surface: Vec<&str> = t2.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(surface[0], "Surface");
+    let tension: f64 = surface[2].parse().unwrap();
+    assert_eq!(tension, r.mechanics.key_points[0].tension_n);
+    // Table 2: 904.1 kN at the surface, ±0.5 %
+    assert!((tension / 1e3 - 904.1).abs() < 0.005 * 904.1);
+    // one line per sweep length plus the header; 9 lengths × 4 waves in the default study
+    assert_eq!(
+        tables["length_sweep.csv"].lines().count(),
+        1 + r.length_sweep.len()
+    );
+    assert_eq!(tables["wave_sweeps.csv"].lines().count(), 1 + 9 * 4);
+    // an unbounded T2 is an empty cell, not a number
+    let row_18k = tables["length_sweep.csv"]
+        .lines()
+        .find(|l| l.contains(",18000,"))
+        .unwrap();
+    let cells: Vec<&str> = row_18k.split(',').collect();
+    assert_eq!(cells[9], "", "t2_s at 18,000 ft");
+}
+
+#[test]
+fn the_heave_windows_sit_on_the_curve() {
+    // Section 5.2.2: T1 spans -x/2 .. +x/2 across mean sea level; the rig moves x_crit in it.
+    let r = result_with(&["well.total_depth=\"13000 ft\""]);
+    let x = r.mechanics.critical_displacement_m;
+    let t1 = r.heave.windows.iter().find(|w| w.label == "T1").unwrap();
+    assert!(
+        (t1.end_m - t1.start_m - x).abs() < 1e-9,
+        "T1 moves the rig x_crit"
+    );
+    assert!((t1.start_m + x / 2.0).abs() < 1e-9);
+    // T2 starts x_crit below the crest and ends 2·x_crit below it, on the way down
+    let t2 = r.heave.windows.iter().find(|w| w.label == "T2").unwrap();
+    let a = r.heave.amplitude_m;
+    assert!((t2.start_m - (a - x)).abs() < 1e-9);
+    assert!((t2.end_m - (a - 2.0 * x)).abs() < 1e-9);
+    assert!((t2.end_s - t2.start_s - r.mechanics.t2_s.unwrap()).abs() < 1e-12);
+}
+
+#[test]
+fn validation_reproduces_the_thesis_tables() {
+    let r = result_with(&[]);
+    let v = &r.validation;
+    let failing: Vec<String> = v
+        .rows
+        .iter()
+        .filter(|row| !row.agrees && row.source != "appendix K")
+        .map(|row| {
+            format!(
+                "{} {}: thesis {:?}, ours {:?}",
+                row.source, row.quantity, row.thesis, row.ours
+            )
+        })
+        .collect();
+    assert!(failing.is_empty(), "{failing:#?}");
+    // Table 2: 5 points; Table 5: 9 lengths × 3; eqs. 5.31–5.33: 7 numbers; Fig. 5: 1
+    assert_eq!(v.rows.iter().filter(|r| r.source == "Table 5").count(), 27);
+    assert_eq!(
+        v.rows
+            .iter()
+            .filter(|r| r.source == "eqs. 5.31-5.33")
+            .count(),
+        7
+    );
+    let fig5 = v.rows.iter().find(|r| r.source == "Fig. 5").unwrap();
+    assert!(
+        (fig5.ours.unwrap() - 35.0).abs() <= 1.0,
+        "35 % at 100 rpm, ±1 point"
+    );
+    // appendix K twist: within 0.2 % of the thesis (its ROC of 860 m vs our 2 deg/30 m build
+    // is part of the difference); the rows say honestly where it exceeds 0.1 %
+    for row in v.rows.iter().filter(|r| r.source == "appendix K") {
+        assert!(
+            row.difference_percent.unwrap().abs() < 0.2,
+            "{}: {:?}",
+            row.quantity,
+            row.difference_percent
+        );
+        assert_eq!(row.agrees, row.difference_percent.unwrap().abs() <= 0.1);
+    }
+    assert_eq!(v.agreeing, v.rows.iter().filter(|r| r.agrees).count());
+    // the corrections name the thesis errors of issues 2, 3 and 6
+    for topic in [
+        "Grid-search windows",
+        "False RPM maximum near 10,000 ft",
+        "Damped-response dip",
+        "Parenthesis in b1",
+        "Hz that are per-minute counts",
+        "Rig inertia",
+        "Compression when lowering",
+    ] {
+        assert!(v.corrections.iter().any(|c| c.topic == topic), "{topic}");
+    }
+}
+
+#[test]
+fn a_failed_write_leaves_the_previous_report_byte_identical() {
+    let root = scratch("atomic");
+    let out = root.join("thesis-base");
+    let r = result_with(&[]);
+    let rendered = report::render(&r, &[Format::Html]).unwrap();
+    report::write_report(&out, &rendered.files).unwrap();
+    let before = snapshot(&out);
+    assert!(
+        before.contains_key(Path::new("report.html"))
+            && before.contains_key(Path::new("tables/profile.csv"))
+    );
+    // a file list that fails midway: `a` is written as a file, then `a/b` needs it as a directory
+    let bad = vec![
+        (PathBuf::from("study.json"), b"{}".to_vec()),
+        (PathBuf::from("a"), b"x".to_vec()),
+        (PathBuf::from("a/b"), b"y".to_vec()),
+    ];
+    assert!(report::write_report(&out, &bad).is_err());
+    assert_eq!(snapshot(&out), before);
+    // nothing half-written left beside it
+    let leftovers: Vec<_> = std::fs::read_dir(&root)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(leftovers, vec![std::ffi::OsString::from("thesis-base")]);
+    // a second good run replaces it
+    let r2 = result_with(&["heave.height=\"4 m\""]);
+    report::write_report(&out, &report::render(&r2, &[Format::Html]).unwrap().files).unwrap();
+    assert_ne!(snapshot(&out), before);
+}
+
+#[test]
+fn the_output_path_must_be_a_report_directory() {
+    let root = scratch("outpath");
+    let file = root.join("plain-file");
+    std::fs::write(&file, "keep me").unwrap();
+    let files = vec![(PathBuf::from("study.json"), b"{}".to_vec())];
+    let err = report::write_report(&file, &files).unwrap_err();
+    assert!(err.to_string().contains("not a directory"), "{err}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
+    // a non-empty directory that is not a report is refused, untouched
+    let other = root.join("notes");
+    std::fs::create_dir(&other).unwrap();
+    std::fs::write(other.join("todo.txt"), "mine").unwrap();
+    let err = report::write_report(&other, &files).unwrap_err();
+    assert!(
+        err.to_string().contains("holds no stickslip report"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(other.join("todo.txt")).unwrap(),
+        "mine"
+    );
+    // a missing path is created, parents too
+    let deep = root.join("a/b/c");
+    report::write_report(&deep, &files).unwrap();
+    assert_eq!(std::fs::read(deep.join("study.json")).unwrap(), b"{}");
+}
