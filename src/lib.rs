@@ -7,3 +7,4 @@
 pub mod input;
 pub mod mechanics;
 pub mod units;
+pub mod cli;

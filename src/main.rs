@@ -1,5 +1,12 @@
+//! The `stickslip` binary: parse the command line, run, map errors to exit codes
+//! (0 success, 1 user input error, 2 internal error).
+
+use clap::Parser;
+
 fn main() {
-    let s = stickslip::input::load(stickslip::input::Source::Default, &[]).unwrap();
-    let r = stickslip::mechanics::analyse(&s).unwrap();
-    println!("{}", serde_json::to_string_pretty(&r).unwrap());
+    let cli = stickslip::cli::Cli::parse();
+    if let Err(e) = stickslip::cli::run(cli) {
+        eprintln!("error: {e}");
+        std::process::exit(e.exit_code());
+    }
 }

@@ -1,0 +1,123 @@
+//! Command-line interface: argument parsing, output formatting and exit codes. The library
+//! does the work; this module only loads, calls, prints and writes.
+
+pub mod mechanics;
+pub mod output;
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::input::{self, InputError, Source, Study, WindowMethod};
+
+/// Which unit system is shown first.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum UnitSystem {
+    /// ft, in, klbf, kft·lbf first, SI beside
+    #[default]
+    Oilfield,
+    /// m, kN, kN·m first, oilfield beside
+    Si,
+}
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "stickslip",
+    version,
+    about = "Heave-driven axial stick-slip of a drill string in slips during a connection: torque & drag, critical windows, minimum RPM, and the tools that keep the string rotating",
+    long_about = None,
+    after_help = "Without STUDY every command reads the embedded default study, the thesis base case (concepts/thesis-base.ron). `stickslip init DIR` writes an editable copy."
+)]
+pub struct Cli {
+    /// Primary unit system of the human output (JSON and CSV are always SI).
+    #[arg(long, global = true, value_enum, default_value_t = UnitSystem::Oilfield)]
+    pub units: UnitSystem,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Torque & drag, critical displacement, heave windows T1/T2, twist and minimum RPM.
+    Mechanics(mechanics::MechanicsArgs),
+    /// Sweeps over string length (Table 5, Figs. 18, 20) or waves (Table 7, Figs. 21, 22).
+    Sweep {
+        #[command(subcommand)]
+        kind: mechanics::SweepKind,
+    },
+    /// MD, inclination, tension, normal force, torque and twist at every step (Fig. 9, Table 2).
+    Profile(mechanics::ProfileArgs),
+    /// Write an editable copy of the default study and catalogues into DIR.
+    Init(mechanics::InitArgs),
+}
+
+/// The study a command reads, and how to change it.
+#[derive(Args, Debug, Clone, Default)]
+pub struct StudyArgs {
+    /// Study file (RON). Default: the embedded thesis base case.
+    #[arg(value_name = "STUDY")]
+    pub study: Option<PathBuf>,
+    /// Override a field before validation, by dotted path; VALUE is RON, or a plain string
+    /// for string fields: --set well.total_depth="13000 ft" --set string.1.od="5 in"
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    pub set: Vec<String>,
+    /// How T1/T2 are found: the exact closed form, or the thesis's 0.05 s grid search.
+    #[arg(long, value_enum)]
+    pub windows: Option<WindowMethod>,
+}
+
+impl StudyArgs {
+    pub fn load(&self) -> Result<Study, CliError> {
+        let source = match &self.study {
+            Some(p) => Source::File(p),
+            None => Source::Default,
+        };
+        let mut study = input::load(source, &self.set)?;
+        if let Some(w) = self.windows {
+            study.windows = w;
+        }
+        Ok(study)
+    }
+}
+
+/// What can go wrong, and which exit code it gives.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// bad input found while reading the study (exit 1)
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// the study is readable but cannot be analysed as given (exit 1)
+    #[error("{0}")]
+    Study(String),
+    /// a file or directory the user named cannot be written (exit 1)
+    #[error("cannot write {path}: {message}")]
+    Write { path: String, message: String },
+    /// a bug (exit 2)
+    #[error("internal error: {0}")]
+    Internal(String),
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            CliError::Internal(_) => 2,
+            _ => 1,
+        }
+    }
+}
+
+/// Serialise a result as pretty JSON.
+pub fn to_json<T: serde::Serialize>(value: &T) -> Result<String, CliError> {
+    serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(format!("JSON serialisation failed: {e}")))
+}
+
+/// Run a parsed command line.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    let units = cli.units;
+    match cli.command {
+        Command::Mechanics(a) => mechanics::run_mechanics(&a, units),
+        Command::Sweep { kind } => mechanics::run_sweep(&kind, units),
+        Command::Profile(a) => mechanics::run_profile(&a, units),
+        Command::Init(a) => mechanics::run_init(&a),
+    }
+}

@@ -1,0 +1,190 @@
+//! Output helpers: aligned text tables, SI/oilfield value pairs, CSV, atomic writes.
+
+use std::io::Write as _;
+use std::path::Path;
+
+use super::{CliError, UnitSystem};
+use crate::units::display;
+
+/// An aligned text table: the first column left-aligned, the others right-aligned.
+#[derive(Default)]
+pub struct Table {
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    pub fn new<S: Into<String>>(header: impl IntoIterator<Item = S>) -> Self {
+        Table { header: header.into_iter().map(Into::into).collect(), rows: Vec::new() }
+    }
+
+    pub fn row<S: Into<String>>(&mut self, cells: impl IntoIterator<Item = S>) {
+        self.rows.push(cells.into_iter().map(Into::into).collect());
+    }
+
+    pub fn render(&self) -> String {
+        let cols = self.header.len().max(self.rows.iter().map(Vec::len).max().unwrap_or(0));
+        let mut width = vec![0; cols];
+        for r in std::iter::once(&self.header).chain(&self.rows) {
+            for (i, c) in r.iter().enumerate() {
+                width[i] = width[i].max(c.chars().count());
+            }
+        }
+        let mut out = String::new();
+        let line = |r: &Vec<String>, out: &mut String| {
+            let mut s = String::new();
+            for (i, w) in width.iter().enumerate() {
+                let c = r.get(i).map(String::as_str).unwrap_or("");
+                let pad = w - c.chars().count();
+                if i == 0 {
+                    s.push_str(c);
+                    s.push_str(&" ".repeat(pad));
+                } else {
+                    s.push_str("  ");
+                    s.push_str(&" ".repeat(pad));
+                    s.push_str(c);
+                }
+            }
+            out.push_str(s.trim_end());
+            out.push('\n');
+        };
+        if !self.header.is_empty() {
+            line(&self.header, &mut out);
+            let total: usize = width.iter().sum::<usize>() + 2 * cols.saturating_sub(1);
+            out.push_str(&"-".repeat(total));
+            out.push('\n');
+        }
+        for r in &self.rows {
+            line(r, &mut out);
+        }
+        out
+    }
+}
+
+/// How a value is shown in the two unit systems.
+#[derive(Clone, Copy, Debug)]
+pub enum Show {
+    /// [N] as kN and klbf
+    Force,
+    /// [N·m] as kN·m and kft·lbf
+    Torque,
+    /// [m] as m and ft
+    Length,
+    /// [m] as m and in (small diameters)
+    Diameter,
+    /// [N/m] as kN/m and klbf/ft
+    Stiffness,
+    /// [N/m] as N/m and lbf/ft (normal force per length)
+    ForcePerLength,
+    /// [s]
+    Time,
+    /// [rad] as rad and revolutions
+    Angle,
+    /// [rpm]
+    Rpm,
+    /// [-] as a percentage
+    Fraction,
+    /// [m/s]
+    Velocity,
+    /// [kg/m] as kg/m and lb/ft
+    LinearDensity,
+}
+
+/// (SI text, oilfield text) for a value.
+pub fn pair(v: f64, show: Show) -> (String, String) {
+    match show {
+        Show::Force => (format!("{:.1} kN", v / 1e3), format!("{:.1} klbf", display::klbf(v))),
+        Show::Torque => (format!("{:.2} kN·m", v / 1e3), format!("{:.2} kft·lbf", display::kft_lbf(v))),
+        Show::Length => (format!("{v:.3} m"), format!("{:.2} ft", display::ft(v))),
+        Show::Diameter => (format!("{:.1} mm", v * 1e3), format!("{:.3} in", display::inch(v))),
+        Show::Stiffness => (format!("{:.2} kN/m", v / 1e3), format!("{:.3} klbf/ft", display::klbf(v) * crate::units::M_PER_FT)),
+        Show::ForcePerLength => (format!("{v:.0} N/m"), format!("{:.1} lbf/ft", v / crate::units::N_PER_LBF * crate::units::M_PER_FT)),
+        Show::Time => (format!("{v:.3} s"), String::new()),
+        Show::Angle => (format!("{v:.2} rad"), format!("{:.2} rev", v / (2.0 * std::f64::consts::PI))),
+        Show::Rpm => (format!("{v:.1} rpm"), String::new()),
+        Show::Fraction => (format!("{:.1} %", v * 100.0), String::new()),
+        Show::Velocity => (format!("{v:.3} m/s"), format!("{:.2} ft/s", display::ft(v))),
+        Show::LinearDensity => (format!("{v:.2} kg/m"), format!("{:.2} lb/ft", display::lb_per_ft(v))),
+    }
+}
+
+/// Cells for a value in the chosen order: (primary, secondary).
+pub fn cells(v: Option<f64>, show: Show, units: UnitSystem) -> [String; 2] {
+    match v {
+        None => ["no limit".to_string(), String::new()],
+        Some(v) => {
+            let (si, oil) = pair(v, show);
+            match (units, oil.is_empty()) {
+                (_, true) => [si, String::new()],
+                (UnitSystem::Si, false) => [si, oil],
+                (UnitSystem::Oilfield, false) => [oil, si],
+            }
+        }
+    }
+}
+
+/// A number for a table cell, or "no limit".
+pub fn opt(v: Option<f64>, decimals: usize) -> String {
+    match v {
+        Some(x) => format!("{x:.decimals$}"),
+        None => "no limit".to_string(),
+    }
+}
+
+/// A number for a CSV cell: empty where undefined.
+pub fn csv_opt(v: Option<f64>) -> String {
+    v.map(|x| format!("{x}")).unwrap_or_default()
+}
+
+/// Write `bytes` to `path` atomically: a temporary file in the same directory, then a
+/// rename. Missing parent directories are created. A failure leaves an existing file as
+/// it was and no temporary file behind.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    let err = |m: String| CliError::Write { path: path.display().to_string(), message: m };
+    if path.is_dir() {
+        return Err(err("it is a directory".into()));
+    }
+    let parent = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent).map_err(|e| err(e.to_string()))?;
+    let name = path.file_name().ok_or_else(|| err("no file name".into()))?.to_string_lossy().to_string();
+    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
+    let result = (|| -> std::io::Result<()> {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(err(e.to_string()));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_aligns() {
+        let mut t = Table::new(["a", "bb"]);
+        t.row(["xxx", "1"]);
+        let s = t.render();
+        assert_eq!(s, "a     bb\n-------\nxxx    1\n");
+    }
+
+    #[test]
+    fn atomic_write_replaces_and_cleans_up() {
+        let dir = std::env::temp_dir().join(format!("stickslip-atomic-{}", std::process::id()));
+        let p = dir.join("sub").join("x.csv");
+        write_atomic(&p, b"one").unwrap();
+        write_atomic(&p, b"two").unwrap();
+        assert_eq!(std::fs::read(&p).unwrap(), b"two");
+        assert_eq!(std::fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
+        assert!(write_atomic(&dir, b"x").is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
