@@ -83,9 +83,13 @@ impl Kind {
     /// A few units a user may write for this kind, for error messages.
     pub fn examples(self) -> &'static str {
         match self {
-            Kind::Length => "a length such as \"300 ft\", \"7 in\", \"5 1/2 in\", \"91.4 m\" or \"178 mm\"",
+            Kind::Length => {
+                "a length such as \"300 ft\", \"7 in\", \"5 1/2 in\", \"91.4 m\" or \"178 mm\""
+            }
             Kind::Angle => "an angle such as \"80 deg\" or \"1.396 rad\"",
-            Kind::Curvature => "a build rate such as \"2 deg/30 m\", \"3 deg/100 ft\" or \"0.00116 rad/m\"",
+            Kind::Curvature => {
+                "a build rate such as \"2 deg/30 m\", \"3 deg/100 ft\" or \"0.00116 rad/m\""
+            }
             Kind::LinearDensity => "a weight per length such as \"174.11 kg/m\" or \"21.9 lb/ft\"",
             Kind::Force => "a force such as \"250 kN\", \"56 klbf\" or \"1000 N\"",
             Kind::Torque => "a torque such as \"22.4 kN*m\", \"16500 ft*lbf\" or \"59090 Nm\"",
@@ -94,9 +98,15 @@ impl Kind {
             Kind::Density => "a density such as \"1400 kg/m3\", \"11.7 ppg\" or \"1.4 sg\"",
             Kind::Acceleration => "an acceleration such as \"9.81 m/s^2\"",
             Kind::Velocity => "a velocity such as \"3170 m/s\" or \"10400 ft/s\"",
-            Kind::Inertia => "a rotational inertia such as \"1.554e8 lbf*ft*s^2\" or \"500 kg*m^2\"",
-            Kind::TorsionalStiffness => "a torsional stiffness such as \"250000 ft*lbf/rad\" or \"3.4e5 N*m/rad\"",
-            Kind::TorsionalDamping => "a torsional damping per length such as \"5 lbf*s/ft\" or \"73 N*s/m\"",
+            Kind::Inertia => {
+                "a rotational inertia such as \"1.554e8 lbf*ft*s^2\" or \"500 kg*m^2\""
+            }
+            Kind::TorsionalStiffness => {
+                "a torsional stiffness such as \"250000 ft*lbf/rad\" or \"3.4e5 N*m/rad\""
+            }
+            Kind::TorsionalDamping => {
+                "a torsional damping per length such as \"5 lbf*s/ft\" or \"73 N*s/m\""
+            }
             Kind::Flow => "a flow rate such as \"285 gpm\", \"0.018 m3/s\" or \"1080 L/min\"",
             Kind::Power => "a power such as \"47 kW\", \"1600 hp\" or \"1.19e6 W\"",
             Kind::Volume => "a volume such as \"5.57 gal\" or \"0.021 m3\"",
@@ -263,7 +273,11 @@ fn describe_dim(d: Dim, angle: bool) -> String {
         }
     }
     if d == Dim::NONE {
-        return if angle { "angle".into() } else { "pure number".into() };
+        return if angle {
+            "angle".into()
+        } else {
+            "pure number".into()
+        };
     }
     if d == Dim(0, 0, -1) {
         return "rotational speed or frequency".into();
@@ -326,11 +340,19 @@ fn split_number(text: &str) -> Result<(f64, &str), QuantityError> {
             }
             if j > i + 1 && (j == fb.len() || !fb[j].is_ascii_alphanumeric() && fb[j] != b'.') {
                 let num: f64 = trimmed[..i].parse().map_err(|_| QuantityError::NoNumber)?;
-                let den: f64 = trimmed[i + 1..j].parse().map_err(|_| QuantityError::NoNumber)?;
+                let den: f64 = trimmed[i + 1..j]
+                    .parse()
+                    .map_err(|_| QuantityError::NoNumber)?;
                 if den == 0.0 {
-                    return Err(QuantityError::Syntax("a fraction with a zero denominator".into()));
+                    return Err(QuantityError::Syntax(
+                        "a fraction with a zero denominator".into(),
+                    ));
                 }
-                value = if value < 0.0 { value - num / den } else { value + num / den };
+                value = if value < 0.0 {
+                    value - num / den
+                } else {
+                    value + num / den
+                };
                 rest = &trimmed[j..];
             }
         }
@@ -373,7 +395,11 @@ fn tokenize(unit: &str) -> Result<Vec<Token>, QuantityError> {
                 out.push(Token::Pow);
                 i += 1;
             }
-            '-' if !out.is_empty() && matches!(out.last(), Some(Token::Ident(_))) && i + 1 < chars.len() && chars[i + 1].is_alphabetic() => {
+            '-' if !out.is_empty()
+                && matches!(out.last(), Some(Token::Ident(_)))
+                && i + 1 < chars.len()
+                && chars[i + 1].is_alphabetic() =>
+            {
                 // "ft-lbf"
                 out.push(Token::Mul);
                 i += 1;
@@ -381,11 +407,17 @@ fn tokenize(unit: &str) -> Result<Vec<Token>, QuantityError> {
             c if c.is_ascii_digit() || c == '.' || c == '-' => {
                 let start = i;
                 i += 1;
-                while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.' || chars[i] == 'e' && i + 1 < chars.len() && chars[i + 1].is_ascii_digit()) {
+                while i < chars.len()
+                    && (chars[i].is_ascii_digit()
+                        || chars[i] == '.'
+                        || chars[i] == 'e' && i + 1 < chars.len() && chars[i + 1].is_ascii_digit())
+                {
                     i += 1;
                 }
                 let s: String = chars[start..i].iter().collect();
-                let v: f64 = s.parse().map_err(|_| QuantityError::Syntax(format!("`{s}` is not a number")))?;
+                let v: f64 = s
+                    .parse()
+                    .map_err(|_| QuantityError::Syntax(format!("`{s}` is not a number")))?;
                 out.push(Token::Number(v));
             }
             c if c.is_alphabetic() || c == '°' || c == '"' || c == '²' || c == '³' => {
@@ -412,7 +444,11 @@ fn tokenize(unit: &str) -> Result<Vec<Token>, QuantityError> {
                     out.push(Token::Number(v));
                 }
             }
-            other => return Err(QuantityError::Syntax(format!("unexpected character `{other}`"))),
+            other => {
+                return Err(QuantityError::Syntax(format!(
+                    "unexpected character `{other}`"
+                )))
+            }
         }
     }
     Ok(out)
@@ -456,7 +492,8 @@ fn eval_unit(unit: &str) -> Result<(f64, Dim, bool), QuantityError> {
                 i += 1;
             }
             Token::Ident(name) => {
-                let (f, d, a) = unit_table(name).ok_or_else(|| QuantityError::UnknownUnit(name.clone()))?;
+                let (f, d, a) =
+                    unit_table(name).ok_or_else(|| QuantityError::UnknownUnit(name.clone()))?;
                 let mut p: i8 = 1;
                 if i + 1 < tokens.len() && tokens[i + 1] == Token::Pow {
                     match tokens.get(i + 2) {
@@ -464,7 +501,11 @@ fn eval_unit(unit: &str) -> Result<(f64, Dim, bool), QuantityError> {
                             p = *v as i8;
                             i += 2;
                         }
-                        _ => return Err(QuantityError::Syntax("`^` must be followed by a whole power from -4 to 4".into())),
+                        _ => {
+                            return Err(QuantityError::Syntax(
+                                "`^` must be followed by a whole power from -4 to 4".into(),
+                            ))
+                        }
                     }
                 }
                 let p = p * sign;
@@ -477,7 +518,9 @@ fn eval_unit(unit: &str) -> Result<(f64, Dim, bool), QuantityError> {
         }
     }
     if expect_factor && !tokens.is_empty() {
-        return Err(QuantityError::Syntax("the unit ends with an operator".into()));
+        return Err(QuantityError::Syntax(
+            "the unit ends with an operator".into(),
+        ));
     }
     Ok((factor, dim, angle))
 }
@@ -498,7 +541,10 @@ pub fn parse_quantity(text: &str, kind: Kind) -> Result<f64, QuantityError> {
     let (factor, dim, angle) = eval_unit(unit)?;
     // Torque and energy share a dimension, so do torsional stiffness and torque: accepted.
     if dim != kind.dim() {
-        return Err(QuantityError::WrongDimension { kind, found: describe_dim(dim, angle) });
+        return Err(QuantityError::WrongDimension {
+            kind,
+            found: describe_dim(dim, angle),
+        });
     }
     if kind == Kind::Angle && !angle {
         return Err(QuantityError::MissingUnit(kind));
@@ -583,15 +629,42 @@ mod tests {
 
     #[test]
     fn errors() {
-        assert_eq!(parse_quantity("300", Kind::Length), Err(QuantityError::MissingUnit(Kind::Length)));
-        assert!(matches!(parse_quantity("300 furlong", Kind::Length), Err(QuantityError::UnknownUnit(_))));
-        assert!(matches!(parse_quantity("300 kg", Kind::Length), Err(QuantityError::WrongDimension { .. })));
-        assert!(matches!(parse_quantity("NaN m", Kind::Length), Err(QuantityError::NotFinite)));
-        assert!(matches!(parse_quantity("", Kind::Length), Err(QuantityError::Empty)));
-        assert!(matches!(parse_quantity("ft", Kind::Length), Err(QuantityError::NoNumber)));
-        assert!(matches!(parse_quantity("80", Kind::Angle), Err(QuantityError::MissingUnit(_))));
-        assert!(matches!(parse_quantity("1e400 m", Kind::Length), Err(QuantityError::NotFinite)));
-        assert!(matches!(parse_quantity("3 m/", Kind::Length), Err(QuantityError::Syntax(_))));
+        assert_eq!(
+            parse_quantity("300", Kind::Length),
+            Err(QuantityError::MissingUnit(Kind::Length))
+        );
+        assert!(matches!(
+            parse_quantity("300 furlong", Kind::Length),
+            Err(QuantityError::UnknownUnit(_))
+        ));
+        assert!(matches!(
+            parse_quantity("300 kg", Kind::Length),
+            Err(QuantityError::WrongDimension { .. })
+        ));
+        assert!(matches!(
+            parse_quantity("NaN m", Kind::Length),
+            Err(QuantityError::NotFinite)
+        ));
+        assert!(matches!(
+            parse_quantity("", Kind::Length),
+            Err(QuantityError::Empty)
+        ));
+        assert!(matches!(
+            parse_quantity("ft", Kind::Length),
+            Err(QuantityError::NoNumber)
+        ));
+        assert!(matches!(
+            parse_quantity("80", Kind::Angle),
+            Err(QuantityError::MissingUnit(_))
+        ));
+        assert!(matches!(
+            parse_quantity("1e400 m", Kind::Length),
+            Err(QuantityError::NotFinite)
+        ));
+        assert!(matches!(
+            parse_quantity("3 m/", Kind::Length),
+            Err(QuantityError::Syntax(_))
+        ));
     }
 
     #[test]

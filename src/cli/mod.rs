@@ -108,7 +108,8 @@ impl CliError {
 
 /// Serialise a result as pretty JSON.
 pub fn to_json<T: serde::Serialize>(value: &T) -> Result<String, CliError> {
-    serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(format!("JSON serialisation failed: {e}")))
+    serde_json::to_string_pretty(value)
+        .map_err(|e| CliError::Internal(format!("JSON serialisation failed: {e}")))
 }
 
 /// Run a parsed command line.

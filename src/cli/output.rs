@@ -15,7 +15,10 @@ pub struct Table {
 
 impl Table {
     pub fn new<S: Into<String>>(header: impl IntoIterator<Item = S>) -> Self {
-        Table { header: header.into_iter().map(Into::into).collect(), rows: Vec::new() }
+        Table {
+            header: header.into_iter().map(Into::into).collect(),
+            rows: Vec::new(),
+        }
     }
 
     pub fn row<S: Into<String>>(&mut self, cells: impl IntoIterator<Item = S>) {
@@ -23,7 +26,10 @@ impl Table {
     }
 
     pub fn render(&self) -> String {
-        let cols = self.header.len().max(self.rows.iter().map(Vec::len).max().unwrap_or(0));
+        let cols = self
+            .header
+            .len()
+            .max(self.rows.iter().map(Vec::len).max().unwrap_or(0));
         let mut width = vec![0; cols];
         for r in std::iter::once(&self.header).chain(&self.rows) {
             for (i, c) in r.iter().enumerate() {
@@ -93,18 +99,42 @@ pub enum Show {
 /// (SI text, oilfield text) for a value.
 pub fn pair(v: f64, show: Show) -> (String, String) {
     match show {
-        Show::Force => (format!("{:.1} kN", v / 1e3), format!("{:.1} klbf", display::klbf(v))),
-        Show::Torque => (format!("{:.2} kN·m", v / 1e3), format!("{:.2} kft·lbf", display::kft_lbf(v))),
+        Show::Force => (
+            format!("{:.1} kN", v / 1e3),
+            format!("{:.1} klbf", display::klbf(v)),
+        ),
+        Show::Torque => (
+            format!("{:.2} kN·m", v / 1e3),
+            format!("{:.2} kft·lbf", display::kft_lbf(v)),
+        ),
         Show::Length => (format!("{v:.3} m"), format!("{:.2} ft", display::ft(v))),
-        Show::Diameter => (format!("{:.1} mm", v * 1e3), format!("{:.3} in", display::inch(v))),
-        Show::Stiffness => (format!("{:.2} kN/m", v / 1e3), format!("{:.3} klbf/ft", display::klbf(v) * crate::units::M_PER_FT)),
-        Show::ForcePerLength => (format!("{v:.0} N/m"), format!("{:.1} lbf/ft", v / crate::units::N_PER_LBF * crate::units::M_PER_FT)),
+        Show::Diameter => (
+            format!("{:.1} mm", v * 1e3),
+            format!("{:.3} in", display::inch(v)),
+        ),
+        Show::Stiffness => (
+            format!("{:.2} kN/m", v / 1e3),
+            format!("{:.3} klbf/ft", display::klbf(v) * crate::units::M_PER_FT),
+        ),
+        Show::ForcePerLength => (
+            format!("{v:.0} N/m"),
+            format!(
+                "{:.1} lbf/ft",
+                v / crate::units::N_PER_LBF * crate::units::M_PER_FT
+            ),
+        ),
         Show::Time => (format!("{v:.3} s"), String::new()),
-        Show::Angle => (format!("{v:.2} rad"), format!("{:.2} rev", v / (2.0 * std::f64::consts::PI))),
+        Show::Angle => (
+            format!("{v:.2} rad"),
+            format!("{:.2} rev", v / (2.0 * std::f64::consts::PI)),
+        ),
         Show::Rpm => (format!("{v:.1} rpm"), String::new()),
         Show::Fraction => (format!("{:.1} %", v * 100.0), String::new()),
         Show::Velocity => (format!("{v:.3} m/s"), format!("{:.2} ft/s", display::ft(v))),
-        Show::LinearDensity => (format!("{v:.2} kg/m"), format!("{:.2} lb/ft", display::lb_per_ft(v))),
+        Show::LinearDensity => (
+            format!("{v:.2} kg/m"),
+            format!("{:.2} lb/ft", display::lb_per_ft(v)),
+        ),
     }
 }
 
@@ -140,7 +170,10 @@ pub fn csv_opt(v: Option<f64>) -> String {
 /// rename. Missing parent directories are created. A failure leaves an existing file as
 /// it was and no temporary file behind.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let err = |m: String| CliError::Write { path: path.display().to_string(), message: m };
+    let err = |m: String| CliError::Write {
+        path: path.display().to_string(),
+        message: m,
+    };
     if path.is_dir() {
         return Err(err("it is a directory".into()));
     }
@@ -149,7 +182,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
         _ => std::path::PathBuf::from("."),
     };
     std::fs::create_dir_all(&parent).map_err(|e| err(e.to_string()))?;
-    let name = path.file_name().ok_or_else(|| err("no file name".into()))?.to_string_lossy().to_string();
+    let name = path
+        .file_name()
+        .ok_or_else(|| err("no file name".into()))?
+        .to_string_lossy()
+        .to_string();
     let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
     let result = (|| -> std::io::Result<()> {
         let mut f = std::fs::File::create(&tmp)?;

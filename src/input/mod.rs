@@ -26,9 +26,19 @@ pub const EMBEDDED_FILES: &[(&str, &str)] = &[("thesis-base.ron", DEFAULT_STUDY)
 #[derive(Debug, thiserror::Error)]
 pub enum InputError {
     #[error("{origin}: line {line}, column {column}: {message}")]
-    Syntax { origin: String, line: usize, column: usize, message: String },
+    Syntax {
+        origin: String,
+        line: usize,
+        column: usize,
+        message: String,
+    },
     #[error("{origin}: `{field}` = {value}: {problem}")]
-    Field { origin: String, field: String, value: String, problem: String },
+    Field {
+        origin: String,
+        field: String,
+        value: String,
+        problem: String,
+    },
     #[error("{origin}: {message}")]
     Invalid { origin: String, message: String },
     #[error("cannot read {path}: {message}")]
@@ -126,27 +136,50 @@ pub enum Source<'a> {
 /// Read, override, deserialize and validate a study.
 pub fn load(source: Source<'_>, overrides: &[String]) -> Result<Study, InputError> {
     let (text, origin, base_dir) = match source {
-        Source::Default => (DEFAULT_STUDY.to_string(), DEFAULT_STUDY_LABEL.to_string(), None),
+        Source::Default => (
+            DEFAULT_STUDY.to_string(),
+            DEFAULT_STUDY_LABEL.to_string(),
+            None,
+        ),
         Source::File(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| InputError::Io { path: p.display().to_string(), message: e.to_string() })?;
-            (text, p.display().to_string(), p.parent().map(Path::to_path_buf))
+            let text = std::fs::read_to_string(p).map_err(|e| InputError::Io {
+                path: p.display().to_string(),
+                message: e.to_string(),
+            })?;
+            (
+                text,
+                p.display().to_string(),
+                p.parent().map(Path::to_path_buf),
+            )
         }
     };
     load_text(&text, &origin, base_dir.as_deref(), overrides)
 }
 
 /// Apply `--set PATH=VALUE` overrides to RON text (returns the edited text).
-pub fn apply_overrides(text: &str, origin: &str, overrides: &[String]) -> Result<String, InputError> {
+pub fn apply_overrides(
+    text: &str,
+    origin: &str,
+    overrides: &[String],
+) -> Result<String, InputError> {
     if overrides.is_empty() {
         return Ok(text.to_string());
     }
-    let mut root = tree::parse(text).map_err(|e| InputError::Syntax { origin: origin.to_string(), line: e.line, column: e.column, message: e.message })?;
+    let mut root = tree::parse(text).map_err(|e| InputError::Syntax {
+        origin: origin.to_string(),
+        line: e.line,
+        column: e.column,
+        message: e.message,
+    })?;
     for arg in overrides {
         let (path, value) = arg.split_once('=').ok_or_else(|| InputError::Override {
             arg: arg.clone(),
             message: "expected PATH=VALUE, e.g. --set well.total_depth=\"13000 ft\"".into(),
         })?;
-        tree::set_path(&mut root, path.trim(), value).map_err(|message| InputError::Override { arg: arg.clone(), message })?;
+        tree::set_path(&mut root, path.trim(), value).map_err(|message| InputError::Override {
+            arg: arg.clone(),
+            message,
+        })?;
     }
     Ok(root.to_ron())
 }
@@ -158,17 +191,28 @@ pub fn ron_options() -> ron::Options {
 
 /// Deserialize RON text into a [`StudyFile`], with line and column on error.
 pub fn parse_file(text: &str, origin: &str) -> Result<StudyFile, InputError> {
-    ron_options().from_str::<StudyFile>(text).map_err(|e| InputError::Syntax {
-        origin: origin.to_string(),
-        line: e.position.line,
-        column: e.position.col,
-        message: e.code.to_string(),
-    })
+    ron_options()
+        .from_str::<StudyFile>(text)
+        .map_err(|e| InputError::Syntax {
+            origin: origin.to_string(),
+            line: e.position.line,
+            column: e.position.col,
+            message: e.code.to_string(),
+        })
 }
 
-pub fn load_text(text: &str, origin: &str, base_dir: Option<&Path>, overrides: &[String]) -> Result<Study, InputError> {
+pub fn load_text(
+    text: &str,
+    origin: &str,
+    base_dir: Option<&Path>,
+    overrides: &[String],
+) -> Result<Study, InputError> {
     let edited = apply_overrides(text, origin, overrides)?;
-    let origin = if overrides.is_empty() { origin.to_string() } else { format!("{origin} (after --set)") };
+    let origin = if overrides.is_empty() {
+        origin.to_string()
+    } else {
+        format!("{origin} (after --set)")
+    };
     let file = parse_file(&edited, &origin)?;
     validate(file, &origin, base_dir)
 }
@@ -179,23 +223,42 @@ pub struct Checker<'a> {
 }
 
 impl Checker<'_> {
-    pub fn field_error(&self, field: &str, value: impl std::fmt::Display, problem: impl Into<String>) -> InputError {
-        InputError::Field { origin: self.origin.to_string(), field: field.to_string(), value: value.to_string(), problem: problem.into() }
+    pub fn field_error(
+        &self,
+        field: &str,
+        value: impl std::fmt::Display,
+        problem: impl Into<String>,
+    ) -> InputError {
+        InputError::Field {
+            origin: self.origin.to_string(),
+            field: field.to_string(),
+            value: value.to_string(),
+            problem: problem.into(),
+        }
     }
 
     pub fn invalid(&self, message: impl Into<String>) -> InputError {
-        InputError::Invalid { origin: self.origin.to_string(), message: message.into() }
+        InputError::Invalid {
+            origin: self.origin.to_string(),
+            message: message.into(),
+        }
     }
 
     pub fn quantity(&self, field: &str, text: &str, kind: Kind) -> Result<f64, InputError> {
-        parse_quantity(text, kind).map_err(|e: QuantityError| self.field_error(field, format!("\"{text}\""), e.to_string()))
+        parse_quantity(text, kind).map_err(|e: QuantityError| {
+            self.field_error(field, format!("\"{text}\""), e.to_string())
+        })
     }
 
     /// A quantity that must be > 0.
     pub fn positive(&self, field: &str, text: &str, kind: Kind) -> Result<f64, InputError> {
         let v = self.quantity(field, text, kind)?;
         if v <= 0.0 {
-            return Err(self.field_error(field, format!("\"{text}\""), format!("must be greater than zero ({})", kind.examples())));
+            return Err(self.field_error(
+                field,
+                format!("\"{text}\""),
+                format!("must be greater than zero ({})", kind.examples()),
+            ));
         }
         Ok(v)
     }
@@ -210,10 +273,21 @@ impl Checker<'_> {
     }
 
     /// A plain number inside `[lo, hi]` (or `(lo, hi]` when `open_low`).
-    pub fn number_in(&self, field: &str, v: f64, lo: f64, hi: f64, open_low: bool) -> Result<f64, InputError> {
+    pub fn number_in(
+        &self,
+        field: &str,
+        v: f64,
+        lo: f64,
+        hi: f64,
+        open_low: bool,
+    ) -> Result<f64, InputError> {
         let ok = v.is_finite() && if open_low { v > lo } else { v >= lo } && v <= hi;
         if !ok {
-            let range = if open_low { format!("({lo}, {hi}]") } else { format!("[{lo}, {hi}]") };
+            let range = if open_low {
+                format!("({lo}, {hi}]")
+            } else {
+                format!("[{lo}, {hi}]")
+            };
             return Err(self.field_error(field, v, format!("expected a number in {range}")));
         }
         Ok(v)
@@ -221,24 +295,50 @@ impl Checker<'_> {
 }
 
 /// Turn a deserialized file into a checked [`Study`].
-pub fn validate(file: StudyFile, origin: &str, base_dir: Option<&Path>) -> Result<Study, InputError> {
+pub fn validate(
+    file: StudyFile,
+    origin: &str,
+    base_dir: Option<&Path>,
+) -> Result<Study, InputError> {
     let c = Checker { origin };
     let friction = c.number_in("friction", file.friction, 0.0, 1.0, false)?;
-    let restore_fraction = c.number_in("restore_fraction", file.restore_fraction, 0.0, 1.0, true)?;
+    let restore_fraction =
+        c.number_in("restore_fraction", file.restore_fraction, 0.0, 1.0, true)?;
     let steel = Steel {
-        youngs_modulus: c.positive("steel.youngs_modulus", &file.steel.youngs_modulus, Kind::Pressure)?,
-        shear_modulus: c.positive("steel.shear_modulus", &file.steel.shear_modulus, Kind::Pressure)?,
+        youngs_modulus: c.positive(
+            "steel.youngs_modulus",
+            &file.steel.youngs_modulus,
+            Kind::Pressure,
+        )?,
+        shear_modulus: c.positive(
+            "steel.shear_modulus",
+            &file.steel.shear_modulus,
+            Kind::Pressure,
+        )?,
         density: c.positive("steel.density", &file.steel.density, Kind::Density)?,
     };
     let buoyancy_factor = match (file.buoyancy_factor, &file.mud_density) {
-        (Some(_), Some(_)) => return Err(c.invalid("give either `buoyancy_factor` or `mud_density`, not both")),
-        (None, None) => return Err(c.invalid("missing `buoyancy_factor` (e.g. 0.82) or `mud_density` (e.g. \"1400 kg/m3\")")),
+        (Some(_), Some(_)) => {
+            return Err(c.invalid("give either `buoyancy_factor` or `mud_density`, not both"))
+        }
+        (None, None) => {
+            return Err(c.invalid(
+                "missing `buoyancy_factor` (e.g. 0.82) or `mud_density` (e.g. \"1400 kg/m3\")",
+            ))
+        }
         (Some(b), None) => c.number_in("buoyancy_factor", b, 0.0, 1.0, true)?,
         (None, Some(rho)) => {
             let rho_mud = c.non_negative("mud_density", rho, Kind::Density)?;
             let b = 1.0 - rho_mud / steel.density;
             if b <= 0.0 {
-                return Err(c.field_error("mud_density", format!("\"{rho}\""), format!("must be lighter than the steel ({:.0} kg/m3): the string would float", steel.density)));
+                return Err(c.field_error(
+                    "mud_density",
+                    format!("\"{rho}\""),
+                    format!(
+                        "must be lighter than the steel ({:.0} kg/m3): the string would float",
+                        steel.density
+                    ),
+                ));
             }
             b
         }
@@ -251,7 +351,13 @@ pub fn validate(file: StudyFile, origin: &str, base_dir: Option<&Path>) -> Resul
     };
 
     let (trajectory, total_depth) = match &file.well {
-        schema::WellFile::JShape { kick_off, build_rate, sail_angle, total_depth, azimuth } => {
+        schema::WellFile::JShape {
+            kick_off,
+            build_rate,
+            sail_angle,
+            total_depth,
+            azimuth,
+        } => {
             let kick_off_md = c.non_negative("well.kick_off", kick_off, Kind::Length)?;
             let build = c.quantity("well.build_rate", build_rate, Kind::Curvature)?;
             let sail = c.quantity("well.sail_angle", sail_angle, Kind::Angle)?;
@@ -261,14 +367,22 @@ pub fn validate(file: StudyFile, origin: &str, base_dir: Option<&Path>) -> Resul
                 None => 0.0,
             };
             if !(0.0..=std::f64::consts::PI).contains(&sail) {
-                return Err(c.field_error("well.sail_angle", format!("\"{sail_angle}\""), "expected an inclination from 0 to 180 deg"));
+                return Err(c.field_error(
+                    "well.sail_angle",
+                    format!("\"{sail_angle}\""),
+                    "expected an inclination from 0 to 180 deg",
+                ));
             }
             if sail > 0.0 && build <= 0.0 {
-                return Err(c.field_error("well.build_rate", format!("\"{build_rate}\""), "must be greater than zero to reach the sail angle"));
+                return Err(c.field_error(
+                    "well.build_rate",
+                    format!("\"{build_rate}\""),
+                    "must be greater than zero to reach the sail angle",
+                ));
             }
             let t = Trajectory::j_shape(kick_off_md, build.max(0.0), sail, azi);
             let eob = t.end_of_build_md();
-            if eob > td {
+            if sail > 0.0 && eob > td {
                 return Err(c.field_error(
                     "well.total_depth",
                     format!("\"{total_depth}\""),
@@ -281,29 +395,51 @@ pub fn validate(file: StudyFile, origin: &str, base_dir: Option<&Path>) -> Resul
             }
             (t, td)
         }
-        schema::WellFile::Survey { file: path, total_depth } => {
+        schema::WellFile::Survey {
+            file: path,
+            total_depth,
+        } => {
             let resolved: PathBuf = match base_dir {
                 Some(d) if Path::new(path).is_relative() => d.join(path),
                 _ => PathBuf::from(path),
             };
-            let text = std::fs::read_to_string(&resolved).map_err(|e| c.field_error("well.file", format!("\"{path}\""), format!("cannot read {}: {e}", resolved.display())))?;
-            let stations: Vec<Station> = survey::parse_survey(&text).map_err(|m| c.field_error("well.file", format!("\"{path}\""), m))?;
+            let text = std::fs::read_to_string(&resolved).map_err(|e| {
+                c.field_error(
+                    "well.file",
+                    format!("\"{path}\""),
+                    format!("cannot read {}: {e}", resolved.display()),
+                )
+            })?;
+            let stations: Vec<Station> = survey::parse_survey(&text)
+                .map_err(|m| c.field_error("well.file", format!("\"{path}\""), m))?;
             let last = stations.last().map(|s| s.md).unwrap_or(0.0);
             let td = match total_depth {
                 Some(t) => c.positive("well.total_depth", t, Kind::Length)?,
                 None => last,
             };
             if td <= 0.0 {
-                return Err(c.field_error("well.file", format!("\"{path}\""), "the survey ends at 0 m: give `total_depth` or more stations"));
+                return Err(c.field_error(
+                    "well.file",
+                    format!("\"{path}\""),
+                    "the survey ends at 0 m: give `total_depth` or more stations",
+                ));
             }
             (Trajectory::survey(stations), td)
         }
     };
     if step > total_depth {
-        return Err(c.field_error("step", format!("\"{}\"", file.step), format!("is longer than the well ({total_depth:.1} m)")));
+        return Err(c.field_error(
+            "step",
+            format!("\"{}\"", file.step),
+            format!("is longer than the well ({total_depth:.1} m)"),
+        ));
     }
     if total_depth / step > 5.0e6 {
-        return Err(c.field_error("step", format!("\"{}\"", file.step), "gives more than 5 million steps: use a longer step"));
+        return Err(c.field_error(
+            "step",
+            format!("\"{}\"", file.step),
+            "gives more than 5 million steps: use a longer step",
+        ));
     }
 
     if file.string.is_empty() {
@@ -314,7 +450,11 @@ pub fn validate(file: StudyFile, origin: &str, base_dir: Option<&Path>) -> Resul
         let f = |name: &str| format!("string.{i}.{name}");
         let length = if s.length.trim().eq_ignore_ascii_case("rest") {
             if i + 1 != file.string.len() {
-                return Err(c.field_error(&f("length"), "\"rest\"", "only the last (top) section may take the rest of the length"));
+                return Err(c.field_error(
+                    &f("length"),
+                    "\"rest\"",
+                    "only the last (top) section may take the rest of the length",
+                ));
             }
             StringLength::Rest
         } else {
@@ -323,14 +463,25 @@ pub fn validate(file: StudyFile, origin: &str, base_dir: Option<&Path>) -> Resul
         let od = c.positive(&f("od"), &s.od, Kind::Length)?;
         let id = c.non_negative(&f("id"), &s.id, Kind::Length)?;
         if id >= od {
-            return Err(c.field_error(&f("id"), format!("\"{}\"", s.id), format!("must be smaller than the outer diameter ({})", s.od)));
+            return Err(c.field_error(
+                &f("id"),
+                format!("\"{}\"", s.id),
+                format!("must be smaller than the outer diameter ({})", s.od),
+            ));
         }
         let contact_od = match &s.contact_od {
             Some(t) => c.positive(&f("contact_od"), t, Kind::Length)?,
             None => od,
         };
         if contact_od < od * (1.0 - 1e-9) {
-            return Err(c.field_error(&f("contact_od"), format!("\"{}\"", s.contact_od.clone().unwrap_or_default()), format!("cannot be smaller than the body OD ({}): the body would touch the wall first", s.od)));
+            return Err(c.field_error(
+                &f("contact_od"),
+                format!("\"{}\"", s.contact_od.clone().unwrap_or_default()),
+                format!(
+                    "cannot be smaller than the body OD ({}): the body would touch the wall first",
+                    s.od
+                ),
+            ));
         }
         let weight = c.positive(&f("weight"), &s.weight, Kind::LinearDensity)?;
         let steel_only = steel.density * std::f64::consts::PI / 4.0 * (od * od - id * id);
@@ -341,15 +492,25 @@ pub fn validate(file: StudyFile, origin: &str, base_dir: Option<&Path>) -> Resul
                 format!("is less than half the weight of the steel body alone ({steel_only:.2} kg/m for that OD and ID): check the unit (kg/m or lb/ft)"),
             ));
         }
-        string.push(SectionSpec { name: s.name.clone(), length, od, id, weight_per_length: weight, contact_od });
+        string.push(SectionSpec {
+            name: s.name.clone(),
+            length,
+            od,
+            id,
+            weight_per_length: weight,
+            contact_od,
+        });
     }
     crate::mechanics::string::resolve_string(&string, total_depth).map_err(|m| c.invalid(m))?;
 
     let mut sweep_lengths = Vec::new();
     for (i, l) in file.sweeps.lengths.iter().enumerate() {
         let v = c.positive(&format!("sweeps.lengths.{i}"), l, Kind::Length)?;
-        trajectory.with_total_depth(v).map_err(|m| c.field_error(&format!("sweeps.lengths.{i}"), format!("\"{l}\""), m))?;
-        crate::mechanics::string::resolve_string(&string, v).map_err(|m| c.field_error(&format!("sweeps.lengths.{i}"), format!("\"{l}\""), m))?;
+        trajectory
+            .with_total_depth(v)
+            .map_err(|m| c.field_error(&format!("sweeps.lengths.{i}"), format!("\"{l}\""), m))?;
+        crate::mechanics::string::resolve_string(&string, v)
+            .map_err(|m| c.field_error(&format!("sweeps.lengths.{i}"), format!("\"{l}\""), m))?;
         sweep_lengths.push(v);
     }
     let mut sweep_waves = Vec::new();

@@ -9,7 +9,9 @@ fn column_unit(header: &str, expected: &str, kind: Kind, default: &str) -> Resul
     let h = header.trim();
     let (name, unit) = match h.find('[') {
         Some(i) => {
-            let close = h.rfind(']').ok_or_else(|| format!("header `{h}`: missing `]`"))?;
+            let close = h
+                .rfind(']')
+                .ok_or_else(|| format!("header `{h}`: missing `]`"))?;
             (h[..i].trim(), h[i + 1..close].trim())
         }
         None => (h, default),
@@ -23,11 +25,19 @@ fn column_unit(header: &str, expected: &str, kind: Kind, default: &str) -> Resul
 /// Parse survey text into stations in SI (m, rad), checking MD increases and 0 ≤ inc ≤ 180°.
 /// A survey that starts below the surface gets a vertical station at MD 0 prepended.
 pub fn parse_survey(text: &str) -> Result<Vec<Station>, String> {
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (_, header) = lines.next().ok_or("the survey file is empty: expected a header `md,inc,azi` and stations")?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let (_, header) = lines
+        .next()
+        .ok_or("the survey file is empty: expected a header `md,inc,azi` and stations")?;
     let cols: Vec<&str> = header.split(',').collect();
     if cols.len() != 3 {
-        return Err(format!("the header must have three columns `md,inc,azi`, found `{}`", header.trim()));
+        return Err(format!(
+            "the header must have three columns `md,inc,azi`, found `{}`",
+            header.trim()
+        ));
     }
     let md_scale = column_unit(cols[0], "md", Kind::Length, "m")?;
     let inc_scale = column_unit(cols[1], "inc", Kind::Angle, "deg")?;
@@ -37,11 +47,16 @@ pub fn parse_survey(text: &str) -> Result<Vec<Station>, String> {
         let row = n + 1;
         let vals: Vec<&str> = line.split(',').map(str::trim).collect();
         if vals.len() != 3 {
-            return Err(format!("line {row}: expected 3 values (md, inc, azi), found {}", vals.len()));
+            return Err(format!(
+                "line {row}: expected 3 values (md, inc, azi), found {}",
+                vals.len()
+            ));
         }
         let mut parsed = [0.0; 3];
         for (k, v) in vals.iter().enumerate() {
-            let x: f64 = v.parse().map_err(|_| format!("line {row}: `{v}` is not a number"))?;
+            let x: f64 = v
+                .parse()
+                .map_err(|_| format!("line {row}: `{v}` is not a number"))?;
             if !x.is_finite() {
                 return Err(format!("line {row}: `{v}` is not a finite number"));
             }
@@ -54,21 +69,38 @@ pub fn parse_survey(text: &str) -> Result<Vec<Station>, String> {
             return Err(format!("line {row}: negative measured depth {}", vals[0]));
         }
         if !(0.0..=std::f64::consts::PI + 1e-12).contains(&inc) {
-            return Err(format!("line {row}: inclination {} is outside 0 to 180 deg", vals[1]));
+            return Err(format!(
+                "line {row}: inclination {} is outside 0 to 180 deg",
+                vals[1]
+            ));
         }
         if let Some(prev) = stations.last() {
             if md <= prev.md {
-                return Err(format!("line {row}: measured depth {} does not increase (previous station at {:.3} m)", vals[0], prev.md));
+                return Err(format!(
+                    "line {row}: measured depth {} does not increase (previous station at {:.3} m)",
+                    vals[0], prev.md
+                ));
             }
         }
-        stations.push(Station { md, inclination: inc, azimuth: azi });
+        stations.push(Station {
+            md,
+            inclination: inc,
+            azimuth: azi,
+        });
     }
     if stations.is_empty() {
         return Err("the survey has a header but no stations".into());
     }
     if stations[0].md > 0.0 {
         let azimuth = stations[0].azimuth;
-        stations.insert(0, Station { md: 0.0, inclination: 0.0, azimuth });
+        stations.insert(
+            0,
+            Station {
+                md: 0.0,
+                inclination: 0.0,
+                azimuth,
+            },
+        );
     }
     if stations.len() < 2 {
         return Err("the survey needs at least two stations".into());
@@ -90,10 +122,18 @@ mod tests {
 
     #[test]
     fn rejects_bad_surveys() {
-        assert!(parse_survey("md,inc,azi\n0,0,0\n100,10,0\n100,12,0\n").unwrap_err().contains("does not increase"));
-        assert!(parse_survey("md,inc,azi\n0,0,0\n100,190,0\n").unwrap_err().contains("outside 0 to 180"));
-        assert!(parse_survey("depth,inc,azi\n0,0,0\n").unwrap_err().contains("header"));
+        assert!(parse_survey("md,inc,azi\n0,0,0\n100,10,0\n100,12,0\n")
+            .unwrap_err()
+            .contains("does not increase"));
+        assert!(parse_survey("md,inc,azi\n0,0,0\n100,190,0\n")
+            .unwrap_err()
+            .contains("outside 0 to 180"));
+        assert!(parse_survey("depth,inc,azi\n0,0,0\n")
+            .unwrap_err()
+            .contains("header"));
         assert!(parse_survey("").unwrap_err().contains("empty"));
-        assert!(parse_survey("md,inc,azi\n0,0,x\n").unwrap_err().contains("not a number"));
+        assert!(parse_survey("md,inc,azi\n0,0,x\n")
+            .unwrap_err()
+            .contains("not a number"));
     }
 }

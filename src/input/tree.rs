@@ -10,9 +10,15 @@ use std::fmt::Write as _;
 #[derive(Clone, Debug, PartialEq)]
 pub enum Node {
     /// `Name(a: 1, b: 2)` or `(a: 1)`
-    Struct { name: Option<String>, fields: Vec<(String, Node)> },
+    Struct {
+        name: Option<String>,
+        fields: Vec<(String, Node)>,
+    },
     /// `Name(1, 2)` or `(1, 2)`; `Some(x)` too
-    Tuple { name: Option<String>, items: Vec<Node> },
+    Tuple {
+        name: Option<String>,
+        items: Vec<Node>,
+    },
     /// `Name` (unit struct or unit variant, `None`, `true`/`false` are kept as written)
     Ident(String),
     List(Vec<Node>),
@@ -40,8 +46,17 @@ impl<'a> Parser<'a> {
     fn error(&self, message: impl Into<String>) -> ParseError {
         let before = &self.text[..self.pos.min(self.text.len())];
         let line = before.matches('\n').count() + 1;
-        let column = before.rsplit('\n').next().map(|l| l.chars().count()).unwrap_or(0) + 1;
-        ParseError { line, column, message: message.into() }
+        let column = before
+            .rsplit('\n')
+            .next()
+            .map(|l| l.chars().count())
+            .unwrap_or(0)
+            + 1;
+        ParseError {
+            line,
+            column,
+            message: message.into(),
+        }
     }
 
     fn skip_ws(&mut self) -> Result<(), ParseError> {
@@ -80,7 +95,9 @@ impl<'a> Parser<'a> {
 
     fn ident(&mut self) -> Option<String> {
         let start = self.pos;
-        while self.pos < self.src.len() && (self.src[self.pos].is_ascii_alphanumeric() || self.src[self.pos] == b'_') {
+        while self.pos < self.src.len()
+            && (self.src[self.pos].is_ascii_alphanumeric() || self.src[self.pos] == b'_')
+        {
             self.pos += 1;
         }
         if self.pos > start && !self.src[start].is_ascii_digit() {
@@ -98,7 +115,10 @@ impl<'a> Parser<'a> {
             Some(b'"') => self.string().map(Node::Str),
             Some(b'\'') => {
                 self.pos += 1;
-                let c = self.text[self.pos..].chars().next().ok_or_else(|| self.error("unterminated char"))?;
+                let c = self.text[self.pos..]
+                    .chars()
+                    .next()
+                    .ok_or_else(|| self.error("unterminated char"))?;
                 self.pos += c.len_utf8();
                 self.expect(b'\'')?;
                 Ok(Node::Char(c))
@@ -149,7 +169,11 @@ impl<'a> Parser<'a> {
                 while self.pos < self.src.len() {
                     let c = self.src[self.pos];
                     let prev = self.src[self.pos - 1];
-                    if c.is_ascii_alphanumeric() || c == b'.' || c == b'_' || ((c == b'-' || c == b'+') && (prev == b'e' || prev == b'E')) {
+                    if c.is_ascii_alphanumeric()
+                        || c == b'.'
+                        || c == b'_'
+                        || ((c == b'-' || c == b'+') && (prev == b'e' || prev == b'E'))
+                    {
                         self.pos += 1;
                     } else {
                         break;
@@ -179,7 +203,10 @@ impl<'a> Parser<'a> {
         self.skip_ws()?;
         if self.peek() == Some(b')') {
             self.pos += 1;
-            return Ok(Node::Tuple { name, items: Vec::new() });
+            return Ok(Node::Tuple {
+                name,
+                items: Vec::new(),
+            });
         }
         // decide: struct if `ident :` comes first
         let save = self.pos;
@@ -200,7 +227,9 @@ impl<'a> Parser<'a> {
                     self.pos += 1;
                     return Ok(Node::Struct { name, fields });
                 }
-                let key = self.ident().ok_or_else(|| self.error("expected a field name"))?;
+                let key = self
+                    .ident()
+                    .ok_or_else(|| self.error("expected a field name"))?;
                 self.expect(b':')?;
                 let v = self.value()?;
                 fields.push((key, v));
@@ -247,9 +276,16 @@ impl<'a> Parser<'a> {
                     Some((_, '0')) => out.push('\0'),
                     Some((_, c @ ('"' | '\\' | '\''))) => out.push(c),
                     Some((_, 'u')) => {
-                        let rest: String = chars.by_ref().take_while(|&(_, c)| c != '}').map(|(_, c)| c).collect();
+                        let rest: String = chars
+                            .by_ref()
+                            .take_while(|&(_, c)| c != '}')
+                            .map(|(_, c)| c)
+                            .collect();
                         let hex = rest.trim_start_matches('{');
-                        let c = u32::from_str_radix(hex, 16).ok().and_then(char::from_u32).ok_or_else(|| self.error("bad \\u escape"))?;
+                        let c = u32::from_str_radix(hex, 16)
+                            .ok()
+                            .and_then(char::from_u32)
+                            .ok_or_else(|| self.error("bad \\u escape"))?;
                         out.push(c);
                     }
                     _ => return Err(self.error("unknown escape in a string")),
@@ -263,7 +299,11 @@ impl<'a> Parser<'a> {
 
 /// Parse a whole RON document (one value, surrounding whitespace and comments allowed).
 pub fn parse(text: &str) -> Result<Node, ParseError> {
-    let mut p = Parser { src: text.as_bytes(), text, pos: 0 };
+    let mut p = Parser {
+        src: text.as_bytes(),
+        text,
+        pos: 0,
+    };
     let v = p.value()?;
     p.skip_ws()?;
     if p.pos < text.len() {
@@ -376,13 +416,19 @@ impl Node {
 pub fn set_path(root: &mut Node, path: &str, raw: &str) -> Result<(), String> {
     let segments: Vec<&str> = path.split('.').collect();
     if path.is_empty() || segments.iter().any(|s| s.is_empty()) {
-        return Err(format!("`{path}` is not a dotted path such as `well.total_depth` or `string.1.od`"));
+        return Err(format!(
+            "`{path}` is not a dotted path such as `well.total_depth` or `string.1.od`"
+        ));
     }
     let mut node = root;
     for (depth, seg) in segments.iter().enumerate() {
         let last = depth + 1 == segments.len();
         let here = segments[..depth].join(".");
-        let shown = if here.is_empty() { "the study".to_string() } else { format!("`{here}`") };
+        let shown = if here.is_empty() {
+            "the study".to_string()
+        } else {
+            format!("`{here}`")
+        };
         node = match node {
             Node::Struct { fields, .. } => {
                 if let Some(i) = fields.iter().position(|(k, _)| k == seg) {
@@ -393,19 +439,34 @@ pub fn set_path(root: &mut Node, path: &str, raw: &str) -> Result<(), String> {
                     &mut fields[n].1
                 } else {
                     let known: Vec<&str> = fields.iter().map(|(k, _)| k.as_str()).collect();
-                    return Err(format!("{shown} has no field `{seg}` (it has: {})", known.join(", ")));
+                    return Err(format!(
+                        "{shown} has no field `{seg}` (it has: {})",
+                        known.join(", ")
+                    ));
                 }
             }
             Node::Tuple { items, .. } | Node::List(items) => {
                 let len = items.len();
-                let i: usize = seg.parse().map_err(|_| format!("{shown} is a list: `{seg}` must be an index from 0 to {}", len.saturating_sub(1)))?;
+                let i: usize = seg.parse().map_err(|_| {
+                    format!(
+                        "{shown} is a list: `{seg}` must be an index from 0 to {}",
+                        len.saturating_sub(1)
+                    )
+                })?;
                 if i < len {
                     &mut items[i]
                 } else {
-                    return Err(format!("{shown} has {len} entries: index {i} is out of range"));
+                    return Err(format!(
+                        "{shown} has {len} entries: index {i} is out of range"
+                    ));
                 }
             }
-            other => return Err(format!("{shown} is {}, which has no part `{seg}`", other.describe())),
+            other => {
+                return Err(format!(
+                    "{shown} is {}, which has no part `{seg}`",
+                    other.describe()
+                ))
+            }
         };
     }
     let current_is_string = matches!(node, Node::Str(_));
@@ -417,7 +478,12 @@ pub fn set_path(root: &mut Node, path: &str, raw: &str) -> Result<(), String> {
             Ok(v) => v,
             // a bare word like `13000 ft` for a field not in the file yet: a string
             Err(_) if !trimmed.starts_with(['(', '[', '{', '"']) => Node::Str(raw.to_string()),
-            Err(e) => return Err(format!("the value `{raw}` is not valid RON: {} (column {})", e.message, e.column)),
+            Err(e) => {
+                return Err(format!(
+                    "the value `{raw}` is not valid RON: {} (column {})",
+                    e.message, e.column
+                ))
+            }
         }
     };
     *node = value;

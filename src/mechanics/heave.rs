@@ -55,9 +55,15 @@ pub enum WindowRegime {
 impl WindowRegime {
     pub fn describe(self) -> &'static str {
         match self {
-            WindowRegime::BothFinite => "x_crit < A: both windows finite, the BHA slips every heave cycle",
-            WindowRegime::T2Unbounded => "A <= x_crit < 2A: T2 unbounded, the BHA can stay stuck over a crest or trough",
-            WindowRegime::NoAxialSlip => "x_crit >= 2A: the heave cannot compress the string enough, no axial slip",
+            WindowRegime::BothFinite => {
+                "x_crit < A: both windows finite, the BHA slips every heave cycle"
+            }
+            WindowRegime::T2Unbounded => {
+                "A <= x_crit < 2A: T2 unbounded, the BHA can stay stuck over a crest or trough"
+            }
+            WindowRegime::NoAxialSlip => {
+                "x_crit >= 2A: the heave cannot compress the string enough, no axial slip"
+            }
             WindowRegime::NoWallContact => "no wall contact: no friction to stick on",
         }
     }
@@ -93,12 +99,17 @@ pub fn heave_windows(x_crit: f64, wave: &Wave) -> Windows {
     let regime = regime(x_crit, a);
     let t1 = match regime {
         WindowRegime::NoWallContact => Some(0.0),
-        WindowRegime::BothFinite | WindowRegime::T2Unbounded => Some(2.0 * (x_crit / (2.0 * a)).asin() / w),
+        WindowRegime::BothFinite | WindowRegime::T2Unbounded => {
+            Some(2.0 * (x_crit / (2.0 * a)).asin() / w)
+        }
         WindowRegime::NoAxialSlip => None,
     };
     let t2 = match regime {
         WindowRegime::NoWallContact => Some(0.0),
-        WindowRegime::BothFinite => Some((std::f64::consts::PI - (1.0 - 2.0 * x_crit / a).asin() - (1.0 - x_crit / a).asin()) / w),
+        WindowRegime::BothFinite => Some(
+            (std::f64::consts::PI - (1.0 - 2.0 * x_crit / a).asin() - (1.0 - x_crit / a).asin())
+                / w,
+        ),
         _ => None,
     };
     Windows { t1, t2, regime }
@@ -117,10 +128,20 @@ pub fn thesis_grid_windows(x_crit: f64, wave: &Wave) -> Windows {
     let steps = (MAX_TIME / INTERVAL).round() as usize;
     let times: Vec<f64> = (0..=steps).map(|k| k as f64 * INTERVAL).collect();
     let h: Vec<f64> = times.iter().map(|&t| displacement(wave, t, 0.0)).collect();
-    let first_after = |pred: &dyn Fn(f64) -> bool, after: f64| -> Option<f64> { times.iter().zip(&h).find(|(&t, &y)| pred(y) && t > after).map(|(&t, _)| t) };
+    let first_after = |pred: &dyn Fn(f64) -> bool, after: f64| -> Option<f64> {
+        times
+            .iter()
+            .zip(&h)
+            .find(|(&t, &y)| pred(y) && t > after)
+            .map(|(&t, _)| t)
+    };
     let regime = regime(x_crit, a);
     if regime == WindowRegime::NoWallContact {
-        return Windows { t1: Some(0.0), t2: Some(0.0), regime };
+        return Windows {
+            t1: Some(0.0),
+            t2: Some(0.0),
+            regime,
+        };
     }
     let dl = x_crit;
     // Rectangle 1, worst case: |dL/2 − h| < 0.1 after T/4, then |dL/2 + h| < 0.1 after T/2
@@ -141,9 +162,21 @@ pub fn thesis_grid_windows(x_crit: f64, wave: &Wave) -> Windows {
     // round away the grid's floating-point noise (times are multiples of 0.05 s)
     let clean = |v: Option<f64>| v.map(|t| (t / INTERVAL).round() * INTERVAL);
     match regime {
-        WindowRegime::BothFinite => Windows { t1: clean(w1), t2: clean(w2), regime },
-        WindowRegime::T2Unbounded => Windows { t1: clean(w1), t2: None, regime },
-        _ => Windows { t1: None, t2: None, regime },
+        WindowRegime::BothFinite => Windows {
+            t1: clean(w1),
+            t2: clean(w2),
+            regime,
+        },
+        WindowRegime::T2Unbounded => Windows {
+            t1: clean(w1),
+            t2: None,
+            regime,
+        },
+        _ => Windows {
+            t1: None,
+            t2: None,
+            regime,
+        },
     }
 }
 
@@ -151,7 +184,10 @@ pub fn thesis_grid_windows(x_crit: f64, wave: &Wave) -> Windows {
 mod tests {
     use super::*;
 
-    const WAVE: Wave = Wave { height: 3.0, period: 12.0 };
+    const WAVE: Wave = Wave {
+        height: 3.0,
+        period: 12.0,
+    };
 
     #[test]
     fn exact_windows_satisfy_their_definitions() {
@@ -159,7 +195,10 @@ mod tests {
         let w = heave_windows(x, &WAVE);
         let t1 = w.t1.unwrap();
         // Y(t1/2) − Y(−t1/2) = x
-        assert!((displacement(&WAVE, t1 / 2.0, 0.0) - displacement(&WAVE, -t1 / 2.0, 0.0) - x).abs() < 1e-12);
+        assert!(
+            (displacement(&WAVE, t1 / 2.0, 0.0) - displacement(&WAVE, -t1 / 2.0, 0.0) - x).abs()
+                < 1e-12
+        );
         let t2 = w.t2.unwrap();
         let phi1 = (1.0 - x / 1.5).asin() / WAVE.angular_frequency();
         assert!((displacement(&WAVE, phi1, 0.0) - (1.5 - x)).abs() < 1e-12);

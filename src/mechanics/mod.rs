@@ -29,12 +29,31 @@ pub struct Solution {
 /// Solve torque & drag for the three motions and the twist profile.
 pub fn solve(study: &Study) -> Result<Solution, String> {
     let sections = study.sections()?;
-    let grid = build_grid(&study.trajectory, &sections, study.total_depth, study.step, study.buoyancy_factor, study.gravity);
+    let grid = build_grid(
+        &study.trajectory,
+        &sections,
+        study.total_depth,
+        study.step,
+        study.buoyancy_factor,
+        study.gravity,
+    );
     let hoisting = torque_and_drag(&grid, &sections, study.friction, Motion::Hoisting);
     let lowering = torque_and_drag(&grid, &sections, study.friction, Motion::Lowering);
     let statik = torque_and_drag(&grid, &sections, study.friction, Motion::Static);
-    let twist = twist_profile(&grid, &sections, &hoisting.torque, study.steel.shear_modulus);
-    Ok(Solution { sections, grid, hoisting, lowering, statik, twist })
+    let twist = twist_profile(
+        &grid,
+        &sections,
+        &hoisting.torque,
+        study.steel.shear_modulus,
+    );
+    Ok(Solution {
+        sections,
+        grid,
+        hoisting,
+        lowering,
+        statik,
+        twist,
+    })
 }
 
 /// A labelled point of Table 2.
@@ -153,7 +172,11 @@ fn key_points(sol: &Solution, study: &Study, top_of_bha: f64) -> Vec<KeyPoint> {
         pts.push(("EOB".into(), eob));
     }
     for s in sol.sections.iter().rev().skip(1) {
-        let label = if s.top_md == top_of_bha { "Top of BHA".to_string() } else { format!("Top of {}", s.name) };
+        let label = if s.top_md == top_of_bha {
+            "Top of BHA".to_string()
+        } else {
+            format!("Top of {}", s.name)
+        };
         pts.push((label, s.top_md));
     }
     pts.push(("TD".into(), study.total_depth));
@@ -166,7 +189,11 @@ fn key_points(sol: &Solution, study: &Study, top_of_bha: f64) -> Vec<KeyPoint> {
                 md_m: g.md[i],
                 tension_n: sol.hoisting.tension[i],
                 torque_nm: sol.hoisting.torque[i],
-                normal_above_n_per_m: if i > 0 { Some(sol.hoisting.normal[i - 1]) } else { None },
+                normal_above_n_per_m: if i > 0 {
+                    Some(sol.hoisting.normal[i - 1])
+                } else {
+                    None
+                },
                 normal_below_n_per_m: sol.hoisting.normal.get(i).copied(),
             }
         })
@@ -193,25 +220,41 @@ pub fn analyse(study: &Study) -> Result<MechanicsResult, String> {
     let k = stick_slip::axial_stiffness(e, top.area(), study.total_depth);
     let k_series = stick_slip::axial_stiffness_series(e, &sol.sections);
     let x_crit = stick_slip::critical_displacement(total_drag, k);
-    let x_crit_torque = stick_slip::critical_displacement_torque_method(surface_torque, k, top.contact_radius());
+    let x_crit_torque =
+        stick_slip::critical_displacement_torque_method(surface_torque, k, top.contact_radius());
     let x_series = stick_slip::critical_displacement(total_drag, k_series);
     let (chosen, exact, grid) = windows_for(x_crit, &study.heave, study.windows);
     let twist = sol.twist[0];
     let rf = study.restore_fraction;
-    let rpm = |w: Option<f64>| if chosen.regime == WindowRegime::NoWallContact { None } else { stick_slip::minimum_rpm(twist, w, rf) };
+    let rpm = |w: Option<f64>| {
+        if chosen.regime == WindowRegime::NoWallContact {
+            None
+        } else {
+            stick_slip::minimum_rpm(twist, w, rf)
+        }
+    };
 
     let drags = drag_by_section(&sol, study.friction);
     let radii: Vec<f64> = sol.sections.iter().map(Section::contact_radius).collect();
     let v_axial = heave::peak_velocity(&study.heave);
-    let drag_reduction_curve: Vec<DragReductionPoint> =
-        (0..=30).map(|i| i as f64 * 10.0).map(|rpm| DragReductionPoint { rpm, reduction: stick_slip::drag_reduction(&drags, &radii, v_axial, rpm) }).collect();
+    let drag_reduction_curve: Vec<DragReductionPoint> = (0..=30)
+        .map(|i| i as f64 * 10.0)
+        .map(|rpm| DragReductionPoint {
+            rpm,
+            reduction: stick_slip::drag_reduction(&drags, &radii, v_axial, rpm),
+        })
+        .collect();
 
     let lowering_compression = {
         let mut c: Option<Compression> = None;
         for (i, &f) in sol.lowering.tension.iter().enumerate() {
             if f < 0.0 {
                 let md = sol.grid.md[i];
-                let entry = c.get_or_insert(Compression { shallowest_md_m: md, deepest_md_m: md, min_tension_n: f });
+                let entry = c.get_or_insert(Compression {
+                    shallowest_md_m: md,
+                    deepest_md_m: md,
+                    min_tension_n: f,
+                });
                 entry.shallowest_md_m = entry.shallowest_md_m.min(md);
                 entry.deepest_md_m = entry.deepest_md_m.max(md);
                 entry.min_tension_n = entry.min_tension_n.min(f);
@@ -320,7 +363,13 @@ pub fn profile(study: &Study) -> Result<Vec<ProfileRow>, String> {
     let mut tvd = 0.0;
     for i in 0..n {
         if i > 0 {
-            tvd += trajectory::minimum_curvature_step(g.md[i] - g.md[i - 1], g.inclination[i - 1], g.azimuth[i - 1], g.inclination[i], g.azimuth[i])[2];
+            tvd += trajectory::minimum_curvature_step(
+                g.md[i] - g.md[i - 1],
+                g.inclination[i - 1],
+                g.azimuth[i - 1],
+                g.inclination[i],
+                g.azimuth[i],
+            )[2];
         }
         let e = if i < n - 1 { i } else { i - 1 };
         rows.push(ProfileRow {
@@ -389,7 +438,9 @@ fn length_row(r: &MechanicsResult) -> LengthRow {
 /// The sweep lengths, or the thesis's 8,000–22,000 ft when the study gives none.
 fn lengths_of(study: &Study) -> Vec<f64> {
     if study.sweep_lengths.is_empty() {
-        (4..=11).map(|k| 2000.0 * k as f64 * crate::units::M_PER_FT).collect()
+        (4..=11)
+            .map(|k| 2000.0 * k as f64 * crate::units::M_PER_FT)
+            .collect()
     } else {
         study.sweep_lengths.clone()
     }
@@ -397,7 +448,10 @@ fn lengths_of(study: &Study) -> Vec<f64> {
 
 /// Sweep over string length (section 5.3.2: vertical and build fixed, tangent varies).
 pub fn sweep_lengths(study: &Study) -> Result<Vec<LengthRow>, String> {
-    lengths_of(study).into_iter().map(|l| Ok(length_row(&analyse(&study.with_total_depth(l)?)?))).collect()
+    lengths_of(study)
+        .into_iter()
+        .map(|l| Ok(length_row(&analyse(&study.with_total_depth(l)?)?)))
+        .collect()
 }
 
 /// One wave of `stickslip sweep waves` (Table 7, Figs. 21 and 22).
@@ -410,12 +464,20 @@ pub struct WaveSweep {
 
 /// Sweep over waves × lengths.
 pub fn sweep_waves(study: &Study) -> Result<Vec<WaveSweep>, String> {
-    let waves = if study.sweep_waves.is_empty() { vec![study.heave] } else { study.sweep_waves.clone() };
+    let waves = if study.sweep_waves.is_empty() {
+        vec![study.heave]
+    } else {
+        study.sweep_waves.clone()
+    };
     waves
         .into_iter()
         .map(|w| {
             let s = study.with_wave(w);
-            Ok(WaveSweep { height_m: w.height, period_s: w.period, rows: sweep_lengths(&s)? })
+            Ok(WaveSweep {
+                height_m: w.height,
+                period_s: w.period,
+                rows: sweep_lengths(&s)?,
+            })
         })
         .collect()
 }

@@ -13,7 +13,10 @@ pub fn axial_stiffness(youngs_modulus: f64, area: f64, length: f64) -> f64 {
 /// Axial stiffness of a tapered string, its sections as springs in series:
 /// 1/k = Σ Lᵢ/(E·Aᵢ) [N/m].
 pub fn axial_stiffness_series(youngs_modulus: f64, sections: &[Section]) -> f64 {
-    let compliance: f64 = sections.iter().map(|s| s.length / (youngs_modulus * s.area())).sum();
+    let compliance: f64 = sections
+        .iter()
+        .map(|s| s.length / (youngs_modulus * s.area()))
+        .sum();
     1.0 / compliance
 }
 
@@ -26,7 +29,11 @@ pub fn critical_displacement(total_drag: f64, stiffness: f64) -> f64 {
 /// Critical displacement from the surface torque, x_crit = M_s/(k·r) [m] (eq. 5.21).
 /// `surface_torque` M_s [N·m], `stiffness` k [N/m], `contact_radius` r [m]. Equal to eq. 5.17
 /// only when every section has the same contact radius.
-pub fn critical_displacement_torque_method(surface_torque: f64, stiffness: f64, contact_radius: f64) -> f64 {
+pub fn critical_displacement_torque_method(
+    surface_torque: f64,
+    stiffness: f64,
+    contact_radius: f64,
+) -> f64 {
     surface_torque / (stiffness * contact_radius)
 }
 
@@ -35,7 +42,9 @@ pub fn critical_displacement_torque_method(surface_torque: f64, stiffness: f64, 
 /// is unbounded (no requirement) or there is no twist to restore.
 pub fn minimum_rpm(twist: f64, window: Option<f64>, restore_fraction: f64) -> Option<f64> {
     match window {
-        Some(t) if t > 0.0 => Some(restore_fraction * twist / (2.0 * std::f64::consts::PI) * 60.0 / t),
+        Some(t) if t > 0.0 => {
+            Some(restore_fraction * twist / (2.0 * std::f64::consts::PI) * 60.0 / t)
+        }
         _ => None,
     }
 }
@@ -74,7 +83,12 @@ mod tests {
     fn fig5_by_hand() {
         // 3 m / 12 s wave: v_a = 1.5·2π/12 = 0.7854 m/s; 7 in contact at 100 rpm:
         // v_t = π·0.1778·100/60 = 0.9309 m/s; reduction = 1 − 0.7854/√(0.7854²+0.9309²) = 0.3552
-        let r = drag_reduction(&[1.0], &[0.0889], 1.5 * 2.0 * std::f64::consts::PI / 12.0, 100.0);
+        let r = drag_reduction(
+            &[1.0],
+            &[0.0889],
+            1.5 * 2.0 * std::f64::consts::PI / 12.0,
+            100.0,
+        );
         assert!((r - 0.3552).abs() < 1e-4, "{r}");
     }
 

@@ -67,7 +67,16 @@ impl Section {
 /// Resolve section lengths for a string of `total_length` [m] hung from the surface to the
 /// bit. Sections are listed from the bit upward; only the last may be `Rest`.
 pub fn resolve_string(specs: &[SectionSpec], total_length: f64) -> Result<Vec<Section>, String> {
-    let fixed: f64 = specs.iter().map(|s| if let StringLength::Fixed(l) = s.length { l } else { 0.0 }).sum();
+    let fixed: f64 = specs
+        .iter()
+        .map(|s| {
+            if let StringLength::Fixed(l) = s.length {
+                l
+            } else {
+                0.0
+            }
+        })
+        .sum();
     let has_rest = specs.iter().any(|s| s.length == StringLength::Rest);
     let tol = 1e-6 * total_length.max(1.0);
     if has_rest {
@@ -80,7 +89,11 @@ pub fn resolve_string(specs: &[SectionSpec], total_length: f64) -> Result<Vec<Se
             ));
         }
     } else if (fixed - total_length).abs() > tol {
-        let what = if fixed > total_length { "longer" } else { "shorter" };
+        let what = if fixed > total_length {
+            "longer"
+        } else {
+            "shorter"
+        };
         return Err(format!(
             "the string sections total {fixed:.2} m, {what} than the well ({total_length:.2} m MD): give the top section `length: \"rest\"` or fix the lengths"
         ));
@@ -113,12 +126,26 @@ mod tests {
     use super::*;
 
     fn spec(name: &str, length: StringLength) -> SectionSpec {
-        SectionSpec { name: name.into(), length, od: 0.1397, id: 0.1214, weight_per_length: 32.59, contact_od: 0.1778 }
+        SectionSpec {
+            name: name.into(),
+            length,
+            od: 0.1397,
+            id: 0.1214,
+            weight_per_length: 32.59,
+            contact_od: 0.1778,
+        }
     }
 
     #[test]
     fn rest_takes_what_is_left() {
-        let s = resolve_string(&[spec("DC", StringLength::Fixed(91.44)), spec("DP", StringLength::Rest)], 5486.4).unwrap();
+        let s = resolve_string(
+            &[
+                spec("DC", StringLength::Fixed(91.44)),
+                spec("DP", StringLength::Rest),
+            ],
+            5486.4,
+        )
+        .unwrap();
         assert!((s[1].length - 5394.96).abs() < 1e-9);
         assert!((s[0].top_md - 5394.96).abs() < 1e-9);
         assert_eq!(s[1].top_md, 0.0);
@@ -126,7 +153,14 @@ mod tests {
 
     #[test]
     fn too_long_is_an_error() {
-        let e = resolve_string(&[spec("DC", StringLength::Fixed(6000.0)), spec("DP", StringLength::Rest)], 5486.4).unwrap_err();
+        let e = resolve_string(
+            &[
+                spec("DC", StringLength::Fixed(6000.0)),
+                spec("DP", StringLength::Rest),
+            ],
+            5486.4,
+        )
+        .unwrap_err();
         assert!(e.contains("nothing is left"), "{e}");
         let e = resolve_string(&[spec("DP", StringLength::Fixed(6000.0))], 5486.4).unwrap_err();
         assert!(e.contains("longer than the well"), "{e}");
@@ -135,11 +169,15 @@ mod tests {
     #[test]
     fn polar_moments_of_the_thesis() {
         // eq. 5.31: J1 = 9.71e-5 m^4 (7 x 2.25 in collar), J2 = 1.61e-5 m^4 (5.5 x 4.778 in DP)
-        let mut dc = resolve_string(&[spec("DC", StringLength::Fixed(100.0))], 100.0).unwrap().remove(0);
+        let mut dc = resolve_string(&[spec("DC", StringLength::Fixed(100.0))], 100.0)
+            .unwrap()
+            .remove(0);
         dc.od = 7.0 * 0.0254;
         dc.id = 2.25 * 0.0254;
         assert!((dc.polar_moment() - 9.71e-5).abs() < 0.005e-5);
-        let dp = resolve_string(&[spec("DP", StringLength::Fixed(100.0))], 100.0).unwrap().remove(0);
+        let dp = resolve_string(&[spec("DP", StringLength::Fixed(100.0))], 100.0)
+            .unwrap()
+            .remove(0);
         assert!((dp.polar_moment() - 1.61e-5).abs() < 0.005e-5);
     }
 }

@@ -56,7 +56,14 @@ pub struct Grid {
 /// Build the grid. `step` [m] is counted from the bit upward, as in the thesis scripts;
 /// `buoyancy_factor` [-] and `gravity` [m/s²] turn the sections' mass per length into buoyed
 /// weight per length.
-pub fn build_grid(trajectory: &Trajectory, sections: &[Section], total_depth: f64, step: f64, buoyancy_factor: f64, gravity: f64) -> Grid {
+pub fn build_grid(
+    trajectory: &Trajectory,
+    sections: &[Section],
+    total_depth: f64,
+    step: f64,
+    buoyancy_factor: f64,
+    gravity: f64,
+) -> Grid {
     // breakpoints strictly inside (0, TD), ascending
     let mut breaks: Vec<f64> = trajectory.breakpoints();
     breaks.extend(sections.iter().map(|s| s.top_md));
@@ -131,7 +138,12 @@ pub fn build_grid(trajectory: &Trajectory, sections: &[Section], total_depth: f6
             buoyed_weight: sections[section].weight_per_length * gravity * buoyancy_factor,
         });
     }
-    Grid { md, inclination, azimuth, elements }
+    Grid {
+        md,
+        inclination,
+        azimuth,
+        elements,
+    }
 }
 
 /// Direction of axial motion, for the sign of the friction term in eq. 4.3.
@@ -185,19 +197,36 @@ pub fn torque_and_drag(grid: &Grid, sections: &[Section], mu: f64, motion: Motio
         f += w * e.cos_mean + sign * mu * abs_n;
         m += mu * radius[e.section] * abs_n;
         total_normal += abs_n;
-        normal[i] = if e.length > 0.0 { abs_n.copysign(nv) / e.length } else { 0.0 };
+        normal[i] = if e.length > 0.0 {
+            abs_n.copysign(nv) / e.length
+        } else {
+            0.0
+        };
         tension[i] = f;
         torque[i] = m;
     }
-    Forces { tension, torque, normal, total_normal }
+    Forces {
+        tension,
+        torque,
+        normal,
+        total_normal,
+    }
 }
 
 /// Twist of the string under a torque profile (eq. 5.28): Σ ΔL·T̄/(J·G) per element with
 /// the element's mean torque, returned as the angle at each node relative to the bit [rad].
 /// `shear_modulus` G [Pa].
-pub fn twist_profile(grid: &Grid, sections: &[Section], torque: &[f64], shear_modulus: f64) -> Vec<f64> {
+pub fn twist_profile(
+    grid: &Grid,
+    sections: &[Section],
+    torque: &[f64],
+    shear_modulus: f64,
+) -> Vec<f64> {
     let n = grid.md.len();
-    let stiffness: Vec<f64> = sections.iter().map(|s| s.polar_moment() * shear_modulus).collect();
+    let stiffness: Vec<f64> = sections
+        .iter()
+        .map(|s| s.polar_moment() * shear_modulus)
+        .collect();
     let mut twist = vec![0.0; n];
     let mut acc = 0.0;
     for i in (0..n.saturating_sub(1)).rev() {

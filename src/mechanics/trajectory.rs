@@ -26,7 +26,9 @@ pub enum Trajectory {
         /// [rad]
         azimuth: f64,
     },
-    Survey { stations: Vec<Station> },
+    Survey {
+        stations: Vec<Station>,
+    },
 }
 
 /// Unit tangent (north, east, down) of inclination `inc` and azimuth `azi` [rad].
@@ -38,7 +40,11 @@ fn tangent(inc: f64, azi: f64) -> [f64; 3] {
 
 /// Angle between two unit vectors [rad], stable for small angles.
 fn angle_between(a: [f64; 3], b: [f64; 3]) -> f64 {
-    let cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let cross = [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ];
     let s = (cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]).sqrt();
     let c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     s.atan2(c)
@@ -48,7 +54,12 @@ impl Trajectory {
     /// J-shape: vertical to `kick_off_md` [m], build at `build_rate` [rad/m] to `sail_angle`
     /// [rad], then straight; `azimuth` [rad] of the build plane.
     pub fn j_shape(kick_off_md: f64, build_rate: f64, sail_angle: f64, azimuth: f64) -> Self {
-        Trajectory::JShape { kick_off_md, build_rate, sail_angle, azimuth }
+        Trajectory::JShape {
+            kick_off_md,
+            build_rate,
+            sail_angle,
+            azimuth,
+        }
     }
 
     pub fn survey(stations: Vec<Station>) -> Self {
@@ -62,7 +73,10 @@ impl Trajectory {
             Trajectory::JShape { kick_off_md, .. } => *kick_off_md,
             Trajectory::Survey { stations } => {
                 let eps = 0.01f64.to_radians();
-                let first = stations.iter().position(|s| s.inclination > eps).unwrap_or(stations.len());
+                let first = stations
+                    .iter()
+                    .position(|s| s.inclination > eps)
+                    .unwrap_or(stations.len());
                 if first == 0 {
                     0.0
                 } else {
@@ -75,7 +89,12 @@ impl Trajectory {
     /// End of build [m MD]: for a survey, the first station at the maximum inclination.
     pub fn end_of_build_md(&self) -> f64 {
         match self {
-            Trajectory::JShape { kick_off_md, build_rate, sail_angle, .. } => {
+            Trajectory::JShape {
+                kick_off_md,
+                build_rate,
+                sail_angle,
+                ..
+            } => {
                 if *sail_angle <= 0.0 || *build_rate <= 0.0 {
                     *kick_off_md
                 } else {
@@ -84,7 +103,11 @@ impl Trajectory {
             }
             Trajectory::Survey { stations } => {
                 let max = stations.iter().map(|s| s.inclination).fold(0.0, f64::max);
-                stations.iter().find(|s| s.inclination >= max - 1e-9).map(|s| s.md).unwrap_or(0.0)
+                stations
+                    .iter()
+                    .find(|s| s.inclination >= max - 1e-9)
+                    .map(|s| s.md)
+                    .unwrap_or(0.0)
             }
         }
     }
@@ -92,8 +115,17 @@ impl Trajectory {
     /// Inclination and azimuth [rad] at measured depth `md` [m].
     pub fn direction(&self, md: f64) -> (f64, f64) {
         match self {
-            Trajectory::JShape { kick_off_md, build_rate, sail_angle, azimuth } => {
-                let inc = if md <= *kick_off_md { 0.0 } else { ((md - kick_off_md) * build_rate).min(*sail_angle) };
+            Trajectory::JShape {
+                kick_off_md,
+                build_rate,
+                sail_angle,
+                azimuth,
+            } => {
+                let inc = if md <= *kick_off_md {
+                    0.0
+                } else {
+                    ((md - kick_off_md) * build_rate).min(*sail_angle)
+                };
                 (inc, *azimuth)
             }
             Trajectory::Survey { stations } => {
@@ -112,16 +144,28 @@ impl Trajectory {
                 let beta = angle_between(ta, tb);
                 let s = (md - a.md) / (b.md - a.md);
                 let t = if beta < 1e-9 {
-                    [ta[0] + s * (tb[0] - ta[0]), ta[1] + s * (tb[1] - ta[1]), ta[2] + s * (tb[2] - ta[2])]
+                    [
+                        ta[0] + s * (tb[0] - ta[0]),
+                        ta[1] + s * (tb[1] - ta[1]),
+                        ta[2] + s * (tb[2] - ta[2]),
+                    ]
                 } else {
                     let wa = ((1.0 - s) * beta).sin() / beta.sin();
                     let wb = (s * beta).sin() / beta.sin();
-                    [wa * ta[0] + wb * tb[0], wa * ta[1] + wb * tb[1], wa * ta[2] + wb * tb[2]]
+                    [
+                        wa * ta[0] + wb * tb[0],
+                        wa * ta[1] + wb * tb[1],
+                        wa * ta[2] + wb * tb[2],
+                    ]
                 };
                 let horizontal = (t[0] * t[0] + t[1] * t[1]).sqrt();
                 let inc = horizontal.atan2(t[2]);
                 // keep the station azimuth where the hole is vertical (azimuth undefined)
-                let azi = if horizontal < 1e-12 { a.azimuth } else { t[1].atan2(t[0]) };
+                let azi = if horizontal < 1e-12 {
+                    a.azimuth
+                } else {
+                    t[1].atan2(t[0])
+                };
                 (inc, azi)
             }
         }
@@ -139,9 +183,9 @@ impl Trajectory {
     /// build and lengthens or shortens the tangent (section 5.3.2); a survey is cut, or
     /// extended straight along its last direction.
     pub fn with_total_depth(&self, total_depth: f64) -> Result<Trajectory, String> {
-        if let Trajectory::JShape { .. } = self {
+        if let Trajectory::JShape { sail_angle, .. } = self {
             let eob = self.end_of_build_md();
-            if eob > total_depth {
+            if *sail_angle > 0.0 && eob > total_depth {
                 return Err(format!("a string of {total_depth:.1} m ends inside the build, which runs to {eob:.1} m MD"));
             }
         }
@@ -158,7 +202,11 @@ pub fn dogleg(inc1: f64, azi1: f64, inc2: f64, azi2: f64) -> f64 {
 /// directions [rad] (ratio factor 2/β·tan(β/2)).
 pub fn minimum_curvature_step(length: f64, inc1: f64, azi1: f64, inc2: f64, azi2: f64) -> [f64; 3] {
     let beta = dogleg(inc1, azi1, inc2, azi2);
-    let rf = if beta < 1e-7 { 1.0 + beta * beta / 12.0 } else { 2.0 / beta * (beta / 2.0).tan() };
+    let rf = if beta < 1e-7 {
+        1.0 + beta * beta / 12.0
+    } else {
+        2.0 / beta * (beta / 2.0).tan()
+    };
     let a = tangent(inc1, azi1);
     let b = tangent(inc2, azi2);
     let h = length / 2.0 * rf;
@@ -182,9 +230,21 @@ mod tests {
     fn survey_interpolation_is_exact_on_a_circular_arc() {
         // a planar arc: inclination grows linearly with MD, so min-curvature must return it
         let stations = vec![
-            Station { md: 0.0, inclination: 0.0, azimuth: 0.3 },
-            Station { md: 1000.0, inclination: 0.0, azimuth: 0.3 },
-            Station { md: 1600.0, inclination: 40f64.to_radians(), azimuth: 0.3 },
+            Station {
+                md: 0.0,
+                inclination: 0.0,
+                azimuth: 0.3,
+            },
+            Station {
+                md: 1000.0,
+                inclination: 0.0,
+                azimuth: 0.3,
+            },
+            Station {
+                md: 1600.0,
+                inclination: 40f64.to_radians(),
+                azimuth: 0.3,
+            },
         ];
         let t = Trajectory::survey(stations);
         let (inc, azi) = t.direction(1300.0);

@@ -1,0 +1,419 @@
+//! The mechanics core against the thesis (Skrettingland 2020, chapters 4–5, appendices H, K)
+//! and against independent hand calculations.
+
+use stickslip::input::{self, Source, Study, WindowMethod};
+use stickslip::mechanics::heave::WindowRegime;
+use stickslip::mechanics::{self, analyse};
+
+const FT: f64 = 0.3048;
+
+fn base() -> Study {
+    input::load(Source::Default, &[]).unwrap()
+}
+
+fn with(sets: &[&str]) -> Study {
+    let s: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    input::load(Source::Default, &s).unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// Within `pct` percent, or within half the last printed digit of a rounded table value.
+fn close_to_printed(ours: f64, printed: f64, pct: f64, half_digit: f64) -> bool {
+    (ours - printed).abs() <= (pct / 100.0 * printed.abs()).max(half_digit + 1e-12)
+}
+
+#[test]
+fn table_2_all_five_rows() {
+    // Table 2 (thesis p. 18): MD, tension kN, torque kN·m, normal force N/m (above / below).
+    // Tolerance ±0.5 % or half the last printed digit. The thesis quotes the EOB at 2201 m
+    // because it uses ROC = 860 m; the 2 deg/30 m build rate gives 2200.0 m.
+    let r = analyse(&base()).unwrap();
+    let kp = |label: &str| {
+        r.key_points
+            .iter()
+            .find(|p| p.label == label)
+            .unwrap()
+            .clone()
+    };
+    let rows = [
+        ("Surface", 0.0, 904.1, 22.4, None, Some(0.0)),
+        ("KOP", 1000.0, 642.3, 22.4, Some(0.0), Some(-747.0)),
+        ("EOB", 2201.0, 338.6, 15.2, Some(-136.0), Some(258.0)),
+        ("Top of BHA", 5395.0, 44.8, 2.0, Some(258.0), Some(1379.0)),
+        ("TD", 5486.0, 0.0, 0.0, Some(1379.0), None),
+    ];
+    for (label, md, tension_kn, torque_knm, n_above, n_below) in rows {
+        let p = kp(label);
+        assert!((p.md_m - md).abs() <= 1.0, "{label} MD {}", p.md_m);
+        assert!(
+            close_to_printed(p.tension_n / 1e3, tension_kn, 0.5, 0.05),
+            "{label} tension {}",
+            p.tension_n
+        );
+        assert!(
+            close_to_printed(p.torque_nm / 1e3, torque_knm, 0.5, 0.05),
+            "{label} torque {}",
+            p.torque_nm
+        );
+        for (ours, thesis) in [
+            (p.normal_above_n_per_m, n_above),
+            (p.normal_below_n_per_m, n_below),
+        ] {
+            if let (Some(o), Some(t)) = (ours, thesis) {
+                assert!(
+                    close_to_printed(o, t, 0.5, 0.5),
+                    "{label} normal {o} vs {t}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn example_of_eqs_5_17_and_5_21() {
+    // Section 5.2.1: k = 137,070 N/m, ΣR = 252,580 N, x_crit = 1.84 m; eq. 5.21 with
+    // M_s = 22,432 N·m also gives 1.84 m. The thesis's ΣR counts the bit node's normal force
+    // once more than the elements (an extra metre of collars, 0.18·1379 N = 248 N, see
+    // appendix G), hence ±0.2 % on the drag.
+    let r = analyse(&base()).unwrap();
+    assert!(
+        rel(r.axial_stiffness_n_per_m, 137_070.0) < 1e-4,
+        "{}",
+        r.axial_stiffness_n_per_m
+    );
+    assert!(rel(r.total_drag_n, 252_580.0) < 0.002, "{}", r.total_drag_n);
+    assert!((r.critical_displacement_m - 1.84).abs() < 0.005);
+    assert!((r.critical_displacement_torque_method_m - 1.84).abs() < 0.005);
+    assert!(
+        rel(r.surface_torque_nm, 22_432.0) < 0.002,
+        "{}",
+        r.surface_torque_nm
+    );
+    // same contact radius everywhere: eq. 5.21 equals eq. 5.17 exactly
+    assert!(
+        rel(
+            r.critical_displacement_torque_method_m,
+            r.critical_displacement_m
+        ) < 1e-9
+    );
+    // Issue 2: off-bottom rotation with static normal forces is about 18.3 kN·m
+    assert!(
+        (r.surface_torque_rotating_nm / 1e3 - 18.3).abs() < 0.1,
+        "{}",
+        r.surface_torque_rotating_nm
+    );
+}
+
+#[test]
+fn table_5_critical_displacement_and_thesis_grid_windows() {
+    // Table 5 (3 m / 12 s wave): length ft, x_crit m, T1 s, T2 s (None = "No upper limit").
+    let table5: [(f64, f64, Option<f64>, Option<f64>); 9] = [
+        (8000.0, 0.19, Some(0.30), Some(2.45)),
+        (10000.0, 0.37, Some(0.50), Some(3.35)),
+        (12000.0, 0.60, Some(0.80), Some(4.45)),
+        (14000.0, 0.93, Some(1.20), Some(5.70)),
+        (15000.0, 1.13, Some(1.50), Some(6.50)),
+        (16000.0, 1.35, Some(1.80), Some(7.55)),
+        (18000.0, 1.84, Some(2.55), None),
+        (20000.0, 2.41, Some(3.60), None),
+        (22000.0, 3.04, None, None),
+    ];
+    let mut study = base();
+    study.windows = WindowMethod::ThesisGrid;
+    for (ft, x, t1, t2) in table5 {
+        let r = analyse(&study.with_total_depth(ft * FT).unwrap()).unwrap();
+        // ±1.5 %, or half the last printed digit (0.005 m) for the short strings
+        assert!(
+            close_to_printed(r.critical_displacement_m, x, 1.5, 0.005),
+            "{ft} ft: x_crit {}",
+            r.critical_displacement_m
+        );
+        // the grid search reproduces the printed windows exactly
+        assert_eq!(
+            r.t1_s.map(|t| (t * 100.0).round() / 100.0),
+            t1,
+            "{ft} ft T1"
+        );
+        assert_eq!(
+            r.t2_s.map(|t| (t * 100.0).round() / 100.0),
+            t2,
+            "{ft} ft T2"
+        );
+    }
+}
+
+#[test]
+fn the_13000_ft_case_of_eqs_5_31_to_5_33() {
+    // Section 5.3.2: M_s = 12,674 N·m, θ = 26.4 rad, x_crit = 0.75 m, T1 = 1.00 s,
+    // T2 = 5.00 s with the thesis grid, RPM1 = 168, RPM2 = 34.
+    let s = with(&["well.total_depth=13000 ft", "windows=ThesisGrid"]);
+    let r = analyse(&s).unwrap();
+    assert!(
+        rel(r.surface_torque_nm, 12_674.0) < 0.002,
+        "{}",
+        r.surface_torque_nm
+    );
+    assert!((r.twist_rad - 26.4).abs() < 0.05, "{}", r.twist_rad);
+    assert!((r.critical_displacement_m - 0.75).abs() < 0.005);
+    assert_eq!(r.t1_s, Some(1.0));
+    assert_eq!(r.t2_s, Some(5.0));
+    assert_eq!(r.min_rpm_t1.map(f64::round), Some(168.0));
+    assert_eq!(r.min_rpm_t2.map(f64::round), Some(34.0));
+}
+
+#[test]
+fn appendix_k_twist_vector() {
+    // Appendix K, `Twist` for 8,000 … 22,000 ft, ±0.2 %. Three discretisation artefacts of
+    // the thesis script (checked with a line-by-line replica of its ForceCalc, which gives
+    // its vector to the last digit) account for the 0.05–0.19 % differences: the metre that
+    // straddles the top of the collars is counted as drill pipe (0.44 m of collars lost,
+    // −7.9 N·m all the way up), the grid starts at the bit so the top 0.4–0.8 m of pipe is
+    // missing, and each element takes its top torque instead of its mean. Our elements split
+    // at every boundary and use the mean torque.
+    let k = [
+        7.9705, 14.0761, 21.8214, 31.5731, 43.1200, 55.8950, 69.8716, 85.0267,
+    ];
+    let study = base();
+    for (i, thesis) in k.iter().enumerate() {
+        let ft = 8000.0 + 2000.0 * i as f64;
+        let r = analyse(&study.with_total_depth(ft * FT).unwrap()).unwrap();
+        assert!(
+            rel(r.twist_rad, *thesis) < 0.002,
+            "{ft} ft: {} vs {thesis}",
+            r.twist_rad
+        );
+    }
+}
+
+#[test]
+fn drag_reduction_at_100_rpm_is_35_percent() {
+    // Section 2.6.2 / Fig. 5: 100 rpm removes 35 % of the axial drag (3 m / 12 s wave).
+    let r = analyse(&base()).unwrap();
+    assert!(
+        (r.drag_reduction_at_100_rpm - 0.35).abs() < 0.01,
+        "{}",
+        r.drag_reduction_at_100_rpm
+    );
+}
+
+#[test]
+fn exact_windows_remove_the_false_rpm_maximum_near_10000_ft() {
+    // Section 5.3.3: with the grid search RPM1 peaks near 10,000 ft; with exact windows it
+    // falls monotonically with length.
+    let rows = mechanics::sweep_lengths(&base()).unwrap();
+    let rpm: Vec<f64> = rows.iter().filter_map(|r| r.min_rpm_t1_exact).collect();
+    assert!(rpm.windows(2).all(|w| w[1] < w[0]), "{rpm:?}");
+    let grid: Vec<f64> = rows
+        .iter()
+        .filter_map(|r| r.min_rpm_t1_thesis_grid)
+        .collect();
+    assert!(
+        grid[1] > grid[0],
+        "the thesis grid shows its maximum at 10,000 ft: {grid:?}"
+    );
+    // exact T1 at 8,000 ft is about 0.247 s, the grid's 0.30 s is 21–24 % high
+    let t1 = rows[0].t1_exact_s.unwrap();
+    assert!((0.30 / t1 - 1.0) > 0.2, "{t1}");
+}
+
+#[test]
+fn window_regimes_follow_x_crit_against_the_amplitude() {
+    let r = analyse(&base()).unwrap();
+    assert_eq!(r.window_regime, WindowRegime::T2Unbounded);
+    assert!(r.min_rpm_t2.is_none());
+    let long = analyse(&base().with_total_depth(22000.0 * FT).unwrap()).unwrap();
+    assert_eq!(long.window_regime, WindowRegime::NoAxialSlip);
+    assert!(long.t1_s.is_none() && long.min_rpm_t1.is_none());
+    let short = analyse(&base().with_total_depth(12000.0 * FT).unwrap()).unwrap();
+    assert_eq!(short.window_regime, WindowRegime::BothFinite);
+}
+
+#[test]
+fn lowering_at_80_degrees_puts_the_tangent_in_compression() {
+    // cos 80° = 0.1736 < 0.18·sin 80° = 0.1773: the lowering tension falls going up the tangent.
+    let r = analyse(&base()).unwrap();
+    let c = r.lowering_compression.expect("compression reported");
+    assert!(c.min_tension_n < 0.0);
+    assert!(c.deepest_md_m > 5000.0);
+    assert!(r.notes.iter().any(|n| n.contains("compression")));
+}
+
+#[test]
+fn vertical_well_has_no_torque_and_hangs_its_buoyed_weight() {
+    // Hand check: 1000 m vertical, 100 m of collars at 174.11 kg/m and 900 m of pipe at
+    // 32.59 kg/m, BF 0.82, g 9.81: tension = (100·174.11 + 900·32.59)·9.81·0.82 N.
+    let s = with(&[
+        "well=JShape(kick_off: \"2000 m\", build_rate: \"2 deg/30 m\", sail_angle: \"0 deg\", total_depth: \"1000 m\")",
+        "string.0.length=100 m",
+    ]);
+    let r = analyse(&s).unwrap();
+    let expected = (100.0 * 174.11 + 900.0 * 32.59) * 9.81 * 0.82;
+    assert!(rel(r.surface_tension_hoist_n, expected) < 1e-9);
+    assert!(rel(r.surface_tension_lower_n, expected) < 1e-9);
+    assert_eq!(r.surface_torque_nm, 0.0);
+    assert_eq!(r.twist_rad, 0.0);
+    assert_eq!(r.window_regime, WindowRegime::NoWallContact);
+    assert_eq!(r.min_rpm_t1, None);
+}
+
+#[test]
+fn straight_inclined_well_matches_the_closed_form() {
+    // A slant well from the surface (kick-off 0, build instantly irrelevant: 60° survey).
+    // For a straight hole at θ: N = w·sin θ per metre, F(L) = w·L·(cos θ ± μ sin θ),
+    // M = μ·r·w·L·sin θ, twist = μ·r·w·sin θ·L²/(2·J·G).
+    let dir = std::env::temp_dir().join(format!("stickslip-slant-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("slant.csv"), "md,inc,azi\n0,60,45\n2000,60,45\n").unwrap();
+    let text = input::DEFAULT_STUDY.replace(
+        "well: JShape(kick_off: \"1000 m\", build_rate: \"2 deg/30 m\", sail_angle: \"80 deg\", total_depth: \"18000 ft\")",
+        "well: Survey(file: \"slant.csv\")",
+    );
+    let study = input::load_text(&text, "slant", Some(&dir), &["string=[(name: \"DP\", length: \"rest\", od: \"5.5 in\", id: \"4.778 in\", weight: \"32.59 kg/m\", contact_od: \"7 in\")]".to_string()]).unwrap();
+    let r = analyse(&study).unwrap();
+    let w = 32.59 * 9.81 * 0.82;
+    let th = 60f64.to_radians();
+    let l = 2000.0;
+    let mu = 0.18;
+    assert!(
+        rel(
+            r.surface_tension_hoist_n,
+            w * l * (th.cos() + mu * th.sin())
+        ) < 1e-9
+    );
+    assert!(
+        rel(
+            r.surface_tension_lower_n,
+            w * l * (th.cos() - mu * th.sin())
+        ) < 1e-9
+    );
+    assert!(rel(r.surface_torque_nm, mu * 0.0889 * w * l * th.sin()) < 1e-9);
+    let j = std::f64::consts::PI / 32.0 * ((5.5f64 * 0.0254).powi(4) - (4.778f64 * 0.0254).powi(4));
+    let twist = mu * 0.0889 * w * th.sin() * l * l / (2.0 * j * 79.3e9);
+    assert!(rel(r.twist_rad, twist) < 1e-9, "{} vs {twist}", r.twist_rad);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_survey_of_the_j_shape_reproduces_it() {
+    // Stations every 30 m along the base-case J-shape, read back by minimum curvature.
+    let dir = std::env::temp_dir().join(format!("stickslip-jsurvey-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut csv = String::from("md [ft],inc [deg],azi [deg]\n");
+    let mut md = 0.0;
+    while md < 18000.0 {
+        let m = md * FT;
+        let inc = if m <= 1000.0 {
+            0.0
+        } else {
+            ((m - 1000.0) * 2.0 / 30.0).min(80.0)
+        };
+        csv.push_str(&format!("{md},{inc},0\n"));
+        // a survey program also records the kick-off and the end of build
+        for key in [1000.0, 2200.0] {
+            let k = key / FT;
+            if md < k && k < md + 100.0 {
+                let inc = (key - 1000.0) * 2.0 / 30.0;
+                csv.push_str(&format!("{k},{inc},0\n"));
+            }
+        }
+        md += 100.0;
+    }
+    csv.push_str("18000,80,0\n");
+    std::fs::write(dir.join("j.csv"), csv).unwrap();
+    let survey = input::load_text(
+        input::DEFAULT_STUDY,
+        "j",
+        Some(&dir),
+        &["well=Survey(file: \"j.csv\")".to_string()],
+    )
+    .unwrap();
+    let a = analyse(&survey).unwrap();
+    let b = analyse(&base()).unwrap();
+    for (x, y, what) in [
+        (
+            a.surface_tension_hoist_n,
+            b.surface_tension_hoist_n,
+            "tension",
+        ),
+        (a.surface_torque_nm, b.surface_torque_nm, "torque"),
+        (a.total_drag_n, b.total_drag_n, "drag"),
+        (a.twist_rad, b.twist_rad, "twist"),
+    ] {
+        assert!(rel(x, y) < 0.001, "{what}: survey {x} vs J-shape {y}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn azimuth_turn_adds_normal_force() {
+    // Eq. 4.5: a turn at constant inclination (Δφ ≠ 0) adds F·Δφ·sin θ to the normal force,
+    // so a turning survey has more drag than the same inclinations without the turn.
+    let dir = std::env::temp_dir().join(format!("stickslip-turn-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("flat.csv"),
+        "md,inc,azi\n0,0,0\n500,0,0\n1500,60,0\n3000,60,0\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("turn.csv"),
+        "md,inc,azi\n0,0,0\n500,0,0\n1500,60,0\n2000,60,0\n2500,60,60\n3000,60,60\n",
+    )
+    .unwrap();
+    let load = |f: &str| {
+        input::load_text(
+            input::DEFAULT_STUDY,
+            f,
+            Some(&dir),
+            &[format!("well=Survey(file: \"{f}\")")],
+        )
+        .unwrap()
+    };
+    let flat = analyse(&load("flat.csv")).unwrap();
+    let turn = analyse(&load("turn.csv")).unwrap();
+    assert!(
+        turn.total_drag_n > flat.total_drag_n * 1.01,
+        "{} vs {}",
+        turn.total_drag_n,
+        flat.total_drag_n
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn three_section_string_and_step_convergence() {
+    // A HWDP section between collars and pipe: sections in series, and halving the step
+    // changes nothing beyond 0.01 % because elements split at every boundary.
+    let s = with(&["string=[(name: \"DC\", length: \"300 ft\", od: \"7 in\", id: \"2.25 in\", weight: \"174.11 kg/m\"), (name: \"HWDP\", length: \"900 ft\", od: \"5.5 in\", id: \"3.375 in\", weight: \"84.7 kg/m\", contact_od: \"7 in\"), (name: \"DP\", length: \"rest\", od: \"5.5 in\", id: \"4.778 in\", weight: \"32.59 kg/m\", contact_od: \"7 in\")]"]);
+    let a = analyse(&s).unwrap();
+    let mut fine = s.clone();
+    fine.step = 0.25;
+    let b = analyse(&fine).unwrap();
+    assert!(rel(a.surface_torque_nm, b.surface_torque_nm) < 1e-4);
+    assert!(rel(a.twist_rad, b.twist_rad) < 1e-4);
+    assert_eq!(a.sections.len(), 3);
+    // the collars' top is labelled by name, the top of everything below the pipe is the BHA
+    assert!(a.key_points.iter().any(|p| p.label == "Top of DC"));
+    assert!(a
+        .key_points
+        .iter()
+        .any(|p| (p.label == "Top of BHA") && (p.md_m - (5486.4 - 1200.0 * FT)).abs() < 1e-6));
+    // series stiffness: 1/k = Σ L/(EA)
+    let e = 200e9;
+    let k: f64 = 1.0
+        / a.sections
+            .iter()
+            .map(|s| s.length / (e * s.area()))
+            .sum::<f64>();
+    assert!(rel(a.axial_stiffness_series_n_per_m, k) < 1e-12);
+}
+
+#[test]
+fn mud_density_gives_the_buoyancy_factor() {
+    // BF = 1 − 1400/7850 = 0.8217 (the thesis's mud of appendix F)
+    let s = with(&["buoyancy_factor=None", "mud_density=\"1400 kg/m3\""]);
+    assert!((s.buoyancy_factor - (1.0 - 1400.0 / 7850.0)).abs() < 1e-12);
+}
