@@ -1,1 +1,69 @@
-fn main() {}
+//! Speed targets of issue 2: torque & drag of the 18,000 ft base case at 1 m (≤ 50 µs),
+//! one full mechanics evaluation (≤ 200 µs), the appendix K length sweep (≤ 2 ms).
+
+use stickslip::input::{self, Source, Study};
+use stickslip::mechanics::{self, torque_drag};
+
+fn main() {
+    divan::main();
+}
+
+fn base() -> Study {
+    input::load(Source::Default, &[]).unwrap()
+}
+
+#[divan::bench]
+fn torque_and_drag_hoisting(bencher: divan::Bencher) {
+    let s = base();
+    let sections = s.sections().unwrap();
+    let grid = torque_drag::build_grid(
+        &s.trajectory,
+        &sections,
+        s.total_depth,
+        s.step,
+        s.buoyancy_factor,
+        s.gravity,
+    );
+    bencher.bench(|| {
+        torque_drag::torque_and_drag(
+            divan::black_box(&grid),
+            &sections,
+            s.friction,
+            torque_drag::Motion::Hoisting,
+        )
+    });
+}
+
+#[divan::bench]
+fn grid_and_torque_and_drag(bencher: divan::Bencher) {
+    let s = base();
+    let sections = s.sections().unwrap();
+    bencher.bench(|| {
+        let grid = torque_drag::build_grid(
+            &s.trajectory,
+            &sections,
+            s.total_depth,
+            s.step,
+            s.buoyancy_factor,
+            s.gravity,
+        );
+        torque_drag::torque_and_drag(&grid, &sections, s.friction, torque_drag::Motion::Hoisting)
+    });
+}
+
+#[divan::bench]
+fn full_mechanics(bencher: divan::Bencher) {
+    let s = base();
+    bencher.bench(|| mechanics::analyse(divan::black_box(&s)).unwrap());
+}
+
+#[divan::bench]
+fn appendix_k_length_sweep(bencher: divan::Bencher) {
+    let s = base();
+    let lengths: Vec<f64> = (4..=11).map(|k| 2000.0 * k as f64 * 0.3048).collect();
+    bencher.bench(|| {
+        for &l in &lengths {
+            divan::black_box(mechanics::analyse(&s.with_total_depth(l).unwrap()).unwrap());
+        }
+    });
+}

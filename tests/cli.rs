@@ -1,0 +1,171 @@
+//! The binary end to end: every mechanics subcommand, its JSON contract, CSV files, init.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn stickslip(args: &[&str], dir: &Path) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+        String::from_utf8_lossy(&out.stderr).to_string(),
+    )
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("stickslip-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn mechanics_json_has_the_contract_keys() {
+    let d = tmp("json");
+    let (code, out, err) = stickslip(&["mechanics", "--json"], &d);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in [
+        "surface_tension_hoist_n",
+        "surface_tension_lower_n",
+        "surface_tension_static_n",
+        "surface_torque_nm",
+        "surface_torque_rotating_nm",
+        "total_drag_n",
+        "axial_stiffness_n_per_m",
+        "critical_displacement_m",
+        "critical_displacement_torque_method_m",
+        "t1_s",
+        "t2_s",
+        "window_regime",
+        "twist_rad",
+        "min_rpm_t1",
+        "min_rpm_t2",
+        "drag_reduction_at_100_rpm",
+        "kick_off_md_m",
+        "end_of_build_md_m",
+        "top_of_bha_md_m",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    // base case: T2 unbounded → null, not a number (issue 2)
+    assert!(v["t2_s"].is_null() && v["min_rpm_t2"].is_null());
+    assert_eq!(v["window_regime"], "t2_unbounded");
+    // Table 2 surface tension 904.1 kN (±0.5 %)
+    assert!((v["surface_tension_hoist_n"].as_f64().unwrap() / 904_100.0 - 1.0).abs() < 0.005);
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn human_output_shows_both_unit_systems_and_the_thesis_comparison() {
+    let d = tmp("human");
+    let (code, out, _) = stickslip(&["mechanics"], &d);
+    assert_eq!(code, 0);
+    assert!(out.contains("klbf") && out.contains("kN"));
+    assert!(out.contains("thesis grid"));
+    assert!(out.contains("no limit"));
+    let (_, si, _) = stickslip(&["--units", "si", "mechanics"], &d);
+    let first_force_line = si
+        .lines()
+        .find(|l| l.starts_with("Surface tension, hoisting"))
+        .unwrap();
+    assert!(first_force_line.find("kN").unwrap() < first_force_line.find("klbf").unwrap());
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn set_overrides_change_the_study() {
+    // Section 5.3.2: 13,000 ft gives 12,674 N·m (±0.2 %)
+    let d = tmp("set");
+    let (code, out, err) = stickslip(
+        &[
+            "mechanics",
+            "--json",
+            "--set",
+            "well.total_depth=13000 ft",
+            "--set",
+            "heave.height=\"4 m\"",
+        ],
+        &d,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!((v["surface_torque_nm"].as_f64().unwrap() / 12_674.0 - 1.0).abs() < 0.002);
+    assert_eq!(v["heave_height_m"].as_f64().unwrap(), 4.0);
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn sweeps_write_csv_and_json() {
+    let d = tmp("sweep");
+    let (code, out, err) = stickslip(
+        &[
+            "sweep",
+            "lengths",
+            "--windows",
+            "thesis-grid",
+            "--csv",
+            "t5/lengths.csv",
+        ],
+        &d,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("22000") && out.contains("no limit"));
+    let csv = std::fs::read_to_string(d.join("t5/lengths.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 10, "header + 9 lengths of Table 5");
+    assert!(csv
+        .lines()
+        .next()
+        .unwrap()
+        .starts_with("length_m,length_ft,critical_displacement_m"));
+    let (code, out, _) = stickslip(&["sweep", "waves", "--json"], &d);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v.as_array().unwrap().len(), 4, "Table 7's four waves");
+    let (code, _, _) = stickslip(&["sweep", "waves", "--csv", "w.csv"], &d);
+    assert_eq!(code, 0);
+    assert_eq!(
+        std::fs::read_to_string(d.join("w.csv"))
+            .unwrap()
+            .lines()
+            .count(),
+        1 + 4 * 9
+    );
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn profile_csv_has_every_step() {
+    let d = tmp("profile");
+    let (code, out, err) = stickslip(&["profile", "--csv", "p.csv"], &d);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("steps in all"));
+    let csv = std::fs::read_to_string(d.join("p.csv")).unwrap();
+    // 5486.4 m at 1 m from the bit plus the surface, KOP, EOB and the collar top: 5491 nodes
+    assert_eq!(csv.lines().count(), 1 + 5491);
+    let last = csv.lines().last().unwrap();
+    assert!(last.starts_with("5486.4"), "{last}");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn init_writes_an_editable_copy_that_runs() {
+    let d = tmp("init");
+    let (code, _, err) = stickslip(&["init", "mywell"], &d);
+    assert_eq!(code, 0, "{err}");
+    let study = d.join("mywell/thesis-base.ron");
+    assert!(study.exists());
+    let (code, _, err) = stickslip(&["mechanics", study.to_str().unwrap()], &d);
+    assert_eq!(code, 0, "{err}");
+    // a second init refuses to overwrite
+    let (code, _, err) = stickslip(&["init", "mywell"], &d);
+    assert_eq!(code, 1);
+    assert!(err.contains("--force"));
+    let (code, _, _) = stickslip(&["init", "mywell", "--force"], &d);
+    assert_eq!(code, 0);
+    std::fs::remove_dir_all(&d).unwrap();
+}
