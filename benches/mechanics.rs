@@ -27,7 +27,6 @@ fn torque_and_drag_hoisting(bencher: divan::Bencher) {
     bencher.bench(|| {
         torque_drag::torque_and_drag(
             divan::black_box(&grid),
-            &sections,
             s.friction,
             torque_drag::Motion::Hoisting,
         )
@@ -47,8 +46,23 @@ fn grid_and_torque_and_drag(bencher: divan::Bencher) {
             s.buoyancy_factor,
             s.gravity,
         );
-        torque_drag::torque_and_drag(&grid, &sections, s.friction, torque_drag::Motion::Hoisting)
+        torque_drag::torque_and_drag(&grid, s.friction, torque_drag::Motion::Hoisting)
     });
+}
+
+#[divan::bench]
+fn torque_and_drag_three_motions(bencher: divan::Bencher) {
+    let s = base();
+    let sections = s.sections().unwrap();
+    let grid = torque_drag::build_grid(
+        &s.trajectory,
+        &sections,
+        s.total_depth,
+        s.step,
+        s.buoyancy_factor,
+        s.gravity,
+    );
+    bencher.bench(|| torque_drag::torque_and_drag_all(divan::black_box(&grid), s.friction));
 }
 
 #[divan::bench]

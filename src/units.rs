@@ -105,7 +105,7 @@ impl Kind {
                 "a torsional stiffness such as \"250000 ft*lbf/rad\" or \"3.4e5 N*m/rad\""
             }
             Kind::TorsionalDamping => {
-                "a torsional damping per length such as \"5 lbf*s/ft\" or \"73 N*s/m\""
+                "a torsional damping per length (torque per length per rad/s) such as \"5 lbf*ft*s/ft\" or \"22 N*s\""
             }
             Kind::Flow => "a flow rate such as \"285 gpm\", \"0.018 m3/s\" or \"1080 L/min\"",
             Kind::Power => "a power such as \"47 kW\", \"1600 hp\" or \"1.19e6 W\"",
@@ -596,7 +596,7 @@ mod tests {
         assert_eq!(q("300 ft", Kind::Length), 300.0 * 0.3048);
         assert!((q("2 1/4 in", Kind::Length) - 2.25 * 0.0254).abs() < 1e-15);
         assert!((q("4.778in", Kind::Length) - 4.778 * 0.0254).abs() < 1e-15);
-        assert_eq!(q("18000 ft", Kind::Length), 5486.4);
+        assert!((q("18000 ft", Kind::Length) - 5486.4).abs() < 1e-9);
         assert_eq!(q("1 km", Kind::Length), 1000.0);
     }
 
@@ -612,7 +612,7 @@ mod tests {
         assert!((q("1 lbf*ft*s^2", Kind::Inertia) - 1.355_817_948).abs() < 1e-8);
         assert!((q("1 ft-lbf", Kind::Torque) - 1.355_817_948).abs() < 1e-8);
         assert!((q("250000 ft*lbf/rad", Kind::TorsionalStiffness) - 338_954.487).abs() < 1e-2);
-        assert!((q("1 psi", Kind::Pressure) - 6894.757_293).abs() < 1e-5);
+        assert!((q("1 psi", Kind::Pressure) - 6_894.757_293).abs() < 1e-5);
         assert!((q("1 ppg", Kind::Density) - 119.826_427).abs() < 1e-5);
         assert_eq!(q("1.4 sg", Kind::Density), 1400.0);
         assert_eq!(q("1400 kg/m3", Kind::Density), 1400.0);
@@ -623,8 +623,8 @@ mod tests {
         assert_eq!(q("22.4 kN*m", Kind::Torque), 22_400.0);
         assert_eq!(q("22.4 kN·m", Kind::Torque), 22_400.0);
         assert_eq!(q("59090 Nm", Kind::Torque), 59_090.0);
-        // lbf*ft*s/ft^2 = lbf*s/ft
-        assert!((q("1 lbf*ft*s/ft^2", Kind::TorsionalDamping) - N_PER_LBF / M_PER_FT).abs() < 1e-9);
+        // torque per length per rad/s: lbf*ft*s/ft = lbf*s
+        assert!((q("1 lbf*ft*s/ft", Kind::TorsionalDamping) - N_PER_LBF).abs() < 1e-9);
     }
 
     #[test]

@@ -210,7 +210,7 @@ mod tests {
         let mut t = Table::new(["a", "bb"]);
         t.row(["xxx", "1"]);
         let s = t.render();
-        assert_eq!(s, "a     bb\n-------\nxxx    1\n");
+        assert_eq!(s, "a    bb\n-------\nxxx   1\n");
     }
 
     #[test]

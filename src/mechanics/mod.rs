@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::input::{Study, Wave, WindowMethod};
 use heave::{heave_windows, thesis_grid_windows, WindowRegime, Windows};
 use string::Section;
-use torque_drag::{build_grid, torque_and_drag, twist_profile, Forces, Grid, Motion};
+use torque_drag::{build_grid, torque_and_drag_all, twist_profile, Forces, Grid};
 
 /// Everything the torque & drag pass produces for one study.
 #[derive(Clone, Debug)]
@@ -37,9 +37,7 @@ pub fn solve(study: &Study) -> Result<Solution, String> {
         study.buoyancy_factor,
         study.gravity,
     );
-    let hoisting = torque_and_drag(&grid, &sections, study.friction, Motion::Hoisting);
-    let lowering = torque_and_drag(&grid, &sections, study.friction, Motion::Lowering);
-    let statik = torque_and_drag(&grid, &sections, study.friction, Motion::Static);
+    let [hoisting, lowering, statik] = torque_and_drag_all(&grid, study.friction);
     let twist = twist_profile(
         &grid,
         &sections,

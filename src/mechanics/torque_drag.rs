@@ -38,6 +38,12 @@ pub struct Element {
     pub delta_azimuth: f64,
     /// buoyed weight per length w_b [N/m]
     pub buoyed_weight: f64,
+    /// w_b·ΔL·sin θ̄ [N]: the element's weight across the hole
+    pub weight_across: f64,
+    /// w_b·ΔL·cos θ̄ [N]: the element's weight along the hole
+    pub weight_along: f64,
+    /// contact radius r of the element's section [m]
+    pub contact_radius: f64,
 }
 
 /// The discretised well and string: nodes from the surface (index 0) to the bit.
@@ -128,14 +134,19 @@ pub fn build_grid(
         } else if d_azi < -std::f64::consts::PI {
             d_azi += 2.0 * std::f64::consts::PI;
         }
+        let length = md[i + 1] - md[i];
+        let buoyed_weight = sections[section].weight_per_length * gravity * buoyancy_factor;
         elements.push(Element {
-            length: md[i + 1] - md[i],
+            length,
             section,
             sin_mean,
             cos_mean,
             delta_inclination: inclination[i] - inclination[i + 1],
             delta_azimuth: d_azi,
-            buoyed_weight: sections[section].weight_per_length * gravity * buoyancy_factor,
+            buoyed_weight,
+            weight_across: buoyed_weight * length * sin_mean,
+            weight_along: buoyed_weight * length * cos_mean,
+            contact_radius: sections[section].contact_radius(),
         });
     }
     Grid {
@@ -174,43 +185,59 @@ pub struct Forces {
 
 /// Soft-string torque & drag (eqs. 4.3–4.9) for `motion`, with friction factor `mu` [-],
 /// the sections' contact radii and zero weight and torque on bit (off bottom, section 4.1.1).
-pub fn torque_and_drag(grid: &Grid, sections: &[Section], mu: f64, motion: Motion) -> Forces {
-    let n = grid.md.len();
+pub fn torque_and_drag(grid: &Grid, mu: f64, motion: Motion) -> Forces {
     let sign = match motion {
         Motion::Hoisting => 1.0,
         Motion::Lowering => -1.0,
         Motion::Static => 0.0,
     };
-    let radius: Vec<f64> = sections.iter().map(Section::contact_radius).collect();
-    let mut tension = vec![0.0; n];
-    let mut torque = vec![0.0; n];
-    let mut normal = vec![0.0; n.saturating_sub(1)];
-    let mut f = 0.0;
-    let mut m = 0.0;
-    let mut total_normal = 0.0;
-    for i in (0..n.saturating_sub(1)).rev() {
+    let [forces] = march(grid, mu, [sign]);
+    forces
+}
+
+/// Hoisting, lowering and static in one pass over the elements (three independent
+/// recurrences, so the processor overlaps them). Same results as three [`torque_and_drag`].
+pub fn torque_and_drag_all(grid: &Grid, mu: f64) -> [Forces; 3] {
+    march(grid, mu, [1.0, -1.0, 0.0])
+}
+
+/// The bit-to-surface recurrence for K friction signs at once.
+fn march<const K: usize>(grid: &Grid, mu: f64, signs: [f64; K]) -> [Forces; K] {
+    let n = grid.md.len();
+    let ne = n.saturating_sub(1);
+    let mut out: [Forces; K] = std::array::from_fn(|_| Forces {
+        tension: vec![0.0; n],
+        torque: vec![0.0; n],
+        normal: vec![0.0; ne],
+        total_normal: 0.0,
+    });
+    let mut f = [0.0; K];
+    let mut m = [0.0; K];
+    let mut total = [0.0; K];
+    for i in (0..ne).rev() {
         let e = &grid.elements[i];
-        let w = e.buoyed_weight * e.length;
-        let nv = w * e.sin_mean + f * e.delta_inclination;
-        let nh = f * e.delta_azimuth * e.sin_mean;
-        let abs_n = if nh == 0.0 { nv.abs() } else { nv.hypot(nh) };
-        f += w * e.cos_mean + sign * mu * abs_n;
-        m += mu * radius[e.section] * abs_n;
-        total_normal += abs_n;
-        normal[i] = if e.length > 0.0 {
-            abs_n.copysign(nv) / e.length
-        } else {
-            0.0
-        };
-        tension[i] = f;
-        torque[i] = m;
+        let inv_length = if e.length > 0.0 { 1.0 / e.length } else { 0.0 };
+        for k in 0..K {
+            let nv = e.weight_across + f[k] * e.delta_inclination;
+            let abs_n = if e.delta_azimuth == 0.0 {
+                nv.abs()
+            } else {
+                let nh = f[k] * e.delta_azimuth * e.sin_mean;
+                (nv * nv + nh * nh).sqrt()
+            };
+            f[k] += e.weight_along + signs[k] * mu * abs_n;
+            m[k] += mu * e.contact_radius * abs_n;
+            total[k] += abs_n;
+            let o = &mut out[k];
+            o.normal[i] = abs_n.copysign(nv) * inv_length;
+            o.tension[i] = f[k];
+            o.torque[i] = m[k];
+        }
     }
-    Forces {
-        tension,
-        torque,
-        normal,
-        total_normal,
+    for k in 0..K {
+        out[k].total_normal = total[k];
     }
+    out
 }
 
 /// Twist of the string under a torque profile (eq. 5.28): Σ ΔL·T̄/(J·G) per element with
@@ -235,4 +262,56 @@ pub fn twist_profile(
         twist[i] = acc;
     }
     twist
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::{load, Source};
+
+    #[test]
+    fn one_pass_equals_three() {
+        let s = load(Source::Default, &[]).unwrap();
+        let sections = s.sections().unwrap();
+        let grid = build_grid(
+            &s.trajectory,
+            &sections,
+            s.total_depth,
+            s.step,
+            s.buoyancy_factor,
+            s.gravity,
+        );
+        let all = torque_and_drag_all(&grid, s.friction);
+        for (k, motion) in [Motion::Hoisting, Motion::Lowering, Motion::Static]
+            .into_iter()
+            .enumerate()
+        {
+            let one = torque_and_drag(&grid, s.friction, motion);
+            assert_eq!(one.tension, all[k].tension);
+            assert_eq!(one.torque, all[k].torque);
+            assert_eq!(one.normal, all[k].normal);
+        }
+    }
+
+    #[test]
+    fn grid_splits_at_every_boundary() {
+        let s = load(Source::Default, &[]).unwrap();
+        let sections = s.sections().unwrap();
+        let grid = build_grid(
+            &s.trajectory,
+            &sections,
+            s.total_depth,
+            s.step,
+            s.buoyancy_factor,
+            s.gravity,
+        );
+        for x in [1000.0, 2200.0, sections[0].top_md, 0.0, s.total_depth] {
+            assert!(
+                grid.md.iter().any(|&m| (m - x).abs() < 1e-9),
+                "no node at {x}"
+            );
+        }
+        assert!(grid.md.windows(2).all(|w| w[1] > w[0]));
+        assert!(grid.elements.iter().all(|e| e.length <= s.step + 1e-9));
+    }
 }
