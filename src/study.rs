@@ -373,7 +373,7 @@ fn summary(m: &MechanicsResult, sweep: &[LengthRow]) -> Summary {
             "Heave amplitude",
             Some(m.heave_height_m / 2.0),
             "m",
-            "inputs.heave_height_m",
+            "heave.amplitude_m",
         ),
         kn("T1 (fastest window)", m.t1_s, "s", "mechanics.t1_s"),
         kn("T2 (slowest window)", m.t2_s, "s", "mechanics.t2_s"),

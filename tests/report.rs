@@ -368,3 +368,197 @@ fn the_output_path_must_be_a_report_directory() {
     report::write_report(&deep, &files).unwrap();
     assert_eq!(std::fs::read(deep.join("study.json")).unwrap(), b"{}");
 }
+
+// ---- the command line ----
+
+fn stickslip(args: &[&str], cwd: &Path) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn cli_report_writes_the_default_report_quietly_when_piped() {
+    let root = scratch("cli");
+    let out = stickslip(&["report"], &root);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // the default goes to reports/thesis-base
+    let dir = root.join("reports/thesis-base");
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout).trim(),
+        "reports/thesis-base"
+    );
+    for f in [
+        "report.html",
+        "study.json",
+        "tables/table2_key_points.csv",
+        "tables/length_sweep.csv",
+    ] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    // no progress bar on a pipe: stderr has only the one summary line
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.starts_with("wrote reports/thesis-base"), "{stderr}");
+    assert!(
+        !stderr.contains('\r') && !stderr.contains('\u{1b}'),
+        "no terminal control codes on a pipe"
+    );
+    // --quiet: nothing on stderr
+    let out = stickslip(&["report", "--quiet", "--out", "q"], &root);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // study.json is what `stickslip mechanics --json` prints, under "mechanics"
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(root.join("q/study.json")).unwrap()).unwrap();
+    let mech = stickslip(&["mechanics", "--json"], &root);
+    let mech: serde_json::Value = serde_json::from_slice(&mech.stdout).unwrap();
+    assert_eq!(report["mechanics"], mech);
+}
+
+#[test]
+fn cli_a_study_that_fails_midway_leaves_the_previous_report_byte_identical() {
+    let root = scratch("cli-atomic");
+    let ok = stickslip(&["report", "--quiet", "--out", "r"], &root);
+    assert_eq!(ok.status.code(), Some(0));
+    let before = snapshot(&root.join("r"));
+    // loads and analyses at 18,000 ft, then the default 8,000 ft sweep length ends inside
+    // the build (kick-off 2000 m + 1200 m of build): the length sweep fails
+    let out = stickslip(
+        &[
+            "report",
+            "--out",
+            "r",
+            "--set",
+            "sweeps.lengths=[]",
+            "--set",
+            "well.kick_off=\"2000 m\"",
+        ],
+        &root,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("length sweep") && stderr.contains("2438.4 m"),
+        "{stderr}"
+    );
+    assert_eq!(snapshot(&root.join("r")), before);
+    let entries: Vec<_> = std::fs::read_dir(&root)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        entries,
+        vec![std::ffi::OsString::from("r")],
+        "no temporary directory left"
+    );
+}
+
+#[test]
+fn cli_bad_input_writes_nothing_and_exits_1() {
+    let root = scratch("cli-bad");
+    // a field out of range: the loader's message names field, value and range
+    let out = stickslip(&["report", "--out", "x", "--set", "friction=2"], &root);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("`friction` = 2") && stderr.contains("[0, 1]"),
+        "{stderr}"
+    );
+    assert!(!root.join("x").exists());
+    // an output path that is a file
+    std::fs::write(root.join("file"), "keep").unwrap();
+    let out = stickslip(&["report", "--out", "file"], &root);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not a directory"));
+    assert_eq!(std::fs::read_to_string(root.join("file")).unwrap(), "keep");
+    // an unknown format
+    let out = stickslip(&["report", "--format", "docx"], &root);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("possible values: html, pdf"));
+    // a missing study file
+    let out = stickslip(&["report", "no-such.ron"], &root);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no-such.ron"));
+    assert!(!root.join("reports").exists());
+}
+
+/// Needs Chromium (the PDF printer) and poppler-utils' `pdftotext`; `.ci/run` installs both.
+#[test]
+#[ignore]
+fn pdf_has_a4_pages_and_the_numbers_of_the_report() {
+    let root = scratch("pdf");
+    let out = stickslip(
+        &["report", "--quiet", "--format", "html,pdf", "--out", "p"],
+        &root,
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let pdf = std::fs::read(root.join("p/report.pdf")).unwrap();
+    assert!(pdf.starts_with(b"%PDF-"));
+    let pages = report::pdf::page_count(&pdf);
+    assert!((10..=30).contains(&pages), "{pages} pages");
+    // A4: 595 x 842 pt
+    let text = String::from_utf8_lossy(&pdf);
+    assert!(
+        text.contains("/MediaBox [0 0 594.95996 841.91998]"),
+        "A4 media box (210 x 297 mm)"
+    );
+    assert!(
+        text.contains("/FontFile2") || text.contains("/FontFile3"),
+        "fonts embedded"
+    );
+    let extracted = std::process::Command::new("pdftotext")
+        .args(["-layout", "p/report.pdf", "-"])
+        .current_dir(&root)
+        .output()
+        .unwrap();
+    let extracted = String::from_utf8_lossy(&extracted.stdout);
+    assert!(
+        extracted.contains("Keep the string turning at 141 rpm"),
+        "the recommendation"
+    );
+    // Table 2: 904.1 kN at the surface (ours 904.2)
+    assert!(extracted.contains("904.2"), "Table 2's hook load");
+    assert!(
+        extracted.contains(&format!("page 1 of {pages}")),
+        "numbered pages"
+    );
+    // a name with markup stays text in the PDF too
+    let out = stickslip(
+        &[
+            "report",
+            "--quiet",
+            "--format",
+            "pdf",
+            "--out",
+            "e",
+            "--set",
+            "name=\"<b>x</b> & y\"",
+        ],
+        &root,
+    );
+    assert_eq!(out.status.code(), Some(0));
+    let extracted = std::process::Command::new("pdftotext")
+        .args(["e/report.pdf", "-"])
+        .current_dir(&root)
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&extracted.stdout).contains("<b>x</b> & y"));
+    assert!(!root.join("e/report.html").exists(), "pdf only");
+}

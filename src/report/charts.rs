@@ -3,6 +3,7 @@
 //! it in the report shows the same numbers.
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
 use crate::mechanics::LengthRow;
@@ -172,11 +173,18 @@ impl Plot {
                 chart
                     .draw_series(DashedLineSeries::new(vec![(*x, y0), (*x, y1)], 4, 4, style))
                     .map_err(|e| e.to_string())?;
+                // label inside the plot, on the side of the line with more room
+                let right_half = (*x - x0) > 0.75 * (x1 - x0);
+                let anchor = if right_half { HPos::Right } else { HPos::Left };
+                let style = ("sans-serif", 12)
+                    .into_font()
+                    .color(&GREY)
+                    .pos(Pos::new(anchor, VPos::Top));
                 chart
                     .draw_series(std::iter::once(Text::new(
-                        label.clone(),
+                        format!(" {label} "),
                         (*x, y1),
-                        ("sans-serif", 12).into_font().color(&GREY),
+                        style,
                     )))
                     .map_err(|e| e.to_string())?;
             }

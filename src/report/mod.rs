@@ -6,6 +6,7 @@
 pub mod charts;
 pub mod data;
 pub mod html;
+pub mod pdf;
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -26,6 +27,7 @@ pub struct Rendered {
     pub charts_time: Duration,
     pub html_time: Duration,
     pub data_time: Duration,
+    pub pdf_time: Duration,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -41,19 +43,28 @@ pub enum ReportError {
 /// Render every requested format in memory.
 pub fn render(result: &StudyResult, formats: &[Format]) -> Result<Rendered, ReportError> {
     let mut out = Rendered::default();
-    if formats.contains(&Format::Pdf) {
-        return Err(ReportError::User(
-            "--format pdf is not available in this build: the PDF backend is not implemented yet (see docs/readme/report.md); use --format html".into(),
-        ));
-    }
-    if formats.contains(&Format::Html) {
+    if formats.contains(&Format::Html) || formats.contains(&Format::Pdf) {
         let t = Instant::now();
         let charts = charts::all(result).map_err(ReportError::Internal)?;
         out.charts_time = t.elapsed();
         let t = Instant::now();
         let page = html::render(result, &charts).map_err(ReportError::Internal)?;
         out.html_time = t.elapsed();
-        out.files.push(("report.html".into(), page.into_bytes()));
+        if formats.contains(&Format::Pdf) {
+            let t = Instant::now();
+            let scratch = std::env::temp_dir().join(format!(
+                "stickslip-pdf-{}-{}",
+                std::process::id(),
+                unique()
+            ));
+            let printed = pdf::render(&page, &scratch);
+            let _ = std::fs::remove_dir_all(&scratch);
+            out.files.push(("report.pdf".into(), printed?));
+            out.pdf_time = t.elapsed();
+        }
+        if formats.contains(&Format::Html) {
+            out.files.push(("report.html".into(), page.into_bytes()));
+        }
     }
     let t = Instant::now();
     out.files.push((
@@ -126,14 +137,7 @@ pub fn write_report(out: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<(), Repo
     };
     std::fs::create_dir_all(&parent)
         .map_err(|e| ReportError::User(format!("cannot create {}: {e}", parent.display())))?;
-    let tag = format!(
-        "{}-{}",
-        std::process::id(),
-        std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map(|d| d.as_nanos())
-            .unwrap_or(0)
-    );
+    let tag = format!("{}-{}", std::process::id(), unique());
     let tmp = parent.join(format!(".{name}.tmp-{tag}"));
     let io = |what: &Path, e: std::io::Error| {
         ReportError::Internal(format!("writing {}: {e}", what.display()))
@@ -165,4 +169,15 @@ pub fn write_report(out: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<(), Repo
         let _ = std::fs::remove_dir_all(&tmp);
     }
     result
+}
+
+/// A number unique to this call within the process (time and a counter).
+fn unique() -> String {
+    static COUNTER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let t = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos())
+        .unwrap_or(0);
+    format!("{t}-{n}")
 }

@@ -1,0 +1,126 @@
+//! `stickslip report`: the study → HTML (+ PDF), study.json and tables/*.csv, written
+//! atomically into one directory.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use clap::Args;
+
+use super::{CliError, StudyArgs};
+use crate::report::{self, Format, ReportError};
+use crate::study;
+
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    #[command(flatten)]
+    pub study: StudyArgs,
+    /// Output directory (created if missing; a previous report there is replaced as a
+    /// whole). Default: reports/<study file stem>, reports/thesis-base for the default.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Formats besides study.json and tables/*.csv, comma-separated. `pdf` prints the HTML
+    /// with a headless Chromium found on PATH.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "html")]
+    pub format: Vec<Format>,
+    /// Open the HTML in the default browser afterwards, when there is one.
+    #[arg(long)]
+    pub open: bool,
+    /// No progress bar and no summary line.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+impl From<ReportError> for CliError {
+    fn from(e: ReportError) -> Self {
+        match e {
+            ReportError::User(m) => CliError::Study(m),
+            ReportError::Internal(m) => CliError::Internal(m),
+        }
+    }
+}
+
+pub fn run_report(a: &ReportArgs) -> Result<(), CliError> {
+    let started = Instant::now();
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| report::default_out_dir(a.study.study.as_deref()));
+    // refuse a bad output path before any work
+    if out.exists() && !out.is_dir() {
+        return Err(CliError::Write {
+            path: out.display().to_string(),
+            message: "exists and is not a directory".into(),
+        });
+    }
+    let study = a.study.load()?;
+    let show_progress = !a.quiet && std::io::stderr().is_terminal();
+    let total = (study::STAGES.len() + 2) as u64;
+    let bar = if show_progress {
+        let b = indicatif::ProgressBar::new(total);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:30.cyan/blue} {pos}/{len} {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        Some(b)
+    } else {
+        None
+    };
+    let step = |msg: &str| {
+        if let Some(b) = &bar {
+            b.set_message(msg.to_string());
+            b.inc(1);
+        }
+    };
+    let result = study::run(&study, &mut |stage| step(stage)).map_err(CliError::Study)?;
+    let analysis = started.elapsed();
+    step("rendering");
+    let rendered = report::render(&result, &a.format)?;
+    step("writing");
+    report::write_report(&out, &rendered.files)?;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    if !a.quiet {
+        let names: Vec<String> = rendered
+            .files
+            .iter()
+            .filter(|(p, _)| p.parent().is_some_and(|d| d.as_os_str().is_empty()))
+            .map(|(p, _)| p.display().to_string())
+            .collect();
+        eprintln!(
+            "wrote {} ({}, tables/) in {:.2} s: analysis {:.0} ms, charts {:.0} ms, html {:.0} ms, pdf {:.0} ms",
+            out.display(),
+            names.join(", "),
+            started.elapsed().as_secs_f64(),
+            analysis.as_secs_f64() * 1e3,
+            rendered.charts_time.as_secs_f64() * 1e3,
+            rendered.html_time.as_secs_f64() * 1e3,
+            rendered.pdf_time.as_secs_f64() * 1e3,
+        );
+    }
+    println!("{}", out.display());
+    if a.open {
+        let page = out.join("report.html");
+        if page.exists() {
+            let opener = if cfg!(target_os = "macos") {
+                "open"
+            } else {
+                "xdg-open"
+            };
+            if std::process::Command::new(opener)
+                .arg(&page)
+                .spawn()
+                .is_err()
+            {
+                eprintln!(
+                    "note: no browser to open {} ({opener} not found)",
+                    page.display()
+                );
+            }
+        } else {
+            eprintln!("note: --open needs --format html");
+        }
+    }
+    Ok(())
+}
