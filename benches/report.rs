@@ -1,1 +1,68 @@
-fn main() {}
+//! Speed target of issue 6: `stickslip report` on the default study, HTML + PDF, ≤ 1.5 s
+//! wall in release. Split into the analysis (every layer, `study::run`), the charts, the
+//! HTML template, study.json + CSV, the PDF print (needs Chromium; skipped without it), and
+//! the whole HTML report written to disk.
+
+use stickslip::input::{self, Source};
+use stickslip::report::{self, charts, data, html, Format};
+use stickslip::study::{self, StudyResult};
+
+fn main() {
+    divan::main();
+}
+
+fn result() -> StudyResult {
+    let s = input::load(Source::Default, &[]).unwrap();
+    study::run(&s, &mut |_| {}).unwrap()
+}
+
+#[divan::bench(sample_count = 10)]
+fn analysis(bencher: divan::Bencher) {
+    let s = input::load(Source::Default, &[]).unwrap();
+    bencher.bench(|| study::run(divan::black_box(&s), &mut |_| {}).unwrap());
+}
+
+#[divan::bench(sample_count = 10)]
+fn charts(bencher: divan::Bencher) {
+    let r = result();
+    bencher.bench(|| charts::all(divan::black_box(&r)).unwrap());
+}
+
+#[divan::bench(sample_count = 10)]
+fn html_template(bencher: divan::Bencher) {
+    let r = result();
+    let c = charts::all(&r).unwrap();
+    bencher.bench(|| html::render(divan::black_box(&r), &c).unwrap());
+}
+
+#[divan::bench(sample_count = 10)]
+fn json_and_csv(bencher: divan::Bencher) {
+    let r = result();
+    bencher.bench(|| (data::json(divan::black_box(&r)).unwrap(), data::tables(&r)));
+}
+
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_print(bencher: divan::Bencher) {
+    if report::pdf::find_browser().is_none() {
+        eprintln!("pdf_print: no Chromium on PATH, skipped");
+        return;
+    }
+    let r = result();
+    let c = charts::all(&r).unwrap();
+    let page = html::render(&r, &c).unwrap();
+    let scratch = std::env::temp_dir().join(format!("stickslip-bench-pdf-{}", std::process::id()));
+    bencher.bench(|| report::pdf::render(divan::black_box(&page), &scratch).unwrap());
+    let _ = std::fs::remove_dir_all(&scratch);
+}
+
+#[divan::bench(sample_count = 5)]
+fn whole_html_report(bencher: divan::Bencher) {
+    let s = input::load(Source::Default, &[]).unwrap();
+    let out = std::env::temp_dir().join(format!("stickslip-bench-report-{}", std::process::id()));
+    bencher.bench(|| {
+        let r = study::run(&s, &mut |_| {}).unwrap();
+        let rendered = report::render(&r, &[Format::Html]).unwrap();
+        report::write_report(&out, &rendered.files).unwrap();
+    });
+    let _ = std::fs::remove_dir_all(&out);
+}
