@@ -105,7 +105,7 @@ impl Kind {
                 "a torsional stiffness such as \"250000 ft*lbf/rad\" or \"3.4e5 N*m/rad\""
             }
             Kind::TorsionalDamping => {
-                "a torsional damping per length such as \"5 lbf*s/ft\" or \"73 N*s/m\""
+                "a torsional damping (torque per length per angular velocity) such as \"5 lbf*ft*s/ft\" or \"22.2 N*m*s/m\""
             }
             Kind::Flow => "a flow rate such as \"285 gpm\", \"0.018 m3/s\" or \"1080 L/min\"",
             Kind::Power => "a power such as \"47 kW\", \"1600 hp\" or \"1.19e6 W\"",
@@ -623,8 +623,9 @@ mod tests {
         assert_eq!(q("22.4 kN*m", Kind::Torque), 22_400.0);
         assert_eq!(q("22.4 kN·m", Kind::Torque), 22_400.0);
         assert_eq!(q("59090 Nm", Kind::Torque), 59_090.0);
-        // lbf*ft*s/ft^2 = lbf*s/ft
-        assert!((q("1 lbf*ft*s/ft^2", Kind::TorsionalDamping) - N_PER_LBF / M_PER_FT).abs() < 1e-9);
+        // torque per length per angular velocity: lbf*ft*s/ft = lbf*s (eq. 6.35's γ)
+        assert!((q("1 lbf*ft*s/ft", Kind::TorsionalDamping) - N_PER_LBF).abs() < 1e-12);
+        assert!((q("22.2 N*m*s/m", Kind::TorsionalDamping) - 22.2).abs() < 1e-12);
     }
 
     #[test]

@@ -35,6 +35,9 @@ pub struct StudyFile {
     pub windows: WindowMethod,
     #[serde(default)]
     pub sweeps: SweepsFile,
+    /// Torsional vibration (chapter 6); optional, thesis Table 8 defaults when absent.
+    #[serde(default)]
+    pub vibration: Option<crate::mechanics::vibration::study::VibrationFile>,
 }
 
 fn default_gravity() -> String {

@@ -6,6 +6,7 @@ pub mod stick_slip;
 pub mod string;
 pub mod torque_drag;
 pub mod trajectory;
+pub mod vibration;
 
 use serde::Serialize;
 
