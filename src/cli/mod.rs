@@ -3,6 +3,7 @@
 
 pub mod mechanics;
 pub mod output;
+pub mod vibration;
 
 use std::path::PathBuf;
 
@@ -49,6 +50,9 @@ pub enum Command {
     Profile(mechanics::ProfileArgs),
     /// Write an editable copy of the default study and catalogues into DIR.
     Init(mechanics::InitArgs),
+    /// Torsional natural frequencies, resonance-free RPM bands, frequency response and
+    /// amplitude along the string (chapter 6, Dareing–Livesay, any number of sections).
+    Vibration(vibration::VibrationArgs),
 }
 
 /// The study a command reads, and how to change it.
@@ -120,5 +124,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Sweep { kind } => mechanics::run_sweep(&kind, units),
         Command::Profile(a) => mechanics::run_profile(&a, units),
         Command::Init(a) => mechanics::run_init(&a),
+        Command::Vibration(a) => vibration::run_vibration(&a, units),
     }
 }
