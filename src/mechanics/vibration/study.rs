@@ -103,8 +103,8 @@ pub struct VibrationSettings {
     pub from_study: bool,
 }
 
-/// Table 8 rig inertia M_θ = 5e9/32.1741 lbf·ft·s² (appendix M) in kg·m².
-pub const THESIS_TOP_INERTIA: f64 = 5.0e9 / 32.1741 * N_PER_LBF * M_PER_FT;
+/// Table 8 rig inertia M_θ = 1.554e8 lbf·ft·s² (appendix M: 5e9/32.1741) in kg·m².
+pub const THESIS_TOP_INERTIA: f64 = 1.554e8 * N_PER_LBF * M_PER_FT;
 /// Table 8 rig stiffness k_θ = 250,000 ft·lbf/rad in N·m/rad.
 pub const THESIS_TOP_STIFFNESS: f64 = 250_000.0 * NM_PER_FTLBF;
 /// Table 8 damping of the collars, 5 lbf·ft·s/ft, in N·s (properly converted).
@@ -266,9 +266,9 @@ pub struct Mode {
     pub frequency_hz: f64,
     /// at the study's f_e (eq. 6.62)
     pub rpm: f64,
-    /// the section holding most of the mode's energy
+    /// the section with the highest energy per unit length: where the mode lives
     pub dominant_section: String,
-    /// that section's share of the energy [-]
+    /// that section's share of the mode's total energy [-]
     pub dominant_energy_share: f64,
 }
 
@@ -380,7 +380,9 @@ pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mod
     let mut rig_modes = Vec::new();
     for w in string.natural_frequencies(w_max) {
         let shape = string.mode_shape(w, 400);
-        let (k, share) = shape.energy_share.iter().enumerate().fold((0, -1.0), |best, (k, &e)| if e > best.1 { (k, e) } else { best });
+        // dominant: the section with the highest energy per unit length (where the mode lives)
+        let k = (0..string.sections.len()).fold(0, |best, k| if shape.energy_share[k] / string.sections[k].length > shape.energy_share[best] / string.sections[best].length { k } else { best });
+        let share = shape.energy_share[k];
         let rpm = rpm_of(w, fe);
         let m = Mode { mode: 0, frequency_hz: w / (2.0 * std::f64::consts::PI), rpm, dominant_section: string.sections[k].name.clone(), dominant_energy_share: share };
         if rpm < RIG_MODE_RPM && shape.top_share >= 0.5 {
