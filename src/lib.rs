@@ -6,4 +6,5 @@
 
 pub mod input;
 pub mod mechanics;
+pub mod scoring;
 pub mod units;

@@ -35,6 +35,9 @@ pub struct StudyFile {
     pub windows: WindowMethod,
     #[serde(default)]
     pub sweeps: SweepsFile,
+    /// Trade-study scoring: criteria file, concept names, weights, method, Monte-Carlo.
+    #[serde(default)]
+    pub scoring: Option<crate::scoring::ScoringFile>,
 }
 
 fn default_gravity() -> String {
