@@ -3,6 +3,7 @@
 
 pub mod mechanics;
 pub mod output;
+pub mod score;
 
 use std::path::PathBuf;
 
@@ -49,6 +50,8 @@ pub enum Command {
     Profile(mechanics::ProfileArgs),
     /// Write an editable copy of the default study and catalogues into DIR.
     Init(mechanics::InitArgs),
+    /// Trade-study scoring (Tables 10–11): ranking, weight stability, Monte-Carlo rank probabilities.
+    Score(score::ScoreArgs),
 }
 
 /// The study a command reads, and how to change it.
@@ -120,5 +123,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Sweep { kind } => mechanics::run_sweep(&kind, units),
         Command::Profile(a) => mechanics::run_profile(&a, units),
         Command::Init(a) => mechanics::run_init(&a),
+        Command::Score(a) => score::run_score(&a),
     }
 }
