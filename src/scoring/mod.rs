@@ -638,10 +638,13 @@ pub fn score(table: &ScoreTable, settings: &ScoreSettings, progress: &(dyn Fn(u6
     let notes_for_scores = scorer.degenerate_note(&weights);
     notes.extend(notes_for_scores);
 
+    // n·wᵢ from the raw weights directly, so equal weights give exactly 1 (Table 11's sums)
+    let raw_sum: f64 = settings.weights.iter().sum();
     let mut totals = vec![0.0; m];
     for (i, row) in table.scores.iter().enumerate() {
+        let scale = settings.weights[i] * n as f64 / raw_sum;
         for (j, s) in row.iter().enumerate() {
-            totals[j] += n as f64 * weights[i] * s;
+            totals[j] += scale * s;
         }
     }
     let averages: Vec<f64> = totals.iter().map(|t| t / n as f64).collect();

@@ -167,7 +167,9 @@ pub fn run(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, progres
     }
     let chunks = settings.samples.div_ceil(CHUNK);
     let done = AtomicU64::new(0);
-    let tally = (0..chunks)
+    // chunk tallies are merged in chunk order, so the sums are bit-for-bit the same
+    // whatever the thread count
+    let tallies: Vec<Tally> = (0..chunks)
         .into_par_iter()
         .map(|c| {
             let t = run_chunk(scorer, base, settings, c);
@@ -175,7 +177,8 @@ pub fn run(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, progres
             progress(done.fetch_add(count, Ordering::Relaxed) + count);
             t
         })
-        .reduce(|| Tally::new(m, n), Tally::merge);
+        .collect();
+    let tally = tallies.into_iter().fold(Tally::new(m, n), Tally::merge);
     let total = settings.samples as f64;
     let rank_probabilities: Vec<Vec<f64>> = (0..m).map(|j| (0..m).map(|r| tally.rank_counts[j * m + r] as f64 / total).collect()).collect();
     let central_weights: Vec<Option<Vec<f64>>> = (0..m)

@@ -63,10 +63,12 @@ pub fn weights_at(base: &[f64], k: usize, t: f64, out: &mut [f64]) {
     }
 }
 
-/// Leader for the weights (ties go to the lower index, as in the ranking).
-fn leader(scorer: &Scorer, weights: &[f64], buf: &mut [f64]) -> usize {
+/// Whether concept `top` is still first (a tie for first counts as still first), and if not,
+/// who leads instead.
+fn challenger(scorer: &Scorer, weights: &[f64], top: usize, buf: &mut [f64]) -> Option<usize> {
     scorer.scores_into(weights, buf);
-    ranking_order(buf)[0]
+    let best_other = (0..buf.len()).filter(|&j| j != top).max_by(|&a, &b| buf[a].total_cmp(&buf[b]).then(b.cmp(&a)))?;
+    (buf[best_other] > buf[top] && !tied(buf[best_other], buf[top])).then_some(best_other)
 }
 
 /// Intervals for every criterion. `weights` are normalised; `raw` the user's raw weights
@@ -146,12 +148,13 @@ pub fn bracketed(scorer: &Scorer, weights: &[f64], k: usize) -> (f64, f64, Optio
     }
     let mut w = vec![0.0; n];
     let mut buf = vec![0.0; m];
-    let mut leader_at = |t: f64| {
-        weights_at(weights, k, t, &mut w);
-        leader(scorer, &w, &mut buf)
-    };
     let t0 = weights[k];
-    let top = leader_at(t0);
+    scorer.scores_into(weights, &mut buf);
+    let top = ranking_order(&buf)[0];
+    let mut challenger_at = |t: f64| {
+        weights_at(weights, k, t, &mut w);
+        challenger(scorer, &w, top, &mut buf)
+    };
     let h = 1.0 / GRID_STEPS as f64;
     // search one direction: returns (limit, who leads beyond it)
     let mut search = |direction: f64| -> (f64, Option<usize>) {
@@ -159,19 +162,18 @@ pub fn bracketed(scorer: &Scorer, weights: &[f64], k: usize) -> (f64, f64, Optio
         let mut inside = t0;
         loop {
             let next = if direction > 0.0 { (inside + h).min(1.0) } else { (inside - h).max(0.0) };
-            let who = leader_at(next);
-            if who != top {
+            if challenger_at(next).is_some() {
                 // bisect between inside (top leads) and next (another leads)
                 let (mut a, mut b) = (inside, next);
                 while (b - a).abs() > BISECTION_TOLERANCE {
                     let mid = 0.5 * (a + b);
-                    if leader_at(mid) == top {
+                    if challenger_at(mid).is_none() {
                         a = mid;
                     } else {
                         b = mid;
                     }
                 }
-                return (0.5 * (a + b), Some(leader_at(b)));
+                return (0.5 * (a + b), challenger_at(b));
             }
             if next == end {
                 return (end, None);
