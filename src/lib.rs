@@ -7,4 +7,5 @@
 pub mod cli;
 pub mod input;
 pub mod mechanics;
+pub mod scoring;
 pub mod units;

@@ -4,6 +4,7 @@
 pub mod mechanics;
 pub mod output;
 pub mod vibration;
+pub mod score;
 
 use std::path::PathBuf;
 
@@ -53,6 +54,8 @@ pub enum Command {
     /// Torsional natural frequencies, resonance-free RPM bands, frequency response and
     /// amplitude along the string (chapter 6, Dareing–Livesay, any number of sections).
     Vibration(vibration::VibrationArgs),
+    /// Trade-study scoring (Tables 10–11): ranking, weight stability, Monte-Carlo rank probabilities.
+    Score(score::ScoreArgs),
 }
 
 /// The study a command reads, and how to change it.
@@ -125,5 +128,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Profile(a) => mechanics::run_profile(&a, units),
         Command::Init(a) => mechanics::run_init(&a),
         Command::Vibration(a) => vibration::run_vibration(&a, units),
+        Command::Score(a) => score::run_score(&a),
     }
 }

@@ -38,6 +38,9 @@ pub struct StudyFile {
     /// Torsional vibration (chapter 6); optional, thesis Table 8 defaults when absent.
     #[serde(default)]
     pub vibration: Option<crate::mechanics::vibration::study::VibrationFile>,
+    /// Trade-study scoring: criteria file, concept names, weights, method, Monte-Carlo.
+    #[serde(default)]
+    pub scoring: Option<crate::scoring::ScoringFile>,
 }
 
 fn default_gravity() -> String {
