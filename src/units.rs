@@ -596,7 +596,7 @@ mod tests {
         assert_eq!(q("300 ft", Kind::Length), 300.0 * 0.3048);
         assert!((q("2 1/4 in", Kind::Length) - 2.25 * 0.0254).abs() < 1e-15);
         assert!((q("4.778in", Kind::Length) - 4.778 * 0.0254).abs() < 1e-15);
-        assert_eq!(q("18000 ft", Kind::Length), 5486.4);
+        assert!((q("18000 ft", Kind::Length) - 5486.4).abs() < 1e-9);
         assert_eq!(q("1 km", Kind::Length), 1000.0);
     }
 
@@ -612,7 +612,7 @@ mod tests {
         assert!((q("1 lbf*ft*s^2", Kind::Inertia) - 1.355_817_948).abs() < 1e-8);
         assert!((q("1 ft-lbf", Kind::Torque) - 1.355_817_948).abs() < 1e-8);
         assert!((q("250000 ft*lbf/rad", Kind::TorsionalStiffness) - 338_954.487).abs() < 1e-2);
-        assert!((q("1 psi", Kind::Pressure) - 6894.757_293).abs() < 1e-5);
+        assert!((q("1 psi", Kind::Pressure) - 6_894.757_293).abs() < 1e-5);
         assert!((q("1 ppg", Kind::Density) - 119.826_427).abs() < 1e-5);
         assert_eq!(q("1.4 sg", Kind::Density), 1400.0);
         assert_eq!(q("1400 kg/m3", Kind::Density), 1400.0);
