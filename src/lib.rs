@@ -4,6 +4,7 @@
 //! Data flows one way: [`input::load`] reads and checks a study, [`mechanics::analyse`]
 //! and the other layers compute serialisable results, renderers only read them.
 
+pub mod concepts;
 pub mod input;
 pub mod mechanics;
 pub mod units;

@@ -53,6 +53,8 @@ pub enum Kind {
     RotationalSpeed,
     /// mass [kg]
     Mass,
+    /// motor speed per unit flow [rad/m³] (a PDM's "speed to flow ratio", e.g. 0.27 rev/gal)
+    SpeedPerFlow,
 }
 
 impl Kind {
@@ -77,6 +79,7 @@ impl Kind {
             Kind::Volume => Dim(3, 0, 0),
             Kind::RotationalSpeed => Dim(0, 0, -1),
             Kind::Mass => Dim(0, 1, 0),
+            Kind::SpeedPerFlow => Dim(-3, 0, 0),
         }
     }
 
@@ -102,6 +105,7 @@ impl Kind {
             Kind::Volume => "a volume such as \"5.57 gal\" or \"0.021 m3\"",
             Kind::RotationalSpeed => "a rotational speed such as \"140 rpm\" or \"14.7 rad/s\"",
             Kind::Mass => "a mass such as \"3500 kg\" or \"7700 lb\"",
+            Kind::SpeedPerFlow => "a speed-to-flow ratio such as \"0.27 rev/gal\" or \"0.07 rev/L\"",
         }
     }
 }
@@ -128,6 +132,7 @@ impl fmt::Display for Kind {
             Kind::Volume => "volume",
             Kind::RotationalSpeed => "rotational speed",
             Kind::Mass => "mass",
+            Kind::SpeedPerFlow => "speed-to-flow ratio (revolutions per volume)",
         };
         f.write_str(s)
     }

@@ -35,6 +35,9 @@ pub struct StudyFile {
     pub windows: WindowMethod,
     #[serde(default)]
     pub sweeps: SweepsFile,
+    /// Settings of the tool concepts (chapter 7–8); every field optional.
+    #[serde(default)]
+    pub concepts: Option<crate::concepts::ConceptsFile>,
 }
 
 fn default_gravity() -> String {

@@ -1,0 +1,565 @@
+//! The downhole PDM tool (thesis section 7.1): N positive displacement motors in parallel or
+//! in series driving a planetary stage, fed by the rig's mud pumps through a continuous
+//! circulation system.
+//!
+//! Motor model (section 7.1.1): torque ∝ differential pressure, speed ∝ flow (optionally
+//! drooping with load). Stack: parallel = same Δp, flow × N; series = same flow, Δp × N.
+//! Planetary stage of ratio i and efficiency η: torque × i × η, speed ÷ i.
+
+use serde::{Deserialize, Serialize};
+
+use super::catalog::{Liner, Motor, Pump};
+use super::Check;
+use crate::units::{M3_PER_GAL, M_PER_IN, PA_PER_PSI};
+
+const RPM: f64 = 2.0 * std::f64::consts::PI / 60.0;
+const GPM: f64 = M3_PER_GAL / 60.0;
+
+/// How the motors share the mud (section 7.1.1).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Arrangement {
+    /// Same differential pressure, flow × N.
+    #[value(name = "parallel")]
+    Parallel,
+    /// Same flow, differential pressure × N.
+    #[value(name = "series")]
+    Series,
+}
+
+impl Arrangement {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Arrangement::Parallel => "parallel",
+            Arrangement::Series => "series",
+        }
+    }
+}
+
+/// Torque of one motor at differential pressure `differential_pressure` [Pa] [N·m]:
+/// proportional to Δp through the catalogue's operational point (section 7.1.1, first bullet).
+pub fn motor_torque(motor: &Motor, differential_pressure: f64) -> f64 {
+    motor.operational_torque * differential_pressure / motor.operational_pressure
+}
+
+/// Speed of one motor [rad/s] at flow `flow` [m³/s] and differential pressure
+/// `differential_pressure` [Pa]: speed-to-flow ratio × flow (section 7.1.1, second bullet),
+/// less the optional droop, a share `speed_droop` of the speed at the operational Δp.
+pub fn motor_speed(motor: &Motor, flow: f64, differential_pressure: f64) -> f64 {
+    motor.speed_per_flow * flow * (1.0 - motor.speed_droop * differential_pressure / motor.operational_pressure)
+}
+
+/// What a motor stack with its planetary stage delivers.
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct ToolOutput {
+    /// output torque at the motors' operational Δp [N·m]
+    pub torque: f64,
+    /// output speed [rad/s]
+    pub speed: f64,
+    /// rated power output of the stack after the gear [W]
+    pub power_capacity: f64,
+    /// flow through one motor [m³/s]
+    pub motor_flow: f64,
+    /// flow the pumps must deliver [m³/s]
+    pub total_flow: f64,
+    /// pressure drop across the tool at the operational Δp, no-load drop included [Pa]
+    pub pressure_drop: f64,
+}
+
+/// Output of `motors` motors in `arrangement` on a planetary stage of ratio `gear_ratio`
+/// [-] (≥ 1) and efficiency `gear_efficiency` [-], each motor at flow `motor_flow` [m³/s]
+/// and loaded to its operational differential pressure (section 7.1.1):
+///
+/// - torque  T = N · T_op · i · η
+/// - speed   n = k · Q · (1 − droop) / i
+/// - power   P = N · P_rated · η
+/// - flow    parallel N · Q, series Q
+/// - Δp_tool parallel Δp_op + Δp_no-load, series N · (Δp_op + Δp_no-load)
+pub fn tool_output(motor: &Motor, motors: u32, arrangement: Arrangement, gear_ratio: f64, gear_efficiency: f64, motor_flow: f64) -> ToolOutput {
+    let n = motors as f64;
+    let dp = motor.operational_pressure;
+    let per_motor_drop = dp + motor.no_load_pressure_drop;
+    let (total_flow, pressure_drop) = match arrangement {
+        Arrangement::Parallel => (n * motor_flow, per_motor_drop),
+        Arrangement::Series => (motor_flow, n * per_motor_drop),
+    };
+    ToolOutput {
+        torque: n * motor_torque(motor, dp) * gear_ratio * gear_efficiency,
+        speed: motor_speed(motor, motor_flow, dp) / gear_ratio,
+        power_capacity: n * motor.operational_power * gear_efficiency,
+        motor_flow,
+        total_flow,
+        pressure_drop,
+    }
+}
+
+/// Flow of `count` pumps with liner `liner` at `spm` strokes per minute [m³/s]:
+/// count · V_stroke · spm / 60 · η_vol (the table's basis: 100 % volumetric efficiency).
+pub fn pump_flow(pump: &Pump, liner: &Liner, spm: f64, count: u32) -> f64 {
+    count as f64 * liner.volume_per_stroke * spm / 60.0 * pump.volumetric_efficiency
+}
+
+/// Input power one pump draws [W] to deliver `flow` [m³/s] at `pressure` [Pa]:
+/// hydraulic power p·Q over the mechanical efficiency (the table's 90 % basis).
+pub fn pump_input_power(pump: &Pump, pressure: f64, flow: f64) -> f64 {
+    pressure * flow / pump.mechanical_efficiency
+}
+
+/// The pumps chosen for a flow and standpipe pressure.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct PumpSetup {
+    pub pump: String,
+    pub count: u32,
+    /// [m]
+    pub liner: f64,
+    pub spm: f64,
+    /// delivered flow, all pumps [m³/s]
+    pub flow: f64,
+    /// [Pa]
+    pub max_pressure: f64,
+    /// input power per pump [W]
+    pub input_power: f64,
+    pub rated_spm: f64,
+    /// [W]
+    pub rated_input_power: f64,
+    /// flow per pump above which the valves wear faster [m³/s]
+    pub valve_life_flow: Option<f64>,
+}
+
+/// How pumps may be chosen.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PumpChoice {
+    /// a fixed pump count, or `None` for the fewest of `available` that work
+    pub count: Option<u32>,
+    pub available: u32,
+    /// a fixed liner diameter [m]
+    pub liner: Option<f64>,
+    /// a fixed pump speed [spm]
+    pub spm: Option<f64>,
+    /// pump speed is rounded up to a multiple of this [spm]
+    pub spm_step: f64,
+}
+
+/// Margins of the four pump checks (flow, pressure, speed, power): capacity/requirement − 1.
+fn pump_margins(setup: &PumpSetup, flow_needed: f64, pressure: f64) -> [f64; 4] {
+    [setup.flow / flow_needed - 1.0, setup.max_pressure / pressure - 1.0, setup.rated_spm / setup.spm - 1.0, setup.rated_input_power / setup.input_power - 1.0]
+}
+
+fn setup_for(pump: &Pump, liner: &Liner, count: u32, spm: f64, pressure: f64) -> PumpSetup {
+    let flow = pump_flow(pump, liner, spm, count);
+    PumpSetup {
+        pump: pump.name.clone(),
+        count,
+        liner: liner.diameter,
+        spm,
+        flow,
+        max_pressure: liner.max_discharge_pressure,
+        input_power: pump_input_power(pump, pressure, flow / count as f64),
+        rated_spm: pump.rated_spm,
+        rated_input_power: pump.rated_input_power,
+        valve_life_flow: pump.valve_life_flow,
+    }
+}
+
+/// Choose pumps for `flow_needed` [m³/s] at standpipe pressure `pressure` [Pa] from `pumps`:
+/// every pump model, count (fixed, or 1..=available) and liner (fixed or every liner), with
+/// the speed (fixed, or the flow needed rounded up to `spm_step`). The choice: a setup that
+/// passes all four checks (flow, pressure, speed, power) with the fewest pumps, then the
+/// largest smallest margin; when none passes, the setup with the largest smallest margin.
+/// Returns the setup and its four margins. Errors when a fixed liner is not in a table.
+pub fn choose_pumps(pumps: &[&Pump], flow_needed: f64, pressure: f64, choice: &PumpChoice) -> Result<(PumpSetup, [f64; 4]), String> {
+    let mut best: Option<(PumpSetup, [f64; 4], (bool, i64, f64))> = None;
+    let counts: Vec<u32> = match choice.count {
+        Some(n) => vec![n],
+        None => (1..=choice.available.max(1)).collect(),
+    };
+    for pump in pumps {
+        let liners: Vec<&Liner> = match choice.liner {
+            Some(d) => vec![pump.liner(d)?],
+            None => pump.liners.iter().collect(),
+        };
+        for &count in &counts {
+            for liner in &liners {
+                let spm = match choice.spm {
+                    Some(s) => s,
+                    None => {
+                        let per_stroke = count as f64 * liner.volume_per_stroke / 60.0 * pump.volumetric_efficiency;
+                        let raw = flow_needed / per_stroke;
+                        ((raw / choice.spm_step) - 1e-9).ceil().max(1.0) * choice.spm_step
+                    }
+                };
+                let setup = setup_for(pump, liner, count, spm, pressure);
+                let m = pump_margins(&setup, flow_needed, pressure);
+                let worst = m.iter().copied().fold(f64::INFINITY, f64::min);
+                let ok = worst >= 0.0;
+                // rank: feasible first, then fewer pumps (feasible only), then the worst margin
+                let key = (ok, if ok { -(count as i64) } else { 0 }, worst);
+                let better = match &best {
+                    None => true,
+                    Some((_, _, k)) => key.0 > k.0 || (key.0 == k.0 && (key.1 > k.1 || (key.1 == k.1 && key.2 > k.2))),
+                };
+                if better {
+                    best = Some((setup, m, key));
+                }
+            }
+        }
+    }
+    best.map(|(s, m, _)| (s, m)).ok_or_else(|| "no pump to choose from".to_string())
+}
+
+/// What the tool must deliver at its install depth (fed by the mechanics core).
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct Requirement {
+    /// torque at the install depth [N·m]
+    pub torque: f64,
+    /// minimum speed [rad/s] (0: no requirement)
+    pub speed: f64,
+}
+
+impl Requirement {
+    /// [W]
+    pub fn power(&self) -> f64 {
+        self.torque * self.speed
+    }
+}
+
+/// A motor stack to evaluate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stack<'a> {
+    pub motor: &'a Motor,
+    pub motors: u32,
+    pub arrangement: Arrangement,
+    pub gear_ratio: f64,
+    pub gear_efficiency: f64,
+    /// flow through each motor [m³/s]
+    pub motor_flow: f64,
+}
+
+/// Limits around the tool that are not the motors' or pumps'.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ToolLimits {
+    /// frictional pressure loss of the rest of the circulating system [Pa]
+    pub circulating_loss: f64,
+    /// make-up torque of the connections above the tool [N·m]
+    pub make_up_torque: f64,
+    /// break-out torque as a share of the make-up torque [-] (section 7.1.2: 0.8–0.9)
+    pub breakout_fraction: f64,
+}
+
+/// Names of the PDM checks, in the order a blocking limit is reported: power first (no gear
+/// ratio or arrangement changes it), then torque and speed (traded by the gear), the
+/// connections above the tool, then the pumps.
+pub const CHECK_NAMES: [&str; 8] = ["power", "output torque", "output speed", "breakout torque", "pump flow", "standpipe pressure", "pump speed", "pump power"];
+
+/// Margins of the eight checks of [`CHECK_NAMES`] (capacity/requirement − 1; +∞ where the
+/// requirement is zero) and the values behind them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Evaluation {
+    output: ToolOutput,
+    standpipe_pressure: f64,
+    margins: [f64; 8],
+}
+
+fn margin(capacity: f64, requirement: f64) -> f64 {
+    if requirement <= 0.0 {
+        f64::INFINITY
+    } else {
+        capacity / requirement - 1.0
+    }
+}
+
+fn evaluate_stack(stack: &Stack, req: &Requirement, limits: &ToolLimits, pump_margins: Option<[f64; 4]>) -> Evaluation {
+    let out = tool_output(stack.motor, stack.motors, stack.arrangement, stack.gear_ratio, stack.gear_efficiency, stack.motor_flow);
+    let pm = pump_margins.unwrap_or([f64::INFINITY; 4]);
+    Evaluation {
+        output: out,
+        standpipe_pressure: out.pressure_drop + limits.circulating_loss,
+        margins: [
+            margin(out.power_capacity, req.power()),
+            margin(out.torque, req.torque),
+            margin(out.speed, req.speed),
+            margin(limits.breakout_fraction * limits.make_up_torque, out.torque),
+            pm[0],
+            pm[1],
+            pm[2],
+            pm[3],
+        ],
+    }
+}
+
+/// One sized configuration: the `stickslip pump-size --json` contract (keep the names).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Sizing {
+    pub motor: String,
+    pub motors: u32,
+    pub arrangement: Arrangement,
+    pub gear_ratio: f64,
+    pub gear_efficiency: f64,
+    pub output_torque_nm: f64,
+    pub output_rpm: f64,
+    pub motor_flow_gpm: f64,
+    pub total_flow_gpm: f64,
+    pub standpipe_pressure_psi: f64,
+    pub pump: String,
+    pub pumps: u32,
+    pub liner_in: f64,
+    pub spm: f64,
+    pub pump_flow_gpm: f64,
+    /// output torque × output speed at the operating point [kW]
+    pub power_kw: f64,
+    pub required_torque_nm: f64,
+    pub required_rpm: f64,
+    pub required_power_kw: f64,
+    /// rated power of the stack after the gear [kW]
+    pub power_capacity_kw: f64,
+    pub feasible: bool,
+    /// the check with the smallest margin: what fails, or what binds first
+    pub limiting_factor: String,
+    /// the smallest margin of all checks
+    pub min_margin: Option<f64>,
+    pub checks: Vec<Check>,
+    pub warnings: Vec<String>,
+}
+
+fn sizing(stack: &Stack, req: &Requirement, limits: &ToolLimits, pumps: &PumpSetup, ev: &Evaluation) -> Sizing {
+    let out = &ev.output;
+    let check = |i: usize, requirement: f64, capacity: f64, unit: &str| Check::new(CHECK_NAMES[i], requirement, capacity, unit);
+    let checks = vec![
+        check(0, req.power() / 1e3, out.power_capacity / 1e3, "kW"),
+        check(1, req.torque, out.torque, "N·m"),
+        check(2, req.speed / RPM, out.speed / RPM, "rpm"),
+        check(3, out.torque, limits.breakout_fraction * limits.make_up_torque, "N·m"),
+        check(4, out.total_flow / GPM, pumps.flow / GPM, "gpm"),
+        check(5, ev.standpipe_pressure / PA_PER_PSI, pumps.max_pressure / PA_PER_PSI, "psi"),
+        check(6, pumps.spm, pumps.rated_spm, "spm"),
+        check(7, pumps.input_power / 1e3, pumps.rated_input_power / 1e3, "kW"),
+    ];
+    let (worst_i, worst) = ev.margins.iter().enumerate().fold((0, f64::INFINITY), |(bi, bm), (i, &m)| if m < bm { (i, m) } else { (bi, bm) });
+    let mut warnings = Vec::new();
+    if let Some(limit) = pumps.valve_life_flow {
+        let per_pump = pumps.flow / pumps.count as f64;
+        if per_pump > limit {
+            warnings.push(format!("{:.0} gpm per pump is over the {:.0} gpm above which the {} table warns of reduced valve life", per_pump / GPM, limit / GPM, pumps.pump));
+        }
+    }
+    if stack.motor_flow > stack.motor.flow_max * (1.0 + 1e-9) || stack.motor_flow < stack.motor.flow_min * (1.0 - 1e-9) {
+        warnings.push(format!("{:.0} gpm per motor is outside the {}'s range", stack.motor_flow / GPM, stack.motor.name));
+    }
+    Sizing {
+        motor: stack.motor.name.clone(),
+        motors: stack.motors,
+        arrangement: stack.arrangement,
+        gear_ratio: stack.gear_ratio,
+        gear_efficiency: stack.gear_efficiency,
+        output_torque_nm: out.torque,
+        output_rpm: out.speed / RPM,
+        motor_flow_gpm: out.motor_flow / GPM,
+        total_flow_gpm: out.total_flow / GPM,
+        standpipe_pressure_psi: ev.standpipe_pressure / PA_PER_PSI,
+        pump: pumps.pump.clone(),
+        pumps: pumps.count,
+        liner_in: pumps.liner / M_PER_IN,
+        spm: pumps.spm,
+        pump_flow_gpm: pumps.flow / GPM,
+        power_kw: out.torque * out.speed / 1e3,
+        required_torque_nm: req.torque,
+        required_rpm: req.speed / RPM,
+        required_power_kw: req.power() / 1e3,
+        power_capacity_kw: out.power_capacity / 1e3,
+        feasible: worst >= 0.0,
+        limiting_factor: CHECK_NAMES[worst_i].to_string(),
+        min_margin: worst.is_finite().then_some(worst),
+        checks,
+        warnings,
+    }
+}
+
+/// Size one given stack: its output, the pumps it needs, and all eight checks.
+pub fn size_stack(stack: &Stack, req: &Requirement, limits: &ToolLimits, pumps: &[&Pump], choice: &PumpChoice) -> Result<Sizing, String> {
+    let out = tool_output(stack.motor, stack.motors, stack.arrangement, stack.gear_ratio, stack.gear_efficiency, stack.motor_flow);
+    let pressure = out.pressure_drop + limits.circulating_loss;
+    let (setup, pm) = choose_pumps(pumps, out.total_flow, pressure, choice)?;
+    let ev = evaluate_stack(stack, req, limits, Some(pm));
+    Ok(sizing(stack, req, limits, &setup, &ev))
+}
+
+/// The design space [`search`] walks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DesignSpace<'a> {
+    pub motors: Vec<&'a Motor>,
+    pub pumps: Vec<&'a Pump>,
+    /// 1..=max_motors
+    pub max_motors: u32,
+    pub arrangements: Vec<Arrangement>,
+    pub gear_ratios: Vec<f64>,
+    pub gear_efficiency: f64,
+    /// motor flows from each motor's minimum to its maximum in this step [m³/s]
+    pub flow_step: f64,
+    /// search only this motor flow [m³/s]
+    pub fixed_flow: Option<f64>,
+    pub pump_choice: PumpChoice,
+}
+
+/// How often a check fails over the design space, and its best margin.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct CheckTally {
+    pub name: String,
+    pub failed_by: usize,
+    pub best_margin: Option<f64>,
+}
+
+/// The result of a design-space search.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Search {
+    pub evaluated: usize,
+    pub feasible: usize,
+    /// the best feasible configurations, best first (by smallest margin)
+    pub ranked: Vec<Sizing>,
+    /// the best configuration, or the closest to feasible when none is
+    pub best: Sizing,
+    /// when nothing is feasible: the check every configuration fails (power first)
+    pub limiting_factor: Option<String>,
+    /// a sentence saying why nothing is feasible
+    pub reason: Option<String>,
+    pub tally: Vec<CheckTally>,
+}
+
+/// Motor flows from `flow_min` to `flow_max` [m³/s] in `step`, both ends included.
+fn flows(motor: &Motor, step: f64) -> Vec<f64> {
+    let mut v = Vec::new();
+    let mut q = motor.flow_min;
+    while q < motor.flow_max - 1e-12 {
+        v.push(q);
+        q += step;
+    }
+    v.push(motor.flow_max);
+    if !v.iter().any(|&x| (x - motor.operating_flow).abs() < 1e-12) {
+        v.push(motor.operating_flow);
+    }
+    v
+}
+
+/// Search motor model, count, arrangement, gear ratio and motor flow; for each, choose the
+/// pumps. Lists the feasible configurations ranked by their smallest margin (at most
+/// `keep`), or names the limit that makes every configuration infeasible.
+pub fn search(space: &DesignSpace, req: &Requirement, limits: &ToolLimits, keep: usize) -> Result<Search, String> {
+    if space.motors.is_empty() || space.pumps.is_empty() || space.gear_ratios.is_empty() || space.arrangements.is_empty() || space.max_motors == 0 {
+        return Err("the design space is empty (no motor, pump, gear ratio or arrangement)".into());
+    }
+    let mut evaluated = 0usize;
+    let mut failed = [0usize; 8];
+    let mut best_margin = [f64::NEG_INFINITY; 8];
+    // (worst margin, stack, setup, evaluation); kept sorted descending, feasible only
+    type Entry<'m> = (f64, Stack<'m>, PumpSetup, Evaluation);
+    let mut feasible: Vec<Entry> = Vec::new();
+    let mut feasible_count = 0usize;
+    let mut closest: Option<Entry> = None;
+    for &motor in &space.motors {
+        let qs = match space.fixed_flow {
+            Some(q) => vec![q],
+            None => flows(motor, space.flow_step),
+        };
+        for q in qs {
+            for n in 1..=space.max_motors {
+                for &arrangement in &space.arrangements {
+                    // the pumps do not depend on the gear ratio
+                    let probe = tool_output(motor, n, arrangement, 1.0, space.gear_efficiency, q);
+                    let pressure = probe.pressure_drop + limits.circulating_loss;
+                    let (setup, pm) = choose_pumps(&space.pumps, probe.total_flow, pressure, &space.pump_choice)?;
+                    for &i in &space.gear_ratios {
+                        let stack = Stack { motor, motors: n, arrangement, gear_ratio: i, gear_efficiency: space.gear_efficiency, motor_flow: q };
+                        let ev = evaluate_stack(&stack, req, limits, Some(pm));
+                        evaluated += 1;
+                        let mut worst = f64::INFINITY;
+                        for (k, &m) in ev.margins.iter().enumerate() {
+                            if m < 0.0 {
+                                failed[k] += 1;
+                            }
+                            best_margin[k] = best_margin[k].max(m);
+                            worst = worst.min(m);
+                        }
+                        if worst >= 0.0 {
+                            feasible_count += 1;
+                            if feasible.len() < keep || feasible.last().is_some_and(|e| worst > e.0) {
+                                let pos = feasible.partition_point(|e| e.0 >= worst);
+                                feasible.insert(pos, (worst, stack.clone(), setup.clone(), ev));
+                                feasible.truncate(keep.max(1));
+                            }
+                        } else if closest.as_ref().is_none_or(|e| worst > e.0) {
+                            closest = Some((worst, stack, setup.clone(), ev));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let ranked: Vec<Sizing> = feasible.iter().map(|(_, s, p, ev)| sizing(s, req, limits, p, ev)).collect();
+    let tally: Vec<CheckTally> = (0..8)
+        .map(|k| CheckTally { name: CHECK_NAMES[k].to_string(), failed_by: failed[k], best_margin: best_margin[k].is_finite().then_some(best_margin[k]) })
+        .collect();
+    let (best, limiting_factor, reason) = match ranked.first() {
+        Some(b) => (b.clone(), None, None),
+        None => {
+            let (_, s, p, ev) = closest.ok_or("the design space is empty")?;
+            let best = sizing(&s, req, limits, &p, &ev);
+            let everywhere: Vec<usize> = (0..8).filter(|&k| failed[k] == evaluated).collect();
+            let (name, reason) = match everywhere.first() {
+                Some(&k) => {
+                    let mut text = format!("every one of the {evaluated} configurations fails the {} check: {}", CHECK_NAMES[k], explain(k, space, req, limits, &best_margin));
+                    let others: Vec<&str> = everywhere[1..].iter().map(|&j| CHECK_NAMES[j]).collect();
+                    if !others.is_empty() {
+                        text.push_str(&format!("; every configuration also fails: {}", others.join(", ")));
+                    }
+                    (CHECK_NAMES[k].to_string(), text)
+                }
+                None => {
+                    let k = (0..8).max_by_key(|&k| failed[k]).unwrap_or(0);
+                    (
+                        CHECK_NAMES[k].to_string(),
+                        format!(
+                            "no single check fails everywhere, but no configuration passes all of them; the {} check fails most often ({} of {evaluated})",
+                            CHECK_NAMES[k], failed[k]
+                        ),
+                    )
+                }
+            };
+            (best, Some(name), Some(reason))
+        }
+    };
+    Ok(Search { evaluated, feasible: feasible_count, ranked, best, limiting_factor, reason, tally })
+}
+
+/// Why check `k` cannot pass anywhere, with numbers.
+fn explain(k: usize, space: &DesignSpace, req: &Requirement, limits: &ToolLimits, best: &[f64; 8]) -> String {
+    let best_of = |k: usize| if best[k].is_finite() { format!("{:+.1} %", best[k] * 100.0) } else { "n/a".into() };
+    match k {
+        0 => {
+            let per_motor = space.motors.iter().map(|m| m.operational_power).fold(0.0, f64::max);
+            format!(
+                "the tool must deliver {:.0} kW ({:.0} N·m at {:.1} rpm), but at most {} motors of {:.0} kW give {:.0} kW (best margin {}); no gear ratio or arrangement changes power",
+                req.power() / 1e3,
+                req.torque,
+                req.speed / RPM,
+                space.max_motors,
+                per_motor / 1e3,
+                space.max_motors as f64 * per_motor * space.gear_efficiency / 1e3,
+                best_of(0)
+            )
+        }
+        1 => format!("{:.0} N·m is needed (best margin {})", req.torque, best_of(1)),
+        2 => {
+            let fastest = space.motors.iter().map(|m| m.speed_per_flow * m.flow_max).fold(0.0, f64::max);
+            format!("{:.1} rpm is needed but the fastest motor turns {:.1} rpm at its maximum flow and the gear only slows it (best margin {})", req.speed / RPM, fastest / RPM, best_of(2))
+        }
+        3 => format!(
+            "the tool's reaction torque exceeds {:.0} % of the {:.0} N·m make-up torque of the connections above it (best margin {})",
+            limits.breakout_fraction * 100.0,
+            limits.make_up_torque,
+            best_of(3)
+        ),
+        4 => format!("the pumps cannot deliver the flow (best margin {})", best_of(4)),
+        5 => format!("the standpipe pressure exceeds every liner's rating (best margin {})", best_of(5)),
+        6 => format!("the pumps would run over their rated speed (best margin {})", best_of(6)),
+        _ => format!("the pumps would draw more than their rated input power (best margin {})", best_of(7)),
+    }
+}

@@ -1,0 +1,125 @@
+//! The rotating iron roughneck (thesis section 7.3): barrel slips in the kelly bushing turn
+//! the string from the RKB while a torque tong locked to them breaks out and makes up the
+//! connection, so the string never stops.
+
+use serde::Serialize;
+
+use super::Check;
+
+const RPM: f64 = 2.0 * std::f64::consts::PI / 60.0;
+
+/// Settings of the rotating IRN (SI).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct IrnSettings {
+    /// [rad/s]
+    pub rkb_max_speed: f64,
+    /// [N·m]
+    pub rkb_max_torque: f64,
+    /// [W]
+    pub rkb_power: f64,
+    /// [N·m]
+    pub tong_make_up: f64,
+    /// [N·m]
+    pub tong_break_out: f64,
+    /// top-drive speed below/above the RKB to spin the stand out/in [rad/s] (thesis: 20 rpm)
+    pub spin_speed_difference: f64,
+    /// turns to spin a connection out or in [-]
+    pub thread_turns: f64,
+    /// [rad/s]
+    pub top_drive_max_speed: f64,
+    /// [kg]
+    pub mass: f64,
+    /// one-off installation on the drill floor [s]
+    pub installation: f64,
+}
+
+/// One step of the connection sequence (section 7.3, tripping out then back in).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Step {
+    pub step: String,
+    pub top_drive_rpm: Option<f64>,
+    pub rkb_rpm: f64,
+    /// how long it takes [s]; `None` where the step is the conventional one, unchanged
+    pub duration_s: Option<f64>,
+    /// time this step adds to a conventional connection [s]
+    pub added_s: f64,
+}
+
+/// Time [s] to spin a connection `turns` turns out or in with a speed difference
+/// `speed_difference` [rad/s] between top drive and RKB: turns / Δn.
+pub fn spin_time(turns: f64, speed_difference: f64) -> f64 {
+    if speed_difference <= 0.0 {
+        f64::INFINITY
+    } else {
+        turns * 2.0 * std::f64::consts::PI / speed_difference
+    }
+}
+
+/// The timed sequence of section 7.3 at operating speed `speed` [rad/s]. `transition` [s]
+/// (seamless top drive ↔ RKB hand-over, Table 10: 5 s each stand) and `make_up` [s] (rotating
+/// tong make-up, Table 10: 10 s each stand) are the added time; the other steps are the
+/// conventional ones.
+pub fn sequence(settings: &IrnSettings, speed: f64, transition: f64, make_up: f64) -> Vec<Step> {
+    let n = speed / RPM;
+    let dn = settings.spin_speed_difference / RPM;
+    let spin = spin_time(settings.thread_turns, settings.spin_speed_difference);
+    let s = |step: &str, td: Option<f64>, duration: Option<f64>, added: f64| Step { step: step.to_string(), top_drive_rpm: td, rkb_rpm: n, duration_s: duration, added_s: added };
+    vec![
+        s("top drive rotation", Some(n), None, 0.0),
+        s("spin up RKB and barrel to the top-drive speed (seamless transition)", Some(n), Some(transition / 2.0), transition / 2.0),
+        s("set slips, decrease hook load", Some(n), None, 0.0),
+        s("break out the upper stand with the rotating tong", Some(n), None, 0.0),
+        s("slow the top drive to unscrew the stand", Some(n - dn), Some(spin), 0.0),
+        s("rack the stand back, return the top drive", None, None, 0.0),
+        s("spin the top drive up to the RKB speed (seamless transition)", Some(n), Some(transition / 2.0), transition / 2.0),
+        s("speed the top drive up to stab and spin in", Some(n + dn), Some(spin), 0.0),
+        s("match speeds and make up with the rotating tong", Some(n), Some(make_up), make_up),
+        s("increase hook load, pull slips", Some(n), None, 0.0),
+    ]
+}
+
+/// The rotating IRN evaluated for one study.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct RotatingIrnResult {
+    pub operating_rpm: f64,
+    pub rkb_torque_nm: f64,
+    pub rkb_power_kw: f64,
+    pub spin_speed_difference_rpm: f64,
+    pub spin_time_s: f64,
+    pub mass_kg: f64,
+    pub installation_hours: f64,
+    pub sequence: Vec<Step>,
+    pub added_seconds_per_connection: f64,
+    pub checks: Vec<Check>,
+}
+
+/// Evaluate the rotating IRN: RKB speed against the minimum RPM `min_speed` [rad/s], RKB
+/// torque and power against the surface torque `surface_torque` [N·m], the tong against the
+/// connection's make-up torque `make_up_torque` [N·m] (break-out sized for the full MUT,
+/// which covers the 80–90 % of section 7.1.2), and the top drive's speed for the spin-in.
+pub fn evaluate(settings: &IrnSettings, surface_torque: f64, min_speed: f64, make_up_torque: f64, transition: f64, make_up: f64) -> RotatingIrnResult {
+    let speed = min_speed;
+    let seq = sequence(settings, speed, transition, make_up);
+    let added: f64 = seq.iter().map(|s| s.added_s).sum();
+    let power = surface_torque * speed;
+    let checks = vec![
+        Check::new("RKB speed", speed / RPM, settings.rkb_max_speed / RPM, "rpm"),
+        Check::new("RKB torque", surface_torque, settings.rkb_max_torque, "N·m"),
+        Check::new("RKB power", power / 1e3, settings.rkb_power / 1e3, "kW"),
+        Check::new("tong make-up", make_up_torque, settings.tong_make_up, "N·m"),
+        Check::new("tong break-out", make_up_torque, settings.tong_break_out, "N·m"),
+        Check::new("top drive spin-in speed", (speed + settings.spin_speed_difference) / RPM, settings.top_drive_max_speed / RPM, "rpm"),
+    ];
+    RotatingIrnResult {
+        operating_rpm: speed / RPM,
+        rkb_torque_nm: surface_torque,
+        rkb_power_kw: power / 1e3,
+        spin_speed_difference_rpm: settings.spin_speed_difference / RPM,
+        spin_time_s: spin_time(settings.thread_turns, settings.spin_speed_difference),
+        mass_kg: settings.mass,
+        installation_hours: settings.installation / 3600.0,
+        sequence: seq,
+        added_seconds_per_connection: added,
+        checks,
+    }
+}
