@@ -1,6 +1,7 @@
 //! Command-line interface: argument parsing, output formatting and exit codes. The library
 //! does the work; this module only loads, calls, prints and writes.
 
+pub mod concepts;
 pub mod mechanics;
 pub mod output;
 
@@ -49,6 +50,14 @@ pub enum Command {
     Profile(mechanics::ProfileArgs),
     /// Write an editable copy of the default study and catalogues into DIR.
     Init(mechanics::InitArgs),
+    /// The three tool concepts (chapter 7): requirement, capacity, margin, pass/fail, and
+    /// connection time and cost per trip (chapter 8).
+    Concepts(concepts::ConceptsArgs),
+    /// Size the PDM tool and its mud pumps: a fixed stack (--motors N --ratio I) or a search
+    /// of the design space over the catalogues.
+    PumpSize(concepts::PumpSizeArgs),
+    /// Show the motor or pump catalogue.
+    Catalog(concepts::CatalogCmdArgs),
 }
 
 /// The study a command reads, and how to change it.
@@ -120,5 +129,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Sweep { kind } => mechanics::run_sweep(&kind, units),
         Command::Profile(a) => mechanics::run_profile(&a, units),
         Command::Init(a) => mechanics::run_init(&a),
+        Command::Concepts(a) => concepts::run_concepts(&a),
+        Command::PumpSize(a) => concepts::run_pump_size(&a),
+        Command::Catalog(a) => concepts::run_catalog(&a),
     }
 }

@@ -151,7 +151,7 @@ impl Pump {
     /// The liner of diameter `diameter` [m] (within 0.001 in), or an error listing the table.
     pub fn liner(&self, diameter: f64) -> Result<&Liner, String> {
         self.liners.iter().find(|l| (l.diameter - diameter).abs() < 0.001 * crate::units::M_PER_IN).ok_or_else(|| {
-            let list: Vec<String> = self.liners.iter().map(|l| format!("{}", l.diameter / crate::units::M_PER_IN)).collect();
+            let list: Vec<String> = self.liners.iter().map(|l| format!("{}", (l.diameter / crate::units::M_PER_IN * 1000.0).round() / 1000.0)).collect();
             format!("the {} has no {:.3} in liner (its liners: {} in)", self.name, diameter / crate::units::M_PER_IN, list.join(", "))
         })
     }

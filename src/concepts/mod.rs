@@ -431,6 +431,8 @@ pub struct Requirements {
     /// torque at the PDM tool's install depth [N·m] (thesis basis, hoisting)
     pub torque_at_install_depth_nm: f64,
     pub surface_torque_nm: f64,
+    /// surface torque of pure off-bottom rotation (static normal forces) [N·m], for comparison
+    pub surface_torque_rotating_nm: f64,
     /// the speed the tools must hold [rpm] (the minimum RPM for T1 unless overridden)
     pub required_rpm: f64,
     /// torque at the install depth × required speed [kW]
@@ -547,6 +549,7 @@ pub fn requirement(study: &Study, mech: &MechanicsResult, s: &ConceptSettings) -
             install_depth_m: s.pdm.install_depth,
             torque_at_install_depth_nm: torque,
             surface_torque_nm: s.required_torque.unwrap_or(mech.surface_torque_nm),
+            surface_torque_rotating_nm: mech.surface_torque_rotating_nm,
             required_rpm: speed / RPM,
             power_kw: torque * speed / 1e3,
             twist_rad: mech.twist_rad,
@@ -604,7 +607,7 @@ pub fn size_pdm_tool(cat: &Catalogs, s: &ConceptSettings, req: &Requirement, ori
     let choice = PumpChoice { count: s.pdm.pumps, available: s.pdm.pumps_available.max(s.pdm.pumps.unwrap_or(1)), liner: s.pdm.liner, spm: s.pdm.spm, spm_step: s.pdm.spm_step };
     if let Some(d) = s.pdm.liner {
         for p in &pumps {
-            p.liner(d).map_err(|m| c.field_error("concepts.pdm_tool.liner", format!("{:.3} in", d / crate::units::M_PER_IN), m))?;
+            p.liner(d).map_err(|m| c.field_error("concepts.pdm_tool.liner (--liner)", format!("{:.3} in", d / crate::units::M_PER_IN), m))?;
         }
     }
     match (s.pdm.motors, s.pdm.gear_ratio) {
@@ -615,7 +618,7 @@ pub fn size_pdm_tool(cat: &Catalogs, s: &ConceptSettings, req: &Requirement, ori
                 let gpm = |q: f64| q / crate::units::M3_PER_GAL * 60.0;
                 return Err(c
                     .field_error(
-                        "concepts.pdm_tool.flow",
+                        "concepts.pdm_tool.flow (--flow)",
                         format!("{:.0} gpm", gpm(flow)),
                         format!("is outside the {}'s flow range {:.0} to {:.0} gpm (an error, not clamped: the data sheet says nothing outside it)", motor.name, gpm(motor.flow_min), gpm(motor.flow_max)),
                     )
@@ -635,7 +638,7 @@ pub fn size_pdm_tool(cat: &Catalogs, s: &ConceptSettings, req: &Requirement, ori
                 // a fixed flow must fit every motor searched
                 for m in &motors {
                     if q < m.flow_min * (1.0 - 1e-9) || q > m.flow_max * (1.0 + 1e-9) {
-                        return Err(c.field_error("concepts.pdm_tool.flow", format!("{:.0} gpm", q / crate::units::M3_PER_GAL * 60.0), format!("is outside the {}'s flow range", m.name)).into());
+                        return Err(c.field_error("concepts.pdm_tool.flow (--flow)", format!("{:.0} gpm", q / crate::units::M3_PER_GAL * 60.0), format!("is outside the {}'s flow range", m.name)).into());
                     }
                 }
             }
@@ -723,7 +726,7 @@ pub fn evaluate_with(study: &Study, mech: &MechanicsResult, cat: &Catalogs, s: &
     let stand_weight = top_section.weight_per_length * stand * study.gravity;
     let mut swivel_settings = s.swivel.clone();
     swivel_settings.operating_speed = Some(operating_speed);
-    let swivel = swivel_sub::evaluate(&swivel_settings, interval.clone(), stand, stand_weight, mech.surface_torque_nm, mech.twist_rad, study.restore_fraction, operating_speed, study.heave.period);
+    let swivel = swivel_sub::evaluate(&swivel_settings, interval.clone(), stand, stand_weight, requirements.surface_torque_nm, mech.twist_rad, study.restore_fraction, operating_speed, study.heave.period);
     let swivel_notes = vec![
         format!(
             "{} subs: one per {:.1} m stand from {:.0} m ({}) to {:.0} m ({}).",
@@ -744,7 +747,7 @@ pub fn evaluate_with(study: &Study, mech: &MechanicsResult, cat: &Catalogs, s: &
     let swivel_concept = concept(SWIVEL_SUB, swivel.checks.clone(), s.connection.swivel_activation + s.connection.transition, connections, s, 0.0, swivel.total_mass_kg, swivel_notes);
 
     // Rotating IRN
-    let irn = rotating_irn::evaluate(&s.irn, mech.surface_torque_nm, operating_speed, s.make_up_torque, s.connection.transition, s.connection.irn_make_up);
+    let irn = rotating_irn::evaluate(&s.irn, requirements.surface_torque_nm, operating_speed, s.make_up_torque, s.connection.transition, s.connection.irn_make_up);
     let irn_notes = vec![
         format!("Spin-out and spin-in at {:.0} rpm speed difference over {:.0} turns take {:.1} s each.", irn.spin_speed_difference_rpm, s.irn.thread_turns, irn.spin_time_s),
         format!("One-off installation on the drill floor: {:.1} h (Table 10), not counted per trip.", irn.installation_hours),

@@ -21,7 +21,15 @@ pub const DEFAULT_STUDY: &str = include_str!("../../concepts/thesis-base.ron");
 pub const DEFAULT_STUDY_LABEL: &str = "embedded default study (concepts/thesis-base.ron)";
 
 /// Files `stickslip init` writes: (relative path, contents).
-pub const EMBEDDED_FILES: &[(&str, &str)] = &[("thesis-base.ron", DEFAULT_STUDY)];
+pub const EMBEDDED_FILES: &[(&str, &str)] = &[
+    ("thesis-base.ron", DEFAULT_STUDY),
+    ("erd-8km.ron", ERD_STUDY),
+    ("catalog/motors.ron", crate::concepts::catalog::MOTORS_RON),
+    ("catalog/pumps.ron", crate::concepts::catalog::PUMPS_RON),
+];
+
+/// The thesis's ERD example well (section 7.1.1: 8 km tangent at 70 deg).
+pub const ERD_STUDY: &str = include_str!("../../concepts/erd-8km.ron");
 
 #[derive(Debug, thiserror::Error)]
 pub enum InputError {
