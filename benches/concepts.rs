@@ -17,18 +17,29 @@ fn design_space_search_base_case(bencher: divan::Bencher) {
     let settings = concepts::settings(&study).unwrap();
     let cat = Catalogs::embedded().unwrap();
     let (req, _) = concepts::requirement(&study, &mech, &settings).unwrap();
-    bencher.bench(|| concepts::size_pdm_tool(divan::black_box(&cat), &settings, &req, "bench", 10).unwrap());
+    bencher.bench(|| {
+        concepts::size_pdm_tool(divan::black_box(&cat), &settings, &req, "bench", 10).unwrap()
+    });
 }
 
 /// A search with many feasible configurations (15 kN·m at 15 rpm), so ranking is exercised.
 #[divan::bench]
 fn design_space_search_feasible(bencher: divan::Bencher) {
-    let study = input::load(Source::Default, &["concepts.required_torque=\"15000 N*m\"".into(), "concepts.required_rpm=\"15 rpm\"".into()]).unwrap();
+    let study = input::load(
+        Source::Default,
+        &[
+            "concepts.required_torque=\"15000 N*m\"".into(),
+            "concepts.required_rpm=\"15 rpm\"".into(),
+        ],
+    )
+    .unwrap();
     let mech = stickslip::mechanics::analyse(&study).unwrap();
     let settings = concepts::settings(&study).unwrap();
     let cat = Catalogs::embedded().unwrap();
     let (req, _) = concepts::requirement(&study, &mech, &settings).unwrap();
-    bencher.bench(|| concepts::size_pdm_tool(divan::black_box(&cat), &settings, &req, "bench", 10).unwrap());
+    bencher.bench(|| {
+        concepts::size_pdm_tool(divan::black_box(&cat), &settings, &req, "bench", 10).unwrap()
+    });
 }
 
 /// Every concept for the base case, mechanics result given (includes the torque profile for

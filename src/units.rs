@@ -115,7 +115,9 @@ impl Kind {
             Kind::Volume => "a volume such as \"5.57 gal\" or \"0.021 m3\"",
             Kind::RotationalSpeed => "a rotational speed such as \"140 rpm\" or \"14.7 rad/s\"",
             Kind::Mass => "a mass such as \"3500 kg\" or \"7700 lb\"",
-            Kind::SpeedPerFlow => "a speed-to-flow ratio such as \"0.27 rev/gal\" or \"0.07 rev/L\"",
+            Kind::SpeedPerFlow => {
+                "a speed-to-flow ratio such as \"0.27 rev/gal\" or \"0.07 rev/L\""
+            }
         }
     }
 }

@@ -6,7 +6,9 @@ use std::process::Command;
 
 use proptest::prelude::*;
 use stickslip::concepts::catalog::{displacement_per_stroke, parse_motors, Catalogs, MOTORS_RON};
-use stickslip::concepts::pdm_tool::{self, Arrangement, DesignSpace, PumpChoice, Requirement, Stack, ToolLimits};
+use stickslip::concepts::pdm_tool::{
+    self, Arrangement, DesignSpace, PumpChoice, Requirement, Stack, ToolLimits,
+};
 use stickslip::concepts::{self, connection};
 use stickslip::input::{self, Source};
 use stickslip::units::{M3_PER_GAL, M_PER_FT, M_PER_IN, PA_PER_PSI};
@@ -29,7 +31,11 @@ fn bin() -> Command {
 
 fn run(args: &[&str]) -> (i32, String, String) {
     let o = bin().args(args).output().unwrap();
-    (o.status.code().unwrap_or(-1), String::from_utf8_lossy(&o.stdout).to_string(), String::from_utf8_lossy(&o.stderr).to_string())
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).to_string(),
+        String::from_utf8_lossy(&o.stderr).to_string(),
+    )
 }
 
 fn erd_path() -> String {
@@ -66,7 +72,11 @@ fn thesis_pump_example_two_12p160_at_80_spm_with_6_75_liners() {
     assert!(close(q / GPM, 892.16, 1e-6), "{}", q / GPM);
     assert!((q / GPM - 892.0).abs() < 0.5);
     // The liner's rating: 3,690 psi; 669 gpm at the rated 120 spm.
-    assert!(close(liner.max_discharge_pressure / PA_PER_PSI, 3690.0, 1e-12));
+    assert!(close(
+        liner.max_discharge_pressure / PA_PER_PSI,
+        3690.0,
+        1e-12
+    ));
     assert!((pdm_tool::pump_flow(p, liner, 120.0, 1) / GPM - 669.0).abs() < 0.5);
 }
 
@@ -76,15 +86,39 @@ fn thesis_example_sized_end_to_end_against_47000_nm() {
     // of section 7.1.1. Torque margin 64,800/47,000 − 1 = 37.87 %; pump flow 892.16/855 − 1.
     let c = cat();
     let m = c.motor(DURAMAX).unwrap();
-    let stack = Stack { motor: m, motors: 3, arrangement: Arrangement::Parallel, gear_ratio: 4.0, gear_efficiency: 1.0, motor_flow: 285.0 * GPM };
-    let req = Requirement { torque: 47_000.0, speed: 0.0 };
-    let limits = ToolLimits { circulating_loss: 2000.0 * PA_PER_PSI, make_up_torque: 59_090.0, breakout_fraction: 0.8 };
-    let choice = PumpChoice { count: Some(2), available: 2, liner: Some(6.75 * M_PER_IN), spm: Some(80.0), spm_step: 1.0 };
+    let stack = Stack {
+        motor: m,
+        motors: 3,
+        arrangement: Arrangement::Parallel,
+        gear_ratio: 4.0,
+        gear_efficiency: 1.0,
+        motor_flow: 285.0 * GPM,
+    };
+    let req = Requirement {
+        torque: 47_000.0,
+        speed: 0.0,
+    };
+    let limits = ToolLimits {
+        circulating_loss: 2000.0 * PA_PER_PSI,
+        make_up_torque: 59_090.0,
+        breakout_fraction: 0.8,
+    };
+    let choice = PumpChoice {
+        count: Some(2),
+        available: 2,
+        liner: Some(6.75 * M_PER_IN),
+        spm: Some(80.0),
+        spm_step: 1.0,
+    };
     let s = pdm_tool::size_stack(&stack, &req, &limits, &[&c.pumps[0]], &choice).unwrap();
     assert_eq!(s.pumps, 2);
     assert!(close(s.pump_flow_gpm, 892.16, 1e-6));
     let torque = s.checks.iter().find(|c| c.name == "output torque").unwrap();
-    assert!(close(torque.margin.unwrap(), 64_800.0 / 47_000.0 - 1.0, 1e-9));
+    assert!(close(
+        torque.margin.unwrap(),
+        64_800.0 / 47_000.0 - 1.0,
+        1e-9
+    ));
     let flow = s.checks.iter().find(|c| c.name == "pump flow").unwrap();
     assert!(close(flow.margin.unwrap(), 892.16 / 855.0 - 1.0, 1e-6));
     // 850 psi tool + 2,000 psi circulating loss = 2,850 psi against the liner's 3,690 psi
@@ -105,10 +139,17 @@ fn pump_table_matches_the_displacement_formula() {
     assert_eq!(p.liners.len(), 10);
     for l in &p.liners {
         let v = displacement_per_stroke(3, l.diameter, 12.0 * M_PER_IN);
-        assert!(close(l.volume_per_stroke, v, 1e-3), "{} in: table {} gal, formula {} gal", l.diameter / M_PER_IN, l.volume_per_stroke / M3_PER_GAL, v / M3_PER_GAL);
+        assert!(
+            close(l.volume_per_stroke, v, 1e-3),
+            "{} in: table {} gal, formula {} gal",
+            l.diameter / M_PER_IN,
+            l.volume_per_stroke / M3_PER_GAL,
+            v / M3_PER_GAL
+        );
     }
     // The table's flow rows (gpm) are volume × spm: 7 1/4 in at 100 spm 643, 4 1/2 in at 40 spm 99.
-    let at = |d: f64, spm: f64| pdm_tool::pump_flow(p, p.liner(d * M_PER_IN).unwrap(), spm, 1) / GPM;
+    let at =
+        |d: f64, spm: f64| pdm_tool::pump_flow(p, p.liner(d * M_PER_IN).unwrap(), spm, 1) / GPM;
     assert!((at(7.25, 100.0) - 643.0).abs() < 0.5);
     assert!((at(4.5, 40.0) - 99.0).abs() < 0.5);
     assert!((at(6.0, 60.0) - 264.0).abs() < 0.5);
@@ -126,28 +167,72 @@ fn breakout_check_with_the_thesis_make_up_torque() {
     // low end 0.8 × 59,090 = 47,272 N·m. The thesis's 64,800 N·m stack: 47,272/64,800 − 1 = −27.05 %.
     let c = cat();
     let m = c.motor(DURAMAX).unwrap();
-    let limits = ToolLimits { circulating_loss: 0.0, make_up_torque: 59_090.0, breakout_fraction: 0.8 };
-    let choice = PumpChoice { count: None, available: 3, liner: None, spm: None, spm_step: 1.0 };
-    let req = Requirement { torque: 40_000.0, speed: 0.0 };
+    let limits = ToolLimits {
+        circulating_loss: 0.0,
+        make_up_torque: 59_090.0,
+        breakout_fraction: 0.8,
+    };
+    let choice = PumpChoice {
+        count: None,
+        available: 3,
+        liner: None,
+        spm: None,
+        spm_step: 1.0,
+    };
+    let req = Requirement {
+        torque: 40_000.0,
+        speed: 0.0,
+    };
     let size = |n: u32| {
-        let stack = Stack { motor: m, motors: n, arrangement: Arrangement::Parallel, gear_ratio: 4.0, gear_efficiency: 1.0, motor_flow: 285.0 * GPM };
+        let stack = Stack {
+            motor: m,
+            motors: n,
+            arrangement: Arrangement::Parallel,
+            gear_ratio: 4.0,
+            gear_efficiency: 1.0,
+            motor_flow: 285.0 * GPM,
+        };
         pdm_tool::size_stack(&stack, &req, &limits, &[&c.pumps[0]], &choice).unwrap()
     };
     let three = size(3);
-    let b = three.checks.iter().find(|c| c.name == "breakout torque").unwrap();
+    let b = three
+        .checks
+        .iter()
+        .find(|c| c.name == "breakout torque")
+        .unwrap();
     assert!(close(b.capacity, 47_272.0, 1e-12));
     assert!(close(b.requirement, 64_800.0, 1e-12));
     assert!(close(b.margin.unwrap(), 47_272.0 / 64_800.0 - 1.0, 1e-12));
     assert!(!b.pass);
     // Two motors: 43,200 N·m, under 47,272 (+9.43 %), and over the 40,000 N·m needed.
     let two = size(2);
-    let b2 = two.checks.iter().find(|c| c.name == "breakout torque").unwrap();
+    let b2 = two
+        .checks
+        .iter()
+        .find(|c| c.name == "breakout torque")
+        .unwrap();
     assert!(b2.pass && close(b2.margin.unwrap(), 47_272.0 / 43_200.0 - 1.0, 1e-12));
     // At 90 % the thesis stack still breaks out: 53,181 < 64,800.
-    let limits90 = ToolLimits { breakout_fraction: 0.9, ..limits };
-    let stack = Stack { motor: m, motors: 3, arrangement: Arrangement::Parallel, gear_ratio: 4.0, gear_efficiency: 1.0, motor_flow: 285.0 * GPM };
+    let limits90 = ToolLimits {
+        breakout_fraction: 0.9,
+        ..limits
+    };
+    let stack = Stack {
+        motor: m,
+        motors: 3,
+        arrangement: Arrangement::Parallel,
+        gear_ratio: 4.0,
+        gear_efficiency: 1.0,
+        motor_flow: 285.0 * GPM,
+    };
     let s90 = pdm_tool::size_stack(&stack, &req, &limits90, &[&c.pumps[0]], &choice).unwrap();
-    assert!(!s90.checks.iter().find(|c| c.name == "breakout torque").unwrap().pass);
+    assert!(
+        !s90.checks
+            .iter()
+            .find(|c| c.name == "breakout torque")
+            .unwrap()
+            .pass
+    );
 }
 
 // ------------------------------------------------------------------ chapter 8 cost
@@ -178,26 +263,62 @@ fn base_case_concepts_swivel_count_and_costs() {
     assert_eq!(r.swivel_sub.subs, 491);
     assert!(close(r.swivel_sub.total_mass_kg, 14_730.0, 1e-12));
     // Torque in the vertical section is the surface torque (22.44 kN·m, Table 2 basis).
-    assert!(close(r.requirements.torque_at_install_depth_nm, mech.surface_torque_nm, 1e-9));
-    assert!(close(r.requirements.torque_at_install_depth_nm, 22_440.0, 0.002));
+    assert!(close(
+        r.requirements.torque_at_install_depth_nm,
+        mech.surface_torque_nm,
+        1e-9
+    ));
+    assert!(close(
+        r.requirements.torque_at_install_depth_nm,
+        22_440.0,
+        0.002
+    ));
     // Swivel: 10 + 5 s; 491 connections × 15 s = 2.046 h, × 500,000/24 = 42,622 USD.
     let sw = r.concept("Swivel sub").unwrap();
     assert_eq!(sw.added_seconds_per_connection, 15.0);
     assert_eq!(sw.connections_per_trip, 491);
     assert!(close(sw.added_hours_per_trip, 491.0 * 15.0 / 3600.0, 1e-12));
-    assert!(close(sw.added_cost_per_trip_usd, 491.0 * 15.0 / 3600.0 / 24.0 * 500_000.0, 1e-12));
-    assert_eq!(r.concept("PDM tool").unwrap().added_seconds_per_connection, 5.0);
-    assert_eq!(r.concept("Rotating IRN").unwrap().added_seconds_per_connection, 15.0);
+    assert!(close(
+        sw.added_cost_per_trip_usd,
+        491.0 * 15.0 / 3600.0 / 24.0 * 500_000.0,
+        1e-12
+    ));
+    assert_eq!(
+        r.concept("PDM tool").unwrap().added_seconds_per_connection,
+        5.0
+    );
+    assert_eq!(
+        r.concept("Rotating IRN")
+            .unwrap()
+            .added_seconds_per_connection,
+        15.0
+    );
     // Swivel budget: restoring 2/3 of the twist at the minimum RPM takes exactly T1 (eq. 5.30
     // turned around), so the stop has T/4 − T1 = 3 − 2.525 = 0.475 s: a 1 s stop does not fit.
     assert!(close(r.swivel_sub.restore_time_s, mech.t1_s.unwrap(), 1e-6));
-    assert!(close(r.swivel_sub.time_to_spare_s, 3.0 - 1.0 - mech.t1_s.unwrap(), 1e-6));
+    assert!(close(
+        r.swivel_sub.time_to_spare_s,
+        3.0 - 1.0 - mech.t1_s.unwrap(),
+        1e-6
+    ));
     // The PDM tool is infeasible, and power says why.
     let pdm = r.concept("PDM tool").unwrap();
     assert!(!pdm.feasible);
-    assert_eq!(r.pdm_tool.search.as_ref().unwrap().limiting_factor.as_deref(), Some("power"));
+    assert_eq!(
+        r.pdm_tool
+            .search
+            .as_ref()
+            .unwrap()
+            .limiting_factor
+            .as_deref(),
+        Some("power")
+    );
     // Rotating IRN: RKB power = 22.44 kN·m × 141.0 rpm = 331 kW.
-    assert!(close(r.rotating_irn.rkb_power_kw, mech.surface_torque_nm * mech.min_rpm_t1.unwrap() * RPM / 1e3, 1e-12));
+    assert!(close(
+        r.rotating_irn.rkb_power_kw,
+        mech.surface_torque_nm * mech.min_rpm_t1.unwrap() * RPM / 1e3,
+        1e-12
+    ));
     assert!(r.concept("Rotating IRN").unwrap().feasible);
 }
 
@@ -206,7 +327,10 @@ fn search_that_finds_nothing_says_power_is_the_limit() {
     // Issue: ~22.4 kN·m at ~140 rpm is over 300 kW, against 47 kW per DuraMax motor; at most 6
     // motors give 282 kW. No gear ratio changes power, so power is reported first.
     let c = cat();
-    let req = Requirement { torque: 22_440.0, speed: 141.0 * RPM };
+    let req = Requirement {
+        torque: 22_440.0,
+        speed: 141.0 * RPM,
+    };
     assert!(req.power() > 300e3);
     let space = DesignSpace {
         motors: c.motors.iter().collect(),
@@ -217,15 +341,28 @@ fn search_that_finds_nothing_says_power_is_the_limit() {
         gear_efficiency: 1.0,
         flow_step: 10.0 * GPM,
         fixed_flow: None,
-        pump_choice: PumpChoice { count: None, available: 3, liner: None, spm: None, spm_step: 1.0 },
+        pump_choice: PumpChoice {
+            count: None,
+            available: 3,
+            liner: None,
+            spm: None,
+            spm_step: 1.0,
+        },
     };
-    let limits = ToolLimits { circulating_loss: 2000.0 * PA_PER_PSI, make_up_torque: 59_090.0, breakout_fraction: 0.8 };
+    let limits = ToolLimits {
+        circulating_loss: 2000.0 * PA_PER_PSI,
+        make_up_torque: 59_090.0,
+        breakout_fraction: 0.8,
+    };
     let s = pdm_tool::search(&space, &req, &limits, 10).unwrap();
     assert_eq!(s.feasible, 0);
     assert!(s.ranked.is_empty());
     assert_eq!(s.limiting_factor.as_deref(), Some("power"));
     let reason = s.reason.unwrap();
-    assert!(reason.contains("power") && reason.contains("282 kW") && reason.contains("47 kW"), "{reason}");
+    assert!(
+        reason.contains("power") && reason.contains("282 kW") && reason.contains("47 kW"),
+        "{reason}"
+    );
     // Speed also fails everywhere: the fastest motor is 0.27 × 315 = 85 rpm < 141 rpm.
     assert!(reason.contains("output speed"), "{reason}");
     let power = s.tally.iter().find(|t| t.name == "power").unwrap();
@@ -239,7 +376,10 @@ fn search_that_finds_nothing_says_power_is_the_limit() {
 fn search_ranks_feasible_configurations_by_margin() {
     // An easy requirement (15 kN·m at 15 rpm = 23.6 kW) has many feasible stacks.
     let c = cat();
-    let req = Requirement { torque: 15_000.0, speed: 15.0 * RPM };
+    let req = Requirement {
+        torque: 15_000.0,
+        speed: 15.0 * RPM,
+    };
     let space = DesignSpace {
         motors: c.motors.iter().collect(),
         pumps: c.pumps.iter().collect(),
@@ -249,9 +389,19 @@ fn search_ranks_feasible_configurations_by_margin() {
         gear_efficiency: 0.97,
         flow_step: 10.0 * GPM,
         fixed_flow: None,
-        pump_choice: PumpChoice { count: None, available: 3, liner: None, spm: None, spm_step: 1.0 },
+        pump_choice: PumpChoice {
+            count: None,
+            available: 3,
+            liner: None,
+            spm: None,
+            spm_step: 1.0,
+        },
     };
-    let limits = ToolLimits { circulating_loss: 2000.0 * PA_PER_PSI, make_up_torque: 59_090.0, breakout_fraction: 0.8 };
+    let limits = ToolLimits {
+        circulating_loss: 2000.0 * PA_PER_PSI,
+        make_up_torque: 59_090.0,
+        breakout_fraction: 0.8,
+    };
     let s = pdm_tool::search(&space, &req, &limits, 10).unwrap();
     assert!(s.feasible > 10);
     assert_eq!(s.ranked.len(), 10);
@@ -276,8 +426,16 @@ fn erd_study_mechanics_beside_the_thesis_47000_nm() {
     let study = input::load(Source::File(std::path::Path::new(&erd_path())), &[]).unwrap();
     let mech = stickslip::mechanics::analyse(&study).unwrap();
     assert!(close(study.total_depth, 10_050.0, 1e-12));
-    assert!(close(mech.surface_torque_rotating_nm, 47_000.0, 0.01), "{}", mech.surface_torque_rotating_nm);
-    assert!(mech.surface_torque_nm > 55_000.0 && mech.surface_torque_nm < 59_000.0, "{}", mech.surface_torque_nm);
+    assert!(
+        close(mech.surface_torque_rotating_nm, 47_000.0, 0.01),
+        "{}",
+        mech.surface_torque_rotating_nm
+    );
+    assert!(
+        mech.surface_torque_nm > 55_000.0 && mech.surface_torque_nm < 59_000.0,
+        "{}",
+        mech.surface_torque_nm
+    );
     let r = concepts::evaluate(&study, &mech, &cat()).unwrap();
     // The file fixes the thesis's stack: 3 × DuraMax, 4:1, 2 pumps, 6 3/4 in, 80 spm.
     let s = &r.pdm_tool.sizing;
@@ -290,7 +448,11 @@ fn erd_study_mechanics_beside_the_thesis_47000_nm() {
     assert!(r.interval.bottom_md_m > 2050.0 && r.interval.bottom_md_m < 10_050.0);
     let x = r.interval.critical_displacement_at_bottom_m.unwrap();
     assert!(x >= 3.0 && x < 3.01, "{x}");
-    let above = stickslip::concepts::swivel_sub::critical_displacement_at(&study, r.interval.bottom_md_m - 1.0).unwrap();
+    let above = stickslip::concepts::swivel_sub::critical_displacement_at(
+        &study,
+        r.interval.bottom_md_m - 1.0,
+    )
+    .unwrap();
     assert!(above < 3.0);
 }
 
@@ -305,7 +467,14 @@ fn a_study_without_a_concepts_section_uses_the_defaults() {
     assert!(close(s.make_up_torque, 59_090.0, 1e-12));
     assert!(close(s.connection.stand_length, 30.0 * M_PER_FT, 1e-12));
     assert_eq!(s.connection.rig_rate_usd_per_day, 500_000.0);
-    assert_eq!((s.connection.transition, s.connection.swivel_activation, s.connection.irn_make_up), (5.0, 10.0, 10.0));
+    assert_eq!(
+        (
+            s.connection.transition,
+            s.connection.swivel_activation,
+            s.connection.irn_make_up
+        ),
+        (5.0, 10.0, 10.0)
+    );
     assert!(s.pdm.motors.is_none() && s.pdm.gear_ratio.is_none());
 }
 
@@ -358,7 +527,12 @@ fn concepts_json_contract() {
     let names: Vec<&str> = list.iter().map(|c| c["name"].as_str().unwrap()).collect();
     assert_eq!(names, ["PDM tool", "Swivel sub", "Rotating IRN"]);
     for c in list {
-        for k in ["added_seconds_per_connection", "connections_per_trip", "added_hours_per_trip", "added_cost_per_trip_usd"] {
+        for k in [
+            "added_seconds_per_connection",
+            "connections_per_trip",
+            "added_hours_per_trip",
+            "added_cost_per_trip_usd",
+        ] {
             assert!(c[k].is_number(), "{k} in {c}");
         }
         for ch in c["checks"].as_array().unwrap() {
@@ -401,7 +575,17 @@ fn pump_size_json_contract_fixed_stack_and_search() {
     assert!((v["output_torque_nm"].as_f64().unwrap() - 64_800.0).abs() < 1e-6);
     assert!((v["liner_in"].as_f64().unwrap() - 6.75).abs() < 1e-9);
     // --motors/--ratio/--flow override the file: 2 motors at 250 gpm on 3:1
-    let (code, out, _) = run(&["pump-size", &erd, "--motors", "2", "--ratio", "3", "--flow", "250 gpm", "--json"]);
+    let (code, out, _) = run(&[
+        "pump-size",
+        &erd,
+        "--motors",
+        "2",
+        "--ratio",
+        "3",
+        "--flow",
+        "250 gpm",
+        "--json",
+    ]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!((v["output_torque_nm"].as_f64().unwrap() - 2.0 * 5400.0 * 3.0).abs() < 1e-6);
@@ -422,7 +606,10 @@ fn human_output_and_catalog_listing() {
     assert!(out.contains("Swivel sub") && out.contains("491 subs") && out.contains("power"));
     let (code, out, _) = run(&["pump-size"]);
     assert_eq!(code, 0);
-    assert!(out.contains("Nothing is feasible") && out.contains("power check"), "{out}");
+    assert!(
+        out.contains("Nothing is feasible") && out.contains("power check"),
+        "{out}"
+    );
     let (code, out, _) = run(&["catalog", "motors"]);
     assert_eq!(code, 0);
     assert!(out.contains(DURAMAX) && out.contains("5400") && out.contains("0.270"));
@@ -442,18 +629,42 @@ fn init_writes_catalogues_and_a_user_motor_can_be_added() {
     let (code, _, err) = run(&["init", dir.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let motors = dir.join("catalog/motors.ron");
-    assert!(motors.exists() && dir.join("catalog/pumps.ron").exists() && dir.join("erd-8km.ron").exists());
+    assert!(
+        motors.exists()
+            && dir.join("catalog/pumps.ron").exists()
+            && dir.join("erd-8km.ron").exists()
+    );
     // add a user motor: a copy of the DuraMax entry under a new name, twice the torque
     let text = std::fs::read_to_string(&motors).unwrap();
-    let start = text.find("        (\n            name: \"Ultra XL/VS 4 3/4 DuraMax\"").unwrap();
+    let start = text
+        .find("        (\n            name: \"Ultra XL/VS 4 3/4 DuraMax\"")
+        .unwrap();
     let end = start + text[start..].find("\n        ),\n").unwrap() + "\n        ),\n".len();
-    let entry = text[start..end].replace("Ultra XL/VS 4 3/4 DuraMax", "My motor").replace("\"5400 N*m\"", "\"10800 N*m\"");
+    let entry = text[start..end]
+        .replace("Ultra XL/VS 4 3/4 DuraMax", "My motor")
+        .replace("\"5400 N*m\"", "\"10800 N*m\"");
     let edited = format!("{}{}{}", &text[..end], entry, &text[end..]);
     std::fs::write(&motors, edited).unwrap();
-    let (code, out, err) = run(&["catalog", "motors", "--motor-catalog", motors.to_str().unwrap()]);
+    let (code, out, err) = run(&[
+        "catalog",
+        "motors",
+        "--motor-catalog",
+        motors.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("My motor") && out.contains("10800"));
-    let (code, out, err) = run(&["pump-size", "--motor-catalog", motors.to_str().unwrap(), "--motor", "My motor", "--motors", "1", "--ratio", "2", "--json"]);
+    let (code, out, err) = run(&[
+        "pump-size",
+        "--motor-catalog",
+        motors.to_str().unwrap(),
+        "--motor",
+        "My motor",
+        "--motors",
+        "1",
+        "--ratio",
+        "2",
+        "--json",
+    ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!((v["output_torque_nm"].as_f64().unwrap() - 21_600.0).abs() < 1e-6);
@@ -473,48 +684,165 @@ fn fails_with(args: &[&str], needles: &[&str]) {
 
 #[test]
 fn motor_with_zero_rev_per_gal_is_rejected() {
-    let bad = MOTORS_RON.replacen("speed_to_flow: \"0.27 rev/gal\"", "speed_to_flow: \"0 rev/gal\"", 1);
+    let bad = MOTORS_RON.replacen(
+        "speed_to_flow: \"0.27 rev/gal\"",
+        "speed_to_flow: \"0 rev/gal\"",
+        1,
+    );
     let e = parse_motors(&bad, "motors.ron").unwrap_err().to_string();
-    assert!(e.contains("motors.0.speed_to_flow") && e.contains("0 rev/gal") && e.contains("greater than zero"), "{e}");
+    assert!(
+        e.contains("motors.0.speed_to_flow")
+            && e.contains("0 rev/gal")
+            && e.contains("greater than zero"),
+        "{e}"
+    );
     let dir = std::env::temp_dir().join(format!("stickslip-bad-motor-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let p = dir.join("motors.ron");
     std::fs::write(&p, bad).unwrap();
-    fails_with(&["catalog", "motors", "--motor-catalog", p.to_str().unwrap()], &["speed_to_flow", "0 rev/gal"]);
-    fails_with(&["concepts", "--motor-catalog", p.to_str().unwrap()], &["speed_to_flow"]);
+    fails_with(
+        &["catalog", "motors", "--motor-catalog", p.to_str().unwrap()],
+        &["speed_to_flow", "0 rev/gal"],
+    );
+    fails_with(
+        &["concepts", "--motor-catalog", p.to_str().unwrap()],
+        &["speed_to_flow"],
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn flow_outside_the_motor_range_is_an_error() {
     // documented: an error, not a clamp (the data sheet says nothing outside 105–315 gpm)
-    fails_with(&["pump-size", "--motors", "3", "--ratio", "4", "--flow", "400 gpm"], &["--flow", "400 gpm", "105 to 315 gpm"]);
-    fails_with(&["pump-size", "--flow", "50 gpm"], &["--flow", "50 gpm", "flow range"]);
-    fails_with(&["pump-size", "--motors", "3", "--ratio", "4", "--flow", "300 psi"], &["--flow", "flow rate"]);
+    fails_with(
+        &[
+            "pump-size",
+            "--motors",
+            "3",
+            "--ratio",
+            "4",
+            "--flow",
+            "400 gpm",
+        ],
+        &["--flow", "400 gpm", "105 to 315 gpm"],
+    );
+    fails_with(
+        &["pump-size", "--flow", "50 gpm"],
+        &["--flow", "50 gpm", "flow range"],
+    );
+    fails_with(
+        &[
+            "pump-size",
+            "--motors",
+            "3",
+            "--ratio",
+            "4",
+            "--flow",
+            "300 psi",
+        ],
+        &["--flow", "flow rate"],
+    );
 }
 
 #[test]
 fn liner_not_in_the_pump_table_is_an_error() {
-    fails_with(&["pump-size", "--motors", "3", "--ratio", "4", "--liner", "6.6 in"], &["liner", "6.600 in", "7.25, 7, 6.75"]);
-    fails_with(&["concepts", "--set", "concepts.pdm_tool.liner=\"8 in\""], &["liner", "8.000 in"]);
+    fails_with(
+        &[
+            "pump-size",
+            "--motors",
+            "3",
+            "--ratio",
+            "4",
+            "--liner",
+            "6.6 in",
+        ],
+        &["liner", "6.600 in", "7.25, 7, 6.75"],
+    );
+    fails_with(
+        &["concepts", "--set", "concepts.pdm_tool.liner=\"8 in\""],
+        &["liner", "8.000 in"],
+    );
 }
 
 #[test]
 fn gear_ratio_below_one_and_bad_efficiency_are_errors() {
-    fails_with(&["pump-size", "--motors", "3", "--ratio", "0.5"], &["--ratio", "0.5", "at least 1"]);
-    fails_with(&["concepts", "--set", "concepts.pdm_tool.gear_ratio=0.8", "--set", "concepts.pdm_tool.motors=3"], &["concepts.pdm_tool.gear_ratio", "0.8", "at least 1"]);
-    fails_with(&["pump-size", "--efficiency", "1.2"], &["--efficiency", "1.2", "(0, 1]"]);
-    fails_with(&["concepts", "--set", "concepts.pdm_tool.gear_efficiency=0"], &["concepts.pdm_tool.gear_efficiency", "(0, 1]"]);
-    fails_with(&["pump-size", "--motors", "3"], &["both `motors` and `gear_ratio`"]);
-    fails_with(&["pump-size", "--motors", "0", "--ratio", "2"], &["--motors", "1 to 64"]);
+    fails_with(
+        &["pump-size", "--motors", "3", "--ratio", "0.5"],
+        &["--ratio", "0.5", "at least 1"],
+    );
+    fails_with(
+        &[
+            "concepts",
+            "--set",
+            "concepts.pdm_tool.gear_ratio=0.8",
+            "--set",
+            "concepts.pdm_tool.motors=3",
+        ],
+        &["concepts.pdm_tool.gear_ratio", "0.8", "at least 1"],
+    );
+    fails_with(
+        &["pump-size", "--efficiency", "1.2"],
+        &["--efficiency", "1.2", "(0, 1]"],
+    );
+    fails_with(
+        &["concepts", "--set", "concepts.pdm_tool.gear_efficiency=0"],
+        &["concepts.pdm_tool.gear_efficiency", "(0, 1]"],
+    );
+    fails_with(
+        &["pump-size", "--motors", "3"],
+        &["both `motors` and `gear_ratio`"],
+    );
+    fails_with(
+        &["pump-size", "--motors", "0", "--ratio", "2"],
+        &["--motors", "1 to 64"],
+    );
 }
 
 #[test]
 fn negative_rig_rate_and_other_bad_settings_are_errors() {
-    fails_with(&["concepts", "--set", "concepts.connection.rig_rate_usd_per_day=-5"], &["concepts.connection.rig_rate_usd_per_day", "-5", "USD per day"]);
-    fails_with(&["concepts", "--set", "concepts.connection.stand_length=\"-30 ft\""], &["concepts.connection.stand_length", "-30 ft"]);
-    fails_with(&["concepts", "--set", "concepts.pdm_tool.install_depth=\"9000 m\""], &["concepts.pdm_tool.install_depth", "deeper than the string"]);
-    fails_with(&["concepts", "--set", "concepts.pdm_tool.motor=\"Nope\"", "--set", "concepts.pdm_tool.motors=2", "--set", "concepts.pdm_tool.gear_ratio=2"], &["no motor `Nope`", "Ultra XL/VS"]);
-    fails_with(&["concepts", "--set", "concepts.breakout_fraction=0"], &["concepts.breakout_fraction"]);
+    fails_with(
+        &[
+            "concepts",
+            "--set",
+            "concepts.connection.rig_rate_usd_per_day=-5",
+        ],
+        &[
+            "concepts.connection.rig_rate_usd_per_day",
+            "-5",
+            "USD per day",
+        ],
+    );
+    fails_with(
+        &[
+            "concepts",
+            "--set",
+            "concepts.connection.stand_length=\"-30 ft\"",
+        ],
+        &["concepts.connection.stand_length", "-30 ft"],
+    );
+    fails_with(
+        &[
+            "concepts",
+            "--set",
+            "concepts.pdm_tool.install_depth=\"9000 m\"",
+        ],
+        &["concepts.pdm_tool.install_depth", "deeper than the string"],
+    );
+    fails_with(
+        &[
+            "concepts",
+            "--set",
+            "concepts.pdm_tool.motor=\"Nope\"",
+            "--set",
+            "concepts.pdm_tool.motors=2",
+            "--set",
+            "concepts.pdm_tool.gear_ratio=2",
+        ],
+        &["no motor `Nope`", "Ultra XL/VS"],
+    );
+    fails_with(
+        &["concepts", "--set", "concepts.breakout_fraction=0"],
+        &["concepts.breakout_fraction"],
+    );
     fails_with(&["concepts", "--set", "concepts.bogus=1"], &["bogus"]);
 }

@@ -26,7 +26,10 @@ pub struct CatalogArgs {
 
 impl CatalogArgs {
     fn load(&self) -> Result<Catalogs, CliError> {
-        Ok(Catalogs::load(self.motor_catalog.as_deref(), self.pump_catalog.as_deref())?)
+        Ok(Catalogs::load(
+            self.motor_catalog.as_deref(),
+            self.pump_catalog.as_deref(),
+        )?)
     }
 }
 
@@ -107,7 +110,9 @@ fn err(e: ConceptError) -> CliError {
     }
 }
 
-fn prepare(study: &StudyArgs) -> Result<(Study, crate::mechanics::MechanicsResult, ConceptSettings), CliError> {
+fn prepare(
+    study: &StudyArgs,
+) -> Result<(Study, crate::mechanics::MechanicsResult, ConceptSettings), CliError> {
     let study = study.load()?;
     let settings = concepts::settings(&study)?;
     let mech = crate::mechanics::analyse(&study).map_err(CliError::Study)?;
@@ -132,7 +137,14 @@ fn num(v: f64, unit: &str) -> String {
 fn checks_table(checks: &[Check]) -> String {
     let mut t = Table::new(["check", "requirement", "capacity", "unit", "margin", "pass"]);
     for c in checks {
-        t.row([c.name.clone(), num(c.requirement, &c.unit), num(c.capacity, &c.unit), c.unit.clone(), margin(c), if c.pass { "yes".into() } else { "NO".into() }]);
+        t.row([
+            c.name.clone(),
+            num(c.requirement, &c.unit),
+            num(c.capacity, &c.unit),
+            c.unit.clone(),
+            margin(c),
+            if c.pass { "yes".into() } else { "NO".into() },
+        ]);
     }
     t.render()
 }
@@ -172,7 +184,16 @@ pub fn run_concepts(a: &ConceptsArgs) -> Result<(), CliError> {
         r.rig_rate_usd_per_day
     );
     for c in &r.concepts {
-        let _ = writeln!(out, "{} — {}", c.name, if c.feasible { "works" } else { "does NOT work as set" });
+        let _ = writeln!(
+            out,
+            "{} — {}",
+            c.name,
+            if c.feasible {
+                "works"
+            } else {
+                "does NOT work as set"
+            }
+        );
         out.push_str(&checks_table(&c.checks));
         let _ = writeln!(
             out,
@@ -184,13 +205,23 @@ pub fn run_concepts(a: &ConceptsArgs) -> Result<(), CliError> {
         }
         out.push('\n');
     }
-    let mut t = Table::new(["step of the rotating-IRN connection (section 7.3)", "top drive rpm", "RKB rpm", "duration s", "added s"]);
+    let mut t = Table::new([
+        "step of the rotating-IRN connection (section 7.3)",
+        "top drive rpm",
+        "RKB rpm",
+        "duration s",
+        "added s",
+    ]);
     for s in &r.rotating_irn.sequence {
         t.row([
             s.step.clone(),
-            s.top_drive_rpm.map(|v| format!("{v:.0}")).unwrap_or_else(|| "—".into()),
+            s.top_drive_rpm
+                .map(|v| format!("{v:.0}"))
+                .unwrap_or_else(|| "—".into()),
             format!("{:.0}", s.rkb_rpm),
-            s.duration_s.map(|v| format!("{v:.1}")).unwrap_or_else(|| "as today".into()),
+            s.duration_s
+                .map(|v| format!("{v:.1}"))
+                .unwrap_or_else(|| "as today".into()),
             format!("{:.1}", s.added_s),
         ]);
     }
@@ -201,11 +232,15 @@ pub fn run_concepts(a: &ConceptsArgs) -> Result<(), CliError> {
 
 /// Apply the pump-size flags to the settings (each checked, naming the flag).
 fn apply_flags(a: &PumpSizeArgs, s: &mut ConceptSettings) -> Result<(), CliError> {
-    let c = Checker { origin: "command line" };
+    let c = Checker {
+        origin: "command line",
+    };
     let p = &mut s.pdm;
     if let Some(n) = a.motors {
         if n == 0 || n > 64 {
-            return Err(c.field_error("--motors", n, "expected 1 to 64 motors").into());
+            return Err(c
+                .field_error("--motors", n, "expected 1 to 64 motors")
+                .into());
         }
         p.motors = Some(n);
     }
@@ -235,7 +270,9 @@ fn apply_flags(a: &PumpSizeArgs, s: &mut ConceptSettings) -> Result<(), CliError
     }
     if let Some(v) = a.spm {
         if !(v.is_finite() && v > 0.0) {
-            return Err(c.field_error("--spm", v, "expected strokes per minute greater than zero").into());
+            return Err(c
+                .field_error("--spm", v, "expected strokes per minute greater than zero")
+                .into());
         }
         p.spm = Some(v);
     }
@@ -252,7 +289,9 @@ fn sizing_line(s: &Sizing) -> [String; 10] {
         format!("{:.0}", s.output_torque_nm),
         format!("{:.1}", s.output_rpm),
         format!("{} x {:.2} in @ {:.0}", s.pumps, s.liner_in, s.spm),
-        s.min_margin.map(|m| format!("{:+.1} %", m * 100.0)).unwrap_or_else(|| "—".into()),
+        s.min_margin
+            .map(|m| format!("{:+.1} %", m * 100.0))
+            .unwrap_or_else(|| "—".into()),
         s.limiting_factor.clone(),
     ]
 }
@@ -263,7 +302,8 @@ pub fn run_pump_size(a: &PumpSizeArgs) -> Result<(), CliError> {
     apply_flags(a, &mut settings)?;
     let cat = a.catalogs.load()?;
     let (req, requirements) = concepts::requirement(&study, &mech, &settings).map_err(err)?;
-    let (sizing, search) = concepts::size_pdm_tool(&cat, &settings, &req, &study.origin, a.top.max(1)).map_err(err)?;
+    let (sizing, search) =
+        concepts::size_pdm_tool(&cat, &settings, &req, &study.origin, a.top.max(1)).map_err(err)?;
     if a.json {
         let mut v = serde_json::to_value(&sizing).map_err(|e| CliError::Internal(e.to_string()))?;
         if let (Some(map), Some(found)) = (v.as_object_mut(), &search) {
@@ -284,14 +324,36 @@ pub fn run_pump_size(a: &PumpSizeArgs) -> Result<(), CliError> {
         println!("{}", to_json(&v)?);
         return Ok(());
     }
-    let mut out = format!("{} — PDM tool and pump sizing\n({})\n\n", study.name, study.origin);
-    let _ = writeln!(out, "Requirement: {:.0} N·m at {:.0} m MD, {:.1} rpm, {:.0} kW ({}).\n", req.torque, requirements.install_depth_m, requirements.required_rpm, requirements.power_kw, requirements.source);
+    let mut out = format!(
+        "{} — PDM tool and pump sizing\n({})\n\n",
+        study.name, study.origin
+    );
+    let _ = writeln!(
+        out,
+        "Requirement: {:.0} N·m at {:.0} m MD, {:.1} rpm, {:.0} kW ({}).\n",
+        req.torque,
+        requirements.install_depth_m,
+        requirements.required_rpm,
+        requirements.power_kw,
+        requirements.source
+    );
     if let Some(found) = &search {
         let _ = writeln!(out, "Searched {} configurations (motor, count, parallel/series, gear ratio, flow; pumps chosen for each): {} feasible.", found.evaluated, found.feasible);
         if let Some(r) = &found.reason {
             let _ = writeln!(out, "Nothing is feasible: {r}.\nClosest configuration:");
         } else {
-            let mut t = Table::new(["motor", "N", "arrangement", "ratio", "gpm/motor", "torque N·m", "rpm", "pumps", "min margin", "binding"]);
+            let mut t = Table::new([
+                "motor",
+                "N",
+                "arrangement",
+                "ratio",
+                "gpm/motor",
+                "torque N·m",
+                "rpm",
+                "pumps",
+                "min margin",
+                "binding",
+            ]);
             for s in &found.ranked {
                 t.row(sizing_line(s));
             }
@@ -305,9 +367,22 @@ pub fn run_pump_size(a: &PumpSizeArgs) -> Result<(), CliError> {
         "{} x {} ({}) on a {:.2}:1 planetary (η = {:.2}): {:.0} N·m at {:.1} rpm ({:.0} kW), {:.0} gpm per motor, {:.0} gpm total, standpipe {:.0} psi.",
         s.motors, s.motor, s.arrangement.as_str(), s.gear_ratio, s.gear_efficiency, s.output_torque_nm, s.output_rpm, s.power_kw, s.motor_flow_gpm, s.total_flow_gpm, s.standpipe_pressure_psi
     );
-    let _ = writeln!(out, "Pumps: {} x {} with {:.3} in liners at {:.0} spm: {:.0} gpm.", s.pumps, s.pump, s.liner_in, s.spm, s.pump_flow_gpm);
+    let _ = writeln!(
+        out,
+        "Pumps: {} x {} with {:.3} in liners at {:.0} spm: {:.0} gpm.",
+        s.pumps, s.pump, s.liner_in, s.spm, s.pump_flow_gpm
+    );
     out.push_str(&checks_table(&s.checks));
-    let _ = writeln!(out, "{} — limiting factor: {}.", if s.feasible { "Feasible" } else { "NOT feasible" }, s.limiting_factor);
+    let _ = writeln!(
+        out,
+        "{} — limiting factor: {}.",
+        if s.feasible {
+            "Feasible"
+        } else {
+            "NOT feasible"
+        },
+        s.limiting_factor
+    );
     for w in &s.warnings {
         let _ = writeln!(out, "warning: {w}");
     }
@@ -326,13 +401,27 @@ pub fn run_catalog(a: &CatalogCmdArgs) -> Result<(), CliError> {
                 println!("{}", to_json(&cat.motors)?);
                 return Ok(());
             }
-            let mut t = Table::new(["motor", "OD in", "flow gpm", "rev/gal", "no-load psi", "op. Δp psi", "op. torque N·m", "power kW", "max Δp psi", "max torque N·m"]);
+            let mut t = Table::new([
+                "motor",
+                "OD in",
+                "flow gpm",
+                "rev/gal",
+                "no-load psi",
+                "op. Δp psi",
+                "op. torque N·m",
+                "power kW",
+                "max Δp psi",
+                "max torque N·m",
+            ]);
             for m in &cat.motors {
                 t.row([
                     m.name.clone(),
                     format!("{:.2}", m.od / M_PER_IN),
                     format!("{:.0}–{:.0}", gpm(m.flow_min), gpm(m.flow_max)),
-                    format!("{:.3}", m.speed_per_flow / (2.0 * std::f64::consts::PI) * M3_PER_GAL),
+                    format!(
+                        "{:.3}",
+                        m.speed_per_flow / (2.0 * std::f64::consts::PI) * M3_PER_GAL
+                    ),
                     format!("{:.0}", psi(m.no_load_pressure_drop)),
                     format!("{:.0}", psi(m.operational_pressure)),
                     format!("{:.0}", m.operational_torque),
@@ -363,14 +452,26 @@ pub fn run_catalog(a: &CatalogCmdArgs) -> Result<(), CliError> {
                     p.volumetric_efficiency,
                     p.valve_life_flow.map(|v| format!(", valve life reduced over {:.0} gpm", gpm(v))).unwrap_or_default()
                 );
-                let mut t = Table::new(["liner in", "gal/stroke", "n·π/4·D²·L gal", "max discharge psi", "gpm at rated spm"]);
+                let mut t = Table::new([
+                    "liner in",
+                    "gal/stroke",
+                    "n·π/4·D²·L gal",
+                    "max discharge psi",
+                    "gpm at rated spm",
+                ]);
                 for l in &p.liners {
                     t.row([
                         format!("{:.3}", l.diameter / M_PER_IN),
                         format!("{:.3}", l.volume_per_stroke / M3_PER_GAL),
-                        format!("{:.3}", displacement_per_stroke(p.cylinders, l.diameter, p.stroke) / M3_PER_GAL),
+                        format!(
+                            "{:.3}",
+                            displacement_per_stroke(p.cylinders, l.diameter, p.stroke) / M3_PER_GAL
+                        ),
                         format!("{:.0}", psi(l.max_discharge_pressure)),
-                        format!("{:.0}", gpm(l.volume_per_stroke * p.rated_spm / 60.0 * p.volumetric_efficiency)),
+                        format!(
+                            "{:.0}",
+                            gpm(l.volume_per_stroke * p.rated_spm / 60.0 * p.volumetric_efficiency)
+                        ),
                     ]);
                 }
                 print!("{}", t.render());

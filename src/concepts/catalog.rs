@@ -150,10 +150,27 @@ pub struct Pump {
 impl Pump {
     /// The liner of diameter `diameter` [m] (within 0.001 in), or an error listing the table.
     pub fn liner(&self, diameter: f64) -> Result<&Liner, String> {
-        self.liners.iter().find(|l| (l.diameter - diameter).abs() < 0.001 * crate::units::M_PER_IN).ok_or_else(|| {
-            let list: Vec<String> = self.liners.iter().map(|l| format!("{}", (l.diameter / crate::units::M_PER_IN * 1000.0).round() / 1000.0)).collect();
-            format!("the {} has no {:.3} in liner (its liners: {} in)", self.name, diameter / crate::units::M_PER_IN, list.join(", "))
-        })
+        self.liners
+            .iter()
+            .find(|l| (l.diameter - diameter).abs() < 0.001 * crate::units::M_PER_IN)
+            .ok_or_else(|| {
+                let list: Vec<String> = self
+                    .liners
+                    .iter()
+                    .map(|l| {
+                        format!(
+                            "{}",
+                            (l.diameter / crate::units::M_PER_IN * 1000.0).round() / 1000.0
+                        )
+                    })
+                    .collect();
+                format!(
+                    "the {} has no {:.3} in liner (its liners: {} in)",
+                    self.name,
+                    diameter / crate::units::M_PER_IN,
+                    list.join(", ")
+                )
+            })
     }
 }
 
@@ -174,12 +191,23 @@ pub struct Catalogs {
 impl Catalogs {
     /// The shipped catalogues.
     pub fn embedded() -> Result<Catalogs, InputError> {
-        Ok(Catalogs { motors: parse_motors(MOTORS_RON, MOTORS_LABEL)?, pumps: parse_pumps(PUMPS_RON, PUMPS_LABEL)? })
+        Ok(Catalogs {
+            motors: parse_motors(MOTORS_RON, MOTORS_LABEL)?,
+            pumps: parse_pumps(PUMPS_RON, PUMPS_LABEL)?,
+        })
     }
 
     /// The shipped catalogues, each replaced by a user file when given.
-    pub fn load(motors: Option<&std::path::Path>, pumps: Option<&std::path::Path>) -> Result<Catalogs, InputError> {
-        let read = |p: &std::path::Path| std::fs::read_to_string(p).map_err(|e| InputError::Io { path: p.display().to_string(), message: e.to_string() });
+    pub fn load(
+        motors: Option<&std::path::Path>,
+        pumps: Option<&std::path::Path>,
+    ) -> Result<Catalogs, InputError> {
+        let read = |p: &std::path::Path| {
+            std::fs::read_to_string(p).map_err(|e| InputError::Io {
+                path: p.display().to_string(),
+                message: e.to_string(),
+            })
+        };
         let motors = match motors {
             Some(p) => parse_motors(&read(p)?, &p.display().to_string())?,
             None => parse_motors(MOTORS_RON, MOTORS_LABEL)?,
@@ -192,32 +220,55 @@ impl Catalogs {
     }
 
     pub fn motor(&self, name: &str) -> Result<&Motor, String> {
-        self.motors.iter().find(|m| m.name.eq_ignore_ascii_case(name)).ok_or_else(|| {
-            let names: Vec<&str> = self.motors.iter().map(|m| m.name.as_str()).collect();
-            format!("no motor `{name}` in the catalogue (it has: {})", names.join(", "))
-        })
+        self.motors
+            .iter()
+            .find(|m| m.name.eq_ignore_ascii_case(name))
+            .ok_or_else(|| {
+                let names: Vec<&str> = self.motors.iter().map(|m| m.name.as_str()).collect();
+                format!(
+                    "no motor `{name}` in the catalogue (it has: {})",
+                    names.join(", ")
+                )
+            })
     }
 
     pub fn pump(&self, name: &str) -> Result<&Pump, String> {
-        self.pumps.iter().find(|m| m.name.eq_ignore_ascii_case(name)).ok_or_else(|| {
-            let names: Vec<&str> = self.pumps.iter().map(|m| m.name.as_str()).collect();
-            format!("no pump `{name}` in the catalogue (it has: {})", names.join(", "))
-        })
+        self.pumps
+            .iter()
+            .find(|m| m.name.eq_ignore_ascii_case(name))
+            .ok_or_else(|| {
+                let names: Vec<&str> = self.pumps.iter().map(|m| m.name.as_str()).collect();
+                format!(
+                    "no pump `{name}` in the catalogue (it has: {})",
+                    names.join(", ")
+                )
+            })
     }
 }
 
 fn syntax(origin: &str, e: ron::error::SpannedError) -> InputError {
-    InputError::Syntax { origin: origin.to_string(), line: e.position.line, column: e.position.col, message: e.code.to_string() }
+    InputError::Syntax {
+        origin: origin.to_string(),
+        line: e.position.line,
+        column: e.position.col,
+        message: e.code.to_string(),
+    }
 }
 
 /// Parse and check a motor catalogue.
 pub fn parse_motors(text: &str, origin: &str) -> Result<Vec<Motor>, InputError> {
-    let file: MotorCatalogFile = crate::input::ron_options().from_str(text).map_err(|e| syntax(origin, e))?;
+    let file: MotorCatalogFile = crate::input::ron_options()
+        .from_str(text)
+        .map_err(|e| syntax(origin, e))?;
     let c = Checker { origin };
     if file.motors.is_empty() {
         return Err(c.invalid("`motors` is empty: give at least one motor"));
     }
-    file.motors.iter().enumerate().map(|(i, m)| check_motor(&c, i, m)).collect()
+    file.motors
+        .iter()
+        .enumerate()
+        .map(|(i, m)| check_motor(&c, i, m))
+        .collect()
 }
 
 fn check_motor(c: &Checker, i: usize, m: &MotorFile) -> Result<Motor, InputError> {
@@ -226,7 +277,11 @@ fn check_motor(c: &Checker, i: usize, m: &MotorFile) -> Result<Motor, InputError
     let flow_min = c.positive(&f("flow_min"), &m.flow_min, Kind::Flow)?;
     let flow_max = c.positive(&f("flow_max"), &m.flow_max, Kind::Flow)?;
     if flow_max <= flow_min {
-        return Err(c.field_error(&f("flow_max"), format!("\"{}\"", m.flow_max), format!("must be larger than flow_min ({})", m.flow_min)));
+        return Err(c.field_error(
+            &f("flow_max"),
+            format!("\"{}\"", m.flow_max),
+            format!("must be larger than flow_min ({})", m.flow_min),
+        ));
     }
     let speed_per_flow = c.quantity(&f("speed_to_flow"), &m.speed_to_flow, Kind::SpeedPerFlow)?;
     if speed_per_flow <= 0.0 {
@@ -235,23 +290,54 @@ fn check_motor(c: &Checker, i: usize, m: &MotorFile) -> Result<Motor, InputError
     let speed_droop = match m.speed_droop {
         Some(d) => {
             if !(d.is_finite() && (0.0..1.0).contains(&d)) {
-                return Err(c.field_error(&f("speed_droop"), d, "expected a share of speed in [0, 1)"));
+                return Err(c.field_error(
+                    &f("speed_droop"),
+                    d,
+                    "expected a share of speed in [0, 1)",
+                ));
             }
             d
         }
         None => 0.0,
     };
-    let no_load_pressure_drop = c.non_negative(&f("no_load_pressure_drop"), &m.no_load_pressure_drop, Kind::Pressure)?;
+    let no_load_pressure_drop = c.non_negative(
+        &f("no_load_pressure_drop"),
+        &m.no_load_pressure_drop,
+        Kind::Pressure,
+    )?;
     let operating_flow = c.positive(&f("operating_flow"), &m.operating_flow, Kind::Flow)?;
     if operating_flow < flow_min * (1.0 - 1e-9) || operating_flow > flow_max * (1.0 + 1e-9) {
-        return Err(c.field_error(&f("operating_flow"), format!("\"{}\"", m.operating_flow), format!("must lie in the motor's flow range {} to {}", m.flow_min, m.flow_max)));
+        return Err(c.field_error(
+            &f("operating_flow"),
+            format!("\"{}\"", m.operating_flow),
+            format!(
+                "must lie in the motor's flow range {} to {}",
+                m.flow_min, m.flow_max
+            ),
+        ));
     }
-    let operational_pressure = c.positive(&f("operational.differential_pressure"), &m.operational.differential_pressure, Kind::Pressure)?;
-    let operational_torque = c.positive(&f("operational.torque"), &m.operational.torque, Kind::Torque)?;
-    let maximum_pressure = c.positive(&f("maximum.differential_pressure"), &m.maximum.differential_pressure, Kind::Pressure)?;
+    let operational_pressure = c.positive(
+        &f("operational.differential_pressure"),
+        &m.operational.differential_pressure,
+        Kind::Pressure,
+    )?;
+    let operational_torque = c.positive(
+        &f("operational.torque"),
+        &m.operational.torque,
+        Kind::Torque,
+    )?;
+    let maximum_pressure = c.positive(
+        &f("maximum.differential_pressure"),
+        &m.maximum.differential_pressure,
+        Kind::Pressure,
+    )?;
     let maximum_torque = c.positive(&f("maximum.torque"), &m.maximum.torque, Kind::Torque)?;
     if maximum_pressure < operational_pressure {
-        return Err(c.field_error(&f("maximum.differential_pressure"), format!("\"{}\"", m.maximum.differential_pressure), "must not be below the operational differential pressure"));
+        return Err(c.field_error(
+            &f("maximum.differential_pressure"),
+            format!("\"{}\"", m.maximum.differential_pressure),
+            "must not be below the operational differential pressure",
+        ));
     }
     let operational_power = match &m.operational.power {
         Some(p) => c.positive(&f("operational.power"), p, Kind::Power)?,
@@ -286,12 +372,18 @@ fn check_motor(c: &Checker, i: usize, m: &MotorFile) -> Result<Motor, InputError
 
 /// Parse and check a pump catalogue.
 pub fn parse_pumps(text: &str, origin: &str) -> Result<Vec<Pump>, InputError> {
-    let file: PumpCatalogFile = crate::input::ron_options().from_str(text).map_err(|e| syntax(origin, e))?;
+    let file: PumpCatalogFile = crate::input::ron_options()
+        .from_str(text)
+        .map_err(|e| syntax(origin, e))?;
     let c = Checker { origin };
     if file.pumps.is_empty() {
         return Err(c.invalid("`pumps` is empty: give at least one pump"));
     }
-    file.pumps.iter().enumerate().map(|(i, p)| check_pump(&c, i, p)).collect()
+    file.pumps
+        .iter()
+        .enumerate()
+        .map(|(i, p)| check_pump(&c, i, p))
+        .collect()
 }
 
 fn check_pump(c: &Checker, i: usize, p: &PumpFile) -> Result<Pump, InputError> {
@@ -300,12 +392,29 @@ fn check_pump(c: &Checker, i: usize, p: &PumpFile) -> Result<Pump, InputError> {
         return Err(c.field_error(&f("cylinders"), 0, "a pump needs at least one cylinder"));
     }
     let stroke = c.positive(&f("stroke"), &p.stroke, Kind::Length)?;
-    let rated_input_power = c.positive(&f("rated_input_power"), &p.rated_input_power, Kind::Power)?;
+    let rated_input_power =
+        c.positive(&f("rated_input_power"), &p.rated_input_power, Kind::Power)?;
     if !(p.rated_spm.is_finite() && p.rated_spm > 0.0) {
-        return Err(c.field_error(&f("rated_spm"), p.rated_spm, "expected a pump speed in strokes per minute greater than zero"));
+        return Err(c.field_error(
+            &f("rated_spm"),
+            p.rated_spm,
+            "expected a pump speed in strokes per minute greater than zero",
+        ));
     }
-    let mechanical_efficiency = c.number_in(&f("mechanical_efficiency"), p.mechanical_efficiency, 0.0, 1.0, true)?;
-    let volumetric_efficiency = c.number_in(&f("volumetric_efficiency"), p.volumetric_efficiency, 0.0, 1.0, true)?;
+    let mechanical_efficiency = c.number_in(
+        &f("mechanical_efficiency"),
+        p.mechanical_efficiency,
+        0.0,
+        1.0,
+        true,
+    )?;
+    let volumetric_efficiency = c.number_in(
+        &f("volumetric_efficiency"),
+        p.volumetric_efficiency,
+        0.0,
+        1.0,
+        true,
+    )?;
     let valve_life_flow = match &p.valve_life_flow {
         Some(t) => Some(c.positive(&f("valve_life_flow"), t, Kind::Flow)?),
         None => None,
@@ -317,8 +426,13 @@ fn check_pump(c: &Checker, i: usize, p: &PumpFile) -> Result<Pump, InputError> {
     for (j, l) in p.liners.iter().enumerate() {
         let g = |name: &str| format!("pumps.{i}.liners.{j}.{name}");
         let diameter = c.positive(&g("diameter"), &l.diameter, Kind::Length)?;
-        let volume_per_stroke = c.positive(&g("volume_per_stroke"), &l.volume_per_stroke, Kind::Volume)?;
-        let max_discharge_pressure = c.positive(&g("max_discharge_pressure"), &l.max_discharge_pressure, Kind::Pressure)?;
+        let volume_per_stroke =
+            c.positive(&g("volume_per_stroke"), &l.volume_per_stroke, Kind::Volume)?;
+        let max_discharge_pressure = c.positive(
+            &g("max_discharge_pressure"),
+            &l.max_discharge_pressure,
+            Kind::Pressure,
+        )?;
         // A tabulated volume far from n·(π/4)·D²·L is a typo (or a wrong unit).
         let v = displacement_per_stroke(p.cylinders, diameter, stroke);
         if (volume_per_stroke / v - 1.0).abs() > 0.05 {
@@ -328,7 +442,11 @@ fn check_pump(c: &Checker, i: usize, p: &PumpFile) -> Result<Pump, InputError> {
                 format!("differs by more than 5 % from {} x (pi/4) x D^2 x stroke = {:.3} gal: check the liner, stroke and unit", p.cylinders, v / M3_PER_GAL),
             ));
         }
-        liners.push(Liner { diameter, volume_per_stroke, max_discharge_pressure });
+        liners.push(Liner {
+            diameter,
+            volume_per_stroke,
+            max_discharge_pressure,
+        });
     }
     Ok(Pump {
         name: p.name.clone(),

@@ -35,9 +35,18 @@ pub struct TripTime {
 }
 
 /// [`TripTime`] for `seconds_per_connection` [s] over `connections` at `rig_rate_usd_per_day`.
-pub fn trip_time(seconds_per_connection: f64, connections: u32, rig_rate_usd_per_day: f64) -> TripTime {
+pub fn trip_time(
+    seconds_per_connection: f64,
+    connections: u32,
+    rig_rate_usd_per_day: f64,
+) -> TripTime {
     let h = added_hours(seconds_per_connection, connections);
-    TripTime { added_seconds_per_connection: seconds_per_connection, connections_per_trip: connections, added_hours_per_trip: h, added_cost_per_trip_usd: cost_usd(h, rig_rate_usd_per_day) }
+    TripTime {
+        added_seconds_per_connection: seconds_per_connection,
+        connections_per_trip: connections,
+        added_hours_per_trip: h,
+        added_cost_per_trip_usd: cost_usd(h, rig_rate_usd_per_day),
+    }
 }
 
 #[cfg(test)]

@@ -17,7 +17,9 @@ use crate::input::{Checker, InputError, Study};
 use crate::mechanics::MechanicsResult;
 use crate::units::Kind;
 use catalog::Catalogs;
-use pdm_tool::{Arrangement, DesignSpace, PumpChoice, Requirement, Search, Sizing, Stack, ToolLimits};
+use pdm_tool::{
+    Arrangement, DesignSpace, PumpChoice, Requirement, Search, Sizing, Stack, ToolLimits,
+};
 use rotating_irn::{IrnSettings, RotatingIrnResult};
 use swivel_sub::{SlipInterval, SwivelSettings, SwivelSubResult};
 
@@ -38,8 +40,19 @@ pub struct Check {
 impl Check {
     /// A check that passes when `requirement` ≤ `capacity` (both in `unit`).
     pub fn new(name: &str, requirement: f64, capacity: f64, unit: &str) -> Check {
-        let margin = if requirement > 0.0 { Some(capacity / requirement - 1.0) } else { None };
-        Check { name: name.to_string(), requirement, capacity, unit: unit.to_string(), margin, pass: requirement <= capacity }
+        let margin = if requirement > 0.0 {
+            Some(capacity / requirement - 1.0)
+        } else {
+            None
+        };
+        Check {
+            name: name.to_string(),
+            requirement,
+            capacity,
+            unit: unit.to_string(),
+            margin,
+            pass: requirement <= capacity,
+        }
     }
 }
 
@@ -267,9 +280,18 @@ pub struct ConceptSettings {
 }
 
 /// Default planetary ratios searched (single planetary stages run ≈ 3–10; 1 = direct drive).
-pub const DEFAULT_GEAR_RATIOS: [f64; 13] = [1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0, 10.0];
+pub const DEFAULT_GEAR_RATIOS: [f64; 13] = [
+    1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0, 10.0,
+];
 
-fn opt_q(c: &Checker, field: &str, v: &Option<String>, kind: Kind, default: &str, positive: bool) -> Result<f64, InputError> {
+fn opt_q(
+    c: &Checker,
+    field: &str,
+    v: &Option<String>,
+    kind: Kind,
+    default: &str,
+    positive: bool,
+) -> Result<f64, InputError> {
     let text = v.as_deref().unwrap_or(default);
     if positive {
         c.positive(field, text, kind)
@@ -278,7 +300,12 @@ fn opt_q(c: &Checker, field: &str, v: &Option<String>, kind: Kind, default: &str
     }
 }
 
-fn opt_some(c: &Checker, field: &str, v: &Option<String>, kind: Kind) -> Result<Option<f64>, InputError> {
+fn opt_some(
+    c: &Checker,
+    field: &str,
+    v: &Option<String>,
+    kind: Kind,
+) -> Result<Option<f64>, InputError> {
     v.as_deref().map(|t| c.positive(field, t, kind)).transpose()
 }
 
@@ -299,31 +326,94 @@ pub fn settings(study: &Study) -> Result<ConceptSettings, InputError> {
 /// Check a `concepts` section read from `origin`.
 pub fn settings_from(file: &ConceptsFile, origin: &str) -> Result<ConceptSettings, InputError> {
     let c = Checker { origin };
-    let make_up_torque = opt_q(&c, "concepts.make_up_torque", &file.make_up_torque, Kind::Torque, "59090 N*m", true)?;
-    let breakout_fraction = c.number_in("concepts.breakout_fraction", file.breakout_fraction.unwrap_or(0.8), 0.0, 1.5, true)?;
+    let make_up_torque = opt_q(
+        &c,
+        "concepts.make_up_torque",
+        &file.make_up_torque,
+        Kind::Torque,
+        "59090 N*m",
+        true,
+    )?;
+    let breakout_fraction = c.number_in(
+        "concepts.breakout_fraction",
+        file.breakout_fraction.unwrap_or(0.8),
+        0.0,
+        1.5,
+        true,
+    )?;
 
     let cf = &file.connection;
     let rig_rate = cf.rig_rate_usd_per_day.unwrap_or(500_000.0);
     if !(rig_rate.is_finite() && rig_rate >= 0.0) {
-        return Err(c.field_error("concepts.connection.rig_rate_usd_per_day", rig_rate, "expected a rig spread rate in USD per day, zero or more (thesis: 500000)"));
+        return Err(c.field_error(
+            "concepts.connection.rig_rate_usd_per_day",
+            rig_rate,
+            "expected a rig spread rate in USD per day, zero or more (thesis: 500000)",
+        ));
     }
     let connection = ConnectionSettings {
-        stand_length: opt_q(&c, "concepts.connection.stand_length", &cf.stand_length, Kind::Length, "30 ft", true)?,
+        stand_length: opt_q(
+            &c,
+            "concepts.connection.stand_length",
+            &cf.stand_length,
+            Kind::Length,
+            "30 ft",
+            true,
+        )?,
         rig_rate_usd_per_day: rig_rate,
-        transition: opt_q(&c, "concepts.connection.transition", &cf.transition, Kind::Time, "5 s", false)?,
-        swivel_activation: opt_q(&c, "concepts.connection.swivel_activation", &cf.swivel_activation, Kind::Time, "10 s", false)?,
-        irn_make_up: opt_q(&c, "concepts.connection.irn_make_up", &cf.irn_make_up, Kind::Time, "10 s", false)?,
+        transition: opt_q(
+            &c,
+            "concepts.connection.transition",
+            &cf.transition,
+            Kind::Time,
+            "5 s",
+            false,
+        )?,
+        swivel_activation: opt_q(
+            &c,
+            "concepts.connection.swivel_activation",
+            &cf.swivel_activation,
+            Kind::Time,
+            "10 s",
+            false,
+        )?,
+        irn_make_up: opt_q(
+            &c,
+            "concepts.connection.irn_make_up",
+            &cf.irn_make_up,
+            Kind::Time,
+            "10 s",
+            false,
+        )?,
     };
 
     let pf = &file.pdm_tool;
-    let gear_efficiency = c.number_in("concepts.pdm_tool.gear_efficiency", pf.gear_efficiency.unwrap_or(1.0), 0.0, 1.0, true)?;
-    let gear_ratio = pf.gear_ratio.map(|i| check_gear_ratio(&c, "concepts.pdm_tool.gear_ratio", i)).transpose()?;
+    let gear_efficiency = c.number_in(
+        "concepts.pdm_tool.gear_efficiency",
+        pf.gear_efficiency.unwrap_or(1.0),
+        0.0,
+        1.0,
+        true,
+    )?;
+    let gear_ratio = pf
+        .gear_ratio
+        .map(|i| check_gear_ratio(&c, "concepts.pdm_tool.gear_ratio", i))
+        .transpose()?;
     let gear_ratios = match &pf.gear_ratios {
         Some(v) => {
             if v.is_empty() {
-                return Err(c.field_error("concepts.pdm_tool.gear_ratios", "[]", "give at least one gear ratio, e.g. [1, 2, 4]"));
+                return Err(c.field_error(
+                    "concepts.pdm_tool.gear_ratios",
+                    "[]",
+                    "give at least one gear ratio, e.g. [1, 2, 4]",
+                ));
             }
-            v.iter().enumerate().map(|(k, &i)| check_gear_ratio(&c, &format!("concepts.pdm_tool.gear_ratios.{k}"), i)).collect::<Result<Vec<_>, _>>()?
+            v.iter()
+                .enumerate()
+                .map(|(k, &i)| {
+                    check_gear_ratio(&c, &format!("concepts.pdm_tool.gear_ratios.{k}"), i)
+                })
+                .collect::<Result<Vec<_>, _>>()?
         }
         None => DEFAULT_GEAR_RATIOS.to_vec(),
     };
@@ -335,16 +425,40 @@ pub fn settings_from(file: &ConceptsFile, origin: &str) -> Result<ConceptSetting
         }
     };
     let spm = match pf.spm {
-        Some(s) if !(s.is_finite() && s > 0.0) => return Err(c.field_error("concepts.pdm_tool.spm", s, "expected a pump speed in strokes per minute greater than zero")),
+        Some(s) if !(s.is_finite() && s > 0.0) => {
+            return Err(c.field_error(
+                "concepts.pdm_tool.spm",
+                s,
+                "expected a pump speed in strokes per minute greater than zero",
+            ))
+        }
         other => other,
     };
     let spm_step = pf.spm_step.unwrap_or(1.0);
     if !(spm_step.is_finite() && spm_step > 0.0) {
-        return Err(c.field_error("concepts.pdm_tool.spm_step", spm_step, "expected a step in strokes per minute greater than zero"));
+        return Err(c.field_error(
+            "concepts.pdm_tool.spm_step",
+            spm_step,
+            "expected a step in strokes per minute greater than zero",
+        ));
     }
     let pdm = PdmSettings {
-        install_depth: opt_q(&c, "concepts.pdm_tool.install_depth", &pf.install_depth, Kind::Length, "100 m", false)?,
-        circulating_loss: opt_q(&c, "concepts.pdm_tool.circulating_loss", &pf.circulating_loss, Kind::Pressure, "2000 psi", false)?,
+        install_depth: opt_q(
+            &c,
+            "concepts.pdm_tool.install_depth",
+            &pf.install_depth,
+            Kind::Length,
+            "100 m",
+            false,
+        )?,
+        circulating_loss: opt_q(
+            &c,
+            "concepts.pdm_tool.circulating_loss",
+            &pf.circulating_loss,
+            Kind::Pressure,
+            "2000 psi",
+            false,
+        )?,
         gear_efficiency,
         motor: pf.motor.clone(),
         motors: count("concepts.pdm_tool.motors", pf.motors)?,
@@ -353,64 +467,206 @@ pub fn settings_from(file: &ConceptsFile, origin: &str) -> Result<ConceptSetting
         flow: opt_some(&c, "concepts.pdm_tool.flow", &pf.flow, Kind::Flow)?,
         max_motors: count("concepts.pdm_tool.max_motors", pf.max_motors)?.unwrap_or(6),
         gear_ratios,
-        flow_step: opt_q(&c, "concepts.pdm_tool.flow_step", &pf.flow_step, Kind::Flow, "10 gpm", true)?,
+        flow_step: opt_q(
+            &c,
+            "concepts.pdm_tool.flow_step",
+            &pf.flow_step,
+            Kind::Flow,
+            "10 gpm",
+            true,
+        )?,
         pump: pf.pump.clone(),
         pumps: count("concepts.pdm_tool.pumps", pf.pumps)?,
-        pumps_available: count("concepts.pdm_tool.pumps_available", pf.pumps_available)?.unwrap_or(3),
+        pumps_available: count("concepts.pdm_tool.pumps_available", pf.pumps_available)?
+            .unwrap_or(3),
         liner: opt_some(&c, "concepts.pdm_tool.liner", &pf.liner, Kind::Length)?,
         spm,
         spm_step,
-        installation_per_run: opt_q(&c, "concepts.pdm_tool.installation_per_run", &pf.installation_per_run, Kind::Time, "10 min", false)?,
-        mass: opt_q(&c, "concepts.pdm_tool.mass", &pf.mass, Kind::Mass, "200 kg", false)?,
+        installation_per_run: opt_q(
+            &c,
+            "concepts.pdm_tool.installation_per_run",
+            &pf.installation_per_run,
+            Kind::Time,
+            "10 min",
+            false,
+        )?,
+        mass: opt_q(
+            &c,
+            "concepts.pdm_tool.mass",
+            &pf.mass,
+            Kind::Mass,
+            "200 kg",
+            false,
+        )?,
     };
 
     let sf = &file.swivel_sub;
-    let bearing_friction = c.number_in("concepts.swivel_sub.bearing_friction", sf.bearing_friction.unwrap_or(0.1), 0.0, 1.0, false)?;
+    let bearing_friction = c.number_in(
+        "concepts.swivel_sub.bearing_friction",
+        sf.bearing_friction.unwrap_or(0.1),
+        0.0,
+        1.0,
+        false,
+    )?;
     let unit_cost = sf.unit_cost_usd.unwrap_or(8000.0);
     if !(unit_cost.is_finite() && unit_cost >= 0.0) {
-        return Err(c.field_error("concepts.swivel_sub.unit_cost_usd", unit_cost, "expected a cost in USD, zero or more"));
+        return Err(c.field_error(
+            "concepts.swivel_sub.unit_cost_usd",
+            unit_cost,
+            "expected a cost in USD, zero or more",
+        ));
     }
     let swivel = SwivelSettings {
         locked_torque_rating: match &sf.locked_torque_rating {
             Some(t) => c.positive("concepts.swivel_sub.locked_torque_rating", t, Kind::Torque)?,
             None => make_up_torque,
         },
-        activation_stop: opt_q(&c, "concepts.swivel_sub.activation_stop", &sf.activation_stop, Kind::Time, "1 s", false)?,
+        activation_stop: opt_q(
+            &c,
+            "concepts.swivel_sub.activation_stop",
+            &sf.activation_stop,
+            Kind::Time,
+            "1 s",
+            false,
+        )?,
         operating_speed: None,
         bearing_friction,
-        bearing_diameter: opt_q(&c, "concepts.swivel_sub.bearing_diameter", &sf.bearing_diameter, Kind::Length, "5 in", true)?,
-        unit_mass: opt_q(&c, "concepts.swivel_sub.unit_mass", &sf.unit_mass, Kind::Mass, "30 kg", false)?,
+        bearing_diameter: opt_q(
+            &c,
+            "concepts.swivel_sub.bearing_diameter",
+            &sf.bearing_diameter,
+            Kind::Length,
+            "5 in",
+            true,
+        )?,
+        unit_mass: opt_q(
+            &c,
+            "concepts.swivel_sub.unit_mass",
+            &sf.unit_mass,
+            Kind::Mass,
+            "30 kg",
+            false,
+        )?,
         unit_cost_usd: unit_cost,
     };
 
     let rf = &file.rotating_irn;
     let thread_turns = rf.thread_turns.unwrap_or(6.0);
     if !(thread_turns.is_finite() && thread_turns > 0.0) {
-        return Err(c.field_error("concepts.rotating_irn.thread_turns", thread_turns, "expected a number of turns greater than zero"));
+        return Err(c.field_error(
+            "concepts.rotating_irn.thread_turns",
+            thread_turns,
+            "expected a number of turns greater than zero",
+        ));
     }
     let irn = IrnSettings {
-        rkb_max_speed: opt_q(&c, "concepts.rotating_irn.rkb_max_speed", &rf.rkb_max_speed, Kind::RotationalSpeed, "250 rpm", true)?,
-        rkb_max_torque: opt_q(&c, "concepts.rotating_irn.rkb_max_torque", &rf.rkb_max_torque, Kind::Torque, "40000 ft*lbf", true)?,
-        rkb_power: opt_q(&c, "concepts.rotating_irn.rkb_power", &rf.rkb_power, Kind::Power, "1000 hp", true)?,
-        tong_make_up: opt_q(&c, "concepts.rotating_irn.tong_make_up", &rf.tong_make_up, Kind::Torque, "80000 ft*lbf", true)?,
-        tong_break_out: opt_q(&c, "concepts.rotating_irn.tong_break_out", &rf.tong_break_out, Kind::Torque, "80000 ft*lbf", true)?,
-        spin_speed_difference: opt_q(&c, "concepts.rotating_irn.spin_speed_difference", &rf.spin_speed_difference, Kind::RotationalSpeed, "20 rpm", true)?,
+        rkb_max_speed: opt_q(
+            &c,
+            "concepts.rotating_irn.rkb_max_speed",
+            &rf.rkb_max_speed,
+            Kind::RotationalSpeed,
+            "250 rpm",
+            true,
+        )?,
+        rkb_max_torque: opt_q(
+            &c,
+            "concepts.rotating_irn.rkb_max_torque",
+            &rf.rkb_max_torque,
+            Kind::Torque,
+            "40000 ft*lbf",
+            true,
+        )?,
+        rkb_power: opt_q(
+            &c,
+            "concepts.rotating_irn.rkb_power",
+            &rf.rkb_power,
+            Kind::Power,
+            "1000 hp",
+            true,
+        )?,
+        tong_make_up: opt_q(
+            &c,
+            "concepts.rotating_irn.tong_make_up",
+            &rf.tong_make_up,
+            Kind::Torque,
+            "80000 ft*lbf",
+            true,
+        )?,
+        tong_break_out: opt_q(
+            &c,
+            "concepts.rotating_irn.tong_break_out",
+            &rf.tong_break_out,
+            Kind::Torque,
+            "80000 ft*lbf",
+            true,
+        )?,
+        spin_speed_difference: opt_q(
+            &c,
+            "concepts.rotating_irn.spin_speed_difference",
+            &rf.spin_speed_difference,
+            Kind::RotationalSpeed,
+            "20 rpm",
+            true,
+        )?,
         thread_turns,
-        top_drive_max_speed: opt_q(&c, "concepts.rotating_irn.top_drive_max_speed", &rf.top_drive_max_speed, Kind::RotationalSpeed, "250 rpm", true)?,
-        mass: opt_q(&c, "concepts.rotating_irn.mass", &rf.mass, Kind::Mass, "1000 kg", false)?,
-        installation: opt_q(&c, "concepts.rotating_irn.installation", &rf.installation, Kind::Time, "4 h", false)?,
+        top_drive_max_speed: opt_q(
+            &c,
+            "concepts.rotating_irn.top_drive_max_speed",
+            &rf.top_drive_max_speed,
+            Kind::RotationalSpeed,
+            "250 rpm",
+            true,
+        )?,
+        mass: opt_q(
+            &c,
+            "concepts.rotating_irn.mass",
+            &rf.mass,
+            Kind::Mass,
+            "1000 kg",
+            false,
+        )?,
+        installation: opt_q(
+            &c,
+            "concepts.rotating_irn.installation",
+            &rf.installation,
+            Kind::Time,
+            "4 h",
+            false,
+        )?,
     };
 
-    let interval_top = file.interval_top.as_deref().map(|t| c.non_negative("concepts.interval_top", t, Kind::Length)).transpose()?;
-    let interval_bottom = opt_some(&c, "concepts.interval_bottom", &file.interval_bottom, Kind::Length)?;
+    let interval_top = file
+        .interval_top
+        .as_deref()
+        .map(|t| c.non_negative("concepts.interval_top", t, Kind::Length))
+        .transpose()?;
+    let interval_bottom = opt_some(
+        &c,
+        "concepts.interval_bottom",
+        &file.interval_bottom,
+        Kind::Length,
+    )?;
     if let (Some(a), Some(b)) = (interval_top, interval_bottom) {
         if b < a {
-            return Err(c.field_error("concepts.interval_bottom", format!("\"{}\"", file.interval_bottom.clone().unwrap_or_default()), "must not be shallower than concepts.interval_top"));
+            return Err(c.field_error(
+                "concepts.interval_bottom",
+                format!("\"{}\"", file.interval_bottom.clone().unwrap_or_default()),
+                "must not be shallower than concepts.interval_top",
+            ));
         }
     }
     Ok(ConceptSettings {
-        required_torque: opt_some(&c, "concepts.required_torque", &file.required_torque, Kind::Torque)?,
-        required_speed: file.required_rpm.as_deref().map(|t| c.non_negative("concepts.required_rpm", t, Kind::RotationalSpeed)).transpose()?,
+        required_torque: opt_some(
+            &c,
+            "concepts.required_torque",
+            &file.required_torque,
+            Kind::Torque,
+        )?,
+        required_speed: file
+            .required_rpm
+            .as_deref()
+            .map(|t| c.non_negative("concepts.required_rpm", t, Kind::RotationalSpeed))
+            .transpose()?,
         make_up_torque,
         breakout_fraction,
         interval_top,
@@ -487,7 +743,9 @@ pub struct ConceptResults {
 impl ConceptResults {
     /// A concept by name ("PDM tool", "Swivel sub", "Rotating IRN"; case-insensitive).
     pub fn concept(&self, name: &str) -> Option<&Concept> {
-        self.concepts.iter().find(|c| c.name.eq_ignore_ascii_case(name))
+        self.concepts
+            .iter()
+            .find(|c| c.name.eq_ignore_ascii_case(name))
     }
 }
 
@@ -520,26 +778,44 @@ pub fn torque_at_depth(study: &Study, md: f64) -> Result<f64, String> {
 }
 
 /// The requirement the PDM tool sees, from the settings or the mechanics core.
-pub fn requirement(study: &Study, mech: &MechanicsResult, s: &ConceptSettings) -> Result<(Requirement, Requirements), ConceptError> {
-    let c = Checker { origin: &study.origin };
+pub fn requirement(
+    study: &Study,
+    mech: &MechanicsResult,
+    s: &ConceptSettings,
+) -> Result<(Requirement, Requirements), ConceptError> {
+    let c = Checker {
+        origin: &study.origin,
+    };
     if s.pdm.install_depth > study.total_depth {
         return Err(c
             .field_error(
                 "concepts.pdm_tool.install_depth",
                 format!("{:.1} m", s.pdm.install_depth),
-                format!("is deeper than the string ({:.1} m): the tool must sit in the string", study.total_depth),
+                format!(
+                    "is deeper than the string ({:.1} m): the tool must sit in the string",
+                    study.total_depth
+                ),
             )
             .into());
     }
     let (torque, source) = match s.required_torque {
         Some(t) => (t, "torque from concepts.required_torque".to_string()),
-        None => (torque_at_depth(study, s.pdm.install_depth).map_err(ConceptError::Model)?, format!("torque from the mechanics core at {:.0} m MD", s.pdm.install_depth)),
+        None => (
+            torque_at_depth(study, s.pdm.install_depth).map_err(ConceptError::Model)?,
+            format!(
+                "torque from the mechanics core at {:.0} m MD",
+                s.pdm.install_depth
+            ),
+        ),
     };
     let (speed, speed_source) = match s.required_speed {
         Some(w) => (w, "speed from concepts.required_rpm".to_string()),
         None => match mech.min_rpm_t1 {
             Some(rpm) => (rpm * RPM, "speed: the minimum RPM for T1".to_string()),
-            None => (0.0, "no minimum RPM (no stick-slip window): no speed requirement".to_string()),
+            None => (
+                0.0,
+                "no minimum RPM (no stick-slip window): no speed requirement".to_string(),
+            ),
         },
     };
     let req = Requirement { torque, speed };
@@ -562,7 +838,11 @@ pub fn requirement(study: &Study, mech: &MechanicsResult, s: &ConceptSettings) -
 
 /// The slip interval: from the kick-off point (first wall contact) to where x_crit reaches
 /// twice the heave amplitude, or TD; each end overridable.
-pub fn slip_interval(study: &Study, mech: &MechanicsResult, s: &ConceptSettings) -> Result<SlipInterval, ConceptError> {
+pub fn slip_interval(
+    study: &Study,
+    mech: &MechanicsResult,
+    s: &ConceptSettings,
+) -> Result<SlipInterval, ConceptError> {
     let (top, top_from) = match s.interval_top {
         Some(t) => (t.min(study.total_depth), "study setting".to_string()),
         None => (mech.kick_off_md_m, "kick-off point".to_string()),
@@ -571,21 +851,54 @@ pub fn slip_interval(study: &Study, mech: &MechanicsResult, s: &ConceptSettings)
         Some(b) => (b.min(study.total_depth), "study setting".to_string(), None),
         None => {
             let limit = study.heave.height; // 2A
-            // shortest string the well and string allow: past the build and the fixed sections
-            let fixed: f64 = study.string.iter().map(|sp| if let crate::mechanics::string::StringLength::Fixed(l) = sp.length { l } else { 0.0 }).sum();
-            let shallowest = study.trajectory.end_of_build_md().max(fixed + study.step).max(top).min(study.total_depth);
-            match swivel_sub::depth_where_critical_displacement_reaches(study, limit, shallowest, 1.0).map_err(ConceptError::Model)? {
+                                            // shortest string the well and string allow: past the build and the fixed sections
+            let fixed: f64 = study
+                .string
+                .iter()
+                .map(|sp| {
+                    if let crate::mechanics::string::StringLength::Fixed(l) = sp.length {
+                        l
+                    } else {
+                        0.0
+                    }
+                })
+                .sum();
+            let shallowest = study
+                .trajectory
+                .end_of_build_md()
+                .max(fixed + study.step)
+                .max(top)
+                .min(study.total_depth);
+            match swivel_sub::depth_where_critical_displacement_reaches(
+                study, limit, shallowest, 1.0,
+            )
+            .map_err(ConceptError::Model)?
+            {
                 Some((d, x)) => (d, "x_crit = 2A".to_string(), Some(x)),
-                None => (study.total_depth, "total depth".to_string(), Some(mech.critical_displacement_m)),
+                None => (
+                    study.total_depth,
+                    "total depth".to_string(),
+                    Some(mech.critical_displacement_m),
+                ),
             }
         }
     };
     let bottom = bottom.max(top);
-    Ok(SlipInterval { top_md_m: top, bottom_md_m: bottom, length_m: bottom - top, top_from, bottom_from, critical_displacement_at_bottom_m: x_bottom })
+    Ok(SlipInterval {
+        top_md_m: top,
+        bottom_md_m: bottom,
+        length_m: bottom - top,
+        top_from,
+        bottom_from,
+        critical_displacement_at_bottom_m: x_bottom,
+    })
 }
 
 /// Motors and pumps the settings allow.
-fn chosen<'a>(cat: &'a Catalogs, s: &PdmSettings) -> Result<(Vec<&'a catalog::Motor>, Vec<&'a catalog::Pump>), String> {
+fn chosen<'a>(
+    cat: &'a Catalogs,
+    s: &PdmSettings,
+) -> Result<(Vec<&'a catalog::Motor>, Vec<&'a catalog::Pump>), String> {
     let motors = match &s.motor {
         Some(n) => vec![cat.motor(n)?],
         None => cat.motors.iter().collect(),
@@ -600,14 +913,36 @@ fn chosen<'a>(cat: &'a Catalogs, s: &PdmSettings) -> Result<(Vec<&'a catalog::Mo
 /// Size the PDM tool: the fixed stack when the settings give motors and a gear ratio (each
 /// motor at its catalogue operating flow unless `flow` is set; a flow outside the motor's
 /// range is an error), otherwise the design-space search. `keep`: ranked configurations kept.
-pub fn size_pdm_tool(cat: &Catalogs, s: &ConceptSettings, req: &Requirement, origin: &str, keep: usize) -> Result<(Sizing, Option<Search>), ConceptError> {
+pub fn size_pdm_tool(
+    cat: &Catalogs,
+    s: &ConceptSettings,
+    req: &Requirement,
+    origin: &str,
+    keep: usize,
+) -> Result<(Sizing, Option<Search>), ConceptError> {
     let c = Checker { origin };
     let (motors, pumps) = chosen(cat, &s.pdm).map_err(|m| c.invalid(m))?;
-    let limits = ToolLimits { circulating_loss: s.pdm.circulating_loss, make_up_torque: s.make_up_torque, breakout_fraction: s.breakout_fraction };
-    let choice = PumpChoice { count: s.pdm.pumps, available: s.pdm.pumps_available.max(s.pdm.pumps.unwrap_or(1)), liner: s.pdm.liner, spm: s.pdm.spm, spm_step: s.pdm.spm_step };
+    let limits = ToolLimits {
+        circulating_loss: s.pdm.circulating_loss,
+        make_up_torque: s.make_up_torque,
+        breakout_fraction: s.breakout_fraction,
+    };
+    let choice = PumpChoice {
+        count: s.pdm.pumps,
+        available: s.pdm.pumps_available.max(s.pdm.pumps.unwrap_or(1)),
+        liner: s.pdm.liner,
+        spm: s.pdm.spm,
+        spm_step: s.pdm.spm_step,
+    };
     if let Some(d) = s.pdm.liner {
         for p in &pumps {
-            p.liner(d).map_err(|m| c.field_error("concepts.pdm_tool.liner (--liner)", format!("{:.3} in", d / crate::units::M_PER_IN), m))?;
+            p.liner(d).map_err(|m| {
+                c.field_error(
+                    "concepts.pdm_tool.liner (--liner)",
+                    format!("{:.3} in", d / crate::units::M_PER_IN),
+                    m,
+                )
+            })?;
         }
     }
     match (s.pdm.motors, s.pdm.gear_ratio) {
@@ -659,7 +994,16 @@ pub fn size_pdm_tool(cat: &Catalogs, s: &ConceptSettings, req: &Requirement, ori
     }
 }
 
-fn concept(name: &str, checks: Vec<Check>, seconds: f64, connections: u32, s: &ConceptSettings, installation_hours: f64, weight: f64, notes: Vec<String>) -> Concept {
+fn concept(
+    name: &str,
+    checks: Vec<Check>,
+    seconds: f64,
+    connections: u32,
+    s: &ConceptSettings,
+    installation_hours: f64,
+    weight: f64,
+    notes: Vec<String>,
+) -> Concept {
     let t = connection::trip_time(seconds, connections, s.connection.rig_rate_usd_per_day);
     Concept {
         name: name.to_string(),
@@ -677,13 +1021,22 @@ fn concept(name: &str, checks: Vec<Check>, seconds: f64, connections: u32, s: &C
 
 /// Evaluate the three concepts for a study whose mechanics are `mech`, with the motor and
 /// pump catalogues `cat`.
-pub fn evaluate(study: &Study, mech: &MechanicsResult, cat: &Catalogs) -> Result<ConceptResults, ConceptError> {
+pub fn evaluate(
+    study: &Study,
+    mech: &MechanicsResult,
+    cat: &Catalogs,
+) -> Result<ConceptResults, ConceptError> {
     let s = settings(study)?;
     evaluate_with(study, mech, cat, &s)
 }
 
 /// [`evaluate`] with settings already checked (the CLI adjusts them from flags).
-pub fn evaluate_with(study: &Study, mech: &MechanicsResult, cat: &Catalogs, s: &ConceptSettings) -> Result<ConceptResults, ConceptError> {
+pub fn evaluate_with(
+    study: &Study,
+    mech: &MechanicsResult,
+    cat: &Catalogs,
+    s: &ConceptSettings,
+) -> Result<ConceptResults, ConceptError> {
     let (req, requirements) = requirement(study, mech, s)?;
     let interval = slip_interval(study, mech, s)?;
     let stand = s.connection.stand_length;
@@ -692,7 +1045,11 @@ pub fn evaluate_with(study: &Study, mech: &MechanicsResult, cat: &Catalogs, s: &
 
     // PDM tool
     let (sizing, search) = size_pdm_tool(cat, s, &req, &study.origin, 10)?;
-    let runs = if s.pdm.install_depth > 0.0 { connection::connections(interval.length_m, s.pdm.install_depth) } else { 0 };
+    let runs = if s.pdm.install_depth > 0.0 {
+        connection::connections(interval.length_m, s.pdm.install_depth)
+    } else {
+        0
+    };
     let mut pdm_notes = vec![format!(
         "{} x {} in {} on a {:.2}:1 planetary ({:.0} gpm per motor); pumps: {} x {} with {:.3} in liners at {:.0} spm",
         sizing.motors,
@@ -718,15 +1075,36 @@ pub fn evaluate_with(study: &Study, mech: &MechanicsResult, cat: &Catalogs, s: &
         interval.length_m,
         s.pdm.installation_per_run / 60.0
     ));
-    let pdm_concept = concept(PDM_TOOL, sizing.checks.clone(), s.connection.transition, connections, s, runs as f64 * s.pdm.installation_per_run / 3600.0, s.pdm.mass, pdm_notes);
+    let pdm_concept = concept(
+        PDM_TOOL,
+        sizing.checks.clone(),
+        s.connection.transition,
+        connections,
+        s,
+        runs as f64 * s.pdm.installation_per_run / 3600.0,
+        s.pdm.mass,
+        pdm_notes,
+    );
 
     // Swivel sub
     let top = study.sections().map_err(ConceptError::Model)?;
-    let top_section = top.last().ok_or_else(|| ConceptError::Model("the string has no sections".into()))?;
+    let top_section = top
+        .last()
+        .ok_or_else(|| ConceptError::Model("the string has no sections".into()))?;
     let stand_weight = top_section.weight_per_length * stand * study.gravity;
     let mut swivel_settings = s.swivel.clone();
     swivel_settings.operating_speed = Some(operating_speed);
-    let swivel = swivel_sub::evaluate(&swivel_settings, interval.clone(), stand, stand_weight, requirements.surface_torque_nm, mech.twist_rad, study.restore_fraction, operating_speed, study.heave.period);
+    let swivel = swivel_sub::evaluate(
+        &swivel_settings,
+        interval.clone(),
+        stand,
+        stand_weight,
+        requirements.surface_torque_nm,
+        mech.twist_rad,
+        study.restore_fraction,
+        operating_speed,
+        study.heave.period,
+    );
     let swivel_notes = vec![
         format!(
             "{} subs: one per {:.1} m stand from {:.0} m ({}) to {:.0} m ({}).",
@@ -744,15 +1122,40 @@ pub fn evaluate_with(study: &Study, mech: &MechanicsResult, cat: &Catalogs, s: &
         ),
         format!("Bearing friction torque {:.1} N·m under one stand ({:.1} kN).", swivel.bearing_friction_torque_nm, swivel.bearing_load_n / 1e3),
     ];
-    let swivel_concept = concept(SWIVEL_SUB, swivel.checks.clone(), s.connection.swivel_activation + s.connection.transition, connections, s, 0.0, swivel.total_mass_kg, swivel_notes);
+    let swivel_concept = concept(
+        SWIVEL_SUB,
+        swivel.checks.clone(),
+        s.connection.swivel_activation + s.connection.transition,
+        connections,
+        s,
+        0.0,
+        swivel.total_mass_kg,
+        swivel_notes,
+    );
 
     // Rotating IRN
-    let irn = rotating_irn::evaluate(&s.irn, requirements.surface_torque_nm, operating_speed, s.make_up_torque, s.connection.transition, s.connection.irn_make_up);
+    let irn = rotating_irn::evaluate(
+        &s.irn,
+        requirements.surface_torque_nm,
+        operating_speed,
+        s.make_up_torque,
+        s.connection.transition,
+        s.connection.irn_make_up,
+    );
     let irn_notes = vec![
         format!("Spin-out and spin-in at {:.0} rpm speed difference over {:.0} turns take {:.1} s each.", irn.spin_speed_difference_rpm, s.irn.thread_turns, irn.spin_time_s),
         format!("One-off installation on the drill floor: {:.1} h (Table 10), not counted per trip.", irn.installation_hours),
     ];
-    let irn_concept = concept(ROTATING_IRN, irn.checks.clone(), irn.added_seconds_per_connection, connections, s, 0.0, irn.mass_kg, irn_notes);
+    let irn_concept = concept(
+        ROTATING_IRN,
+        irn.checks.clone(),
+        irn.added_seconds_per_connection,
+        connections,
+        s,
+        0.0,
+        irn.mass_kg,
+        irn_notes,
+    );
 
     Ok(ConceptResults {
         study: study.name.clone(),
@@ -761,7 +1164,11 @@ pub fn evaluate_with(study: &Study, mech: &MechanicsResult, cat: &Catalogs, s: &
         stand_length_m: stand,
         rig_rate_usd_per_day: s.connection.rig_rate_usd_per_day,
         concepts: vec![pdm_concept, swivel_concept, irn_concept],
-        pdm_tool: PdmToolResult { sizing, search, runs_per_trip: runs },
+        pdm_tool: PdmToolResult {
+            sizing,
+            search,
+            runs_per_trip: runs,
+        },
         swivel_sub: swivel,
         rotating_irn: irn,
     })

@@ -46,7 +46,9 @@ pub fn motor_torque(motor: &Motor, differential_pressure: f64) -> f64 {
 /// `differential_pressure` [Pa]: speed-to-flow ratio × flow (section 7.1.1, second bullet),
 /// less the optional droop, a share `speed_droop` of the speed at the operational Δp.
 pub fn motor_speed(motor: &Motor, flow: f64, differential_pressure: f64) -> f64 {
-    motor.speed_per_flow * flow * (1.0 - motor.speed_droop * differential_pressure / motor.operational_pressure)
+    motor.speed_per_flow
+        * flow
+        * (1.0 - motor.speed_droop * differential_pressure / motor.operational_pressure)
 }
 
 /// What a motor stack with its planetary stage delivers.
@@ -75,7 +77,14 @@ pub struct ToolOutput {
 /// - power   P = N · P_rated · η
 /// - flow    parallel N · Q, series Q
 /// - Δp_tool parallel Δp_op + Δp_no-load, series N · (Δp_op + Δp_no-load)
-pub fn tool_output(motor: &Motor, motors: u32, arrangement: Arrangement, gear_ratio: f64, gear_efficiency: f64, motor_flow: f64) -> ToolOutput {
+pub fn tool_output(
+    motor: &Motor,
+    motors: u32,
+    arrangement: Arrangement,
+    gear_ratio: f64,
+    gear_efficiency: f64,
+    motor_flow: f64,
+) -> ToolOutput {
     let n = motors as f64;
     let dp = motor.operational_pressure;
     let per_motor_drop = dp + motor.no_load_pressure_drop;
@@ -142,7 +151,12 @@ pub struct PumpChoice {
 
 /// Margins of the four pump checks (flow, pressure, speed, power): capacity/requirement − 1.
 fn pump_margins(setup: &PumpSetup, flow_needed: f64, pressure: f64) -> [f64; 4] {
-    [setup.flow / flow_needed - 1.0, setup.max_pressure / pressure - 1.0, setup.rated_spm / setup.spm - 1.0, setup.rated_input_power / setup.input_power - 1.0]
+    [
+        setup.flow / flow_needed - 1.0,
+        setup.max_pressure / pressure - 1.0,
+        setup.rated_spm / setup.spm - 1.0,
+        setup.rated_input_power / setup.input_power - 1.0,
+    ]
 }
 
 fn setup_for(pump: &Pump, liner: &Liner, count: u32, spm: f64, pressure: f64) -> PumpSetup {
@@ -167,7 +181,12 @@ fn setup_for(pump: &Pump, liner: &Liner, count: u32, spm: f64, pressure: f64) ->
 /// passes all four checks (flow, pressure, speed, power) with the fewest pumps, then the
 /// largest smallest margin; when none passes, the setup with the largest smallest margin.
 /// Returns the setup and its four margins. Errors when a fixed liner is not in a table.
-pub fn choose_pumps(pumps: &[&Pump], flow_needed: f64, pressure: f64, choice: &PumpChoice) -> Result<(PumpSetup, [f64; 4]), String> {
+pub fn choose_pumps(
+    pumps: &[&Pump],
+    flow_needed: f64,
+    pressure: f64,
+    choice: &PumpChoice,
+) -> Result<(PumpSetup, [f64; 4]), String> {
     let mut best: Option<(PumpSetup, [f64; 4], (bool, i64, f64))> = None;
     let counts: Vec<u32> = match choice.count {
         Some(n) => vec![n],
@@ -183,7 +202,8 @@ pub fn choose_pumps(pumps: &[&Pump], flow_needed: f64, pressure: f64, choice: &P
                 let spm = match choice.spm {
                     Some(s) => s,
                     None => {
-                        let per_stroke = count as f64 * liner.volume_per_stroke / 60.0 * pump.volumetric_efficiency;
+                        let per_stroke = count as f64 * liner.volume_per_stroke / 60.0
+                            * pump.volumetric_efficiency;
                         let raw = flow_needed / per_stroke;
                         ((raw / choice.spm_step) - 1e-9).ceil().max(1.0) * choice.spm_step
                     }
@@ -196,7 +216,10 @@ pub fn choose_pumps(pumps: &[&Pump], flow_needed: f64, pressure: f64, choice: &P
                 let key = (ok, if ok { -(count as i64) } else { 0 }, worst);
                 let better = match &best {
                     None => true,
-                    Some((_, _, k)) => key.0 > k.0 || (key.0 == k.0 && (key.1 > k.1 || (key.1 == k.1 && key.2 > k.2))),
+                    Some((_, _, k)) => {
+                        key.0 > k.0
+                            || (key.0 == k.0 && (key.1 > k.1 || (key.1 == k.1 && key.2 > k.2)))
+                    }
                 };
                 if better {
                     best = Some((setup, m, key));
@@ -204,7 +227,8 @@ pub fn choose_pumps(pumps: &[&Pump], flow_needed: f64, pressure: f64, choice: &P
             }
         }
     }
-    best.map(|(s, m, _)| (s, m)).ok_or_else(|| "no pump to choose from".to_string())
+    best.map(|(s, m, _)| (s, m))
+        .ok_or_else(|| "no pump to choose from".to_string())
 }
 
 /// What the tool must deliver at its install depth (fed by the mechanics core).
@@ -249,7 +273,16 @@ pub struct ToolLimits {
 /// Names of the PDM checks, in the order a blocking limit is reported: power first (no gear
 /// ratio or arrangement changes it), then torque and speed (traded by the gear), the
 /// connections above the tool, then the pumps.
-pub const CHECK_NAMES: [&str; 8] = ["power", "output torque", "output speed", "breakout torque", "pump flow", "standpipe pressure", "pump speed", "pump power"];
+pub const CHECK_NAMES: [&str; 8] = [
+    "power",
+    "output torque",
+    "output speed",
+    "breakout torque",
+    "pump flow",
+    "standpipe pressure",
+    "pump speed",
+    "pump power",
+];
 
 /// Margins of the eight checks of [`CHECK_NAMES`] (capacity/requirement − 1; +∞ where the
 /// requirement is zero) and the values behind them.
@@ -268,8 +301,20 @@ fn margin(capacity: f64, requirement: f64) -> f64 {
     }
 }
 
-fn evaluate_stack(stack: &Stack, req: &Requirement, limits: &ToolLimits, pump_margins: Option<[f64; 4]>) -> Evaluation {
-    let out = tool_output(stack.motor, stack.motors, stack.arrangement, stack.gear_ratio, stack.gear_efficiency, stack.motor_flow);
+fn evaluate_stack(
+    stack: &Stack,
+    req: &Requirement,
+    limits: &ToolLimits,
+    pump_margins: Option<[f64; 4]>,
+) -> Evaluation {
+    let out = tool_output(
+        stack.motor,
+        stack.motors,
+        stack.arrangement,
+        stack.gear_ratio,
+        stack.gear_efficiency,
+        stack.motor_flow,
+    );
     let pm = pump_margins.unwrap_or([f64::INFINITY; 4]);
     Evaluation {
         output: out,
@@ -321,20 +366,50 @@ pub struct Sizing {
     pub warnings: Vec<String>,
 }
 
-fn sizing(stack: &Stack, req: &Requirement, limits: &ToolLimits, pumps: &PumpSetup, ev: &Evaluation) -> Sizing {
+fn sizing(
+    stack: &Stack,
+    req: &Requirement,
+    limits: &ToolLimits,
+    pumps: &PumpSetup,
+    ev: &Evaluation,
+) -> Sizing {
     let out = &ev.output;
-    let check = |i: usize, requirement: f64, capacity: f64, unit: &str| Check::new(CHECK_NAMES[i], requirement, capacity, unit);
+    let check = |i: usize, requirement: f64, capacity: f64, unit: &str| {
+        Check::new(CHECK_NAMES[i], requirement, capacity, unit)
+    };
     let checks = vec![
         check(0, req.power() / 1e3, out.power_capacity / 1e3, "kW"),
         check(1, req.torque, out.torque, "N·m"),
         check(2, req.speed / RPM, out.speed / RPM, "rpm"),
-        check(3, out.torque, limits.breakout_fraction * limits.make_up_torque, "N·m"),
+        check(
+            3,
+            out.torque,
+            limits.breakout_fraction * limits.make_up_torque,
+            "N·m",
+        ),
         check(4, out.total_flow / GPM, pumps.flow / GPM, "gpm"),
-        check(5, ev.standpipe_pressure / PA_PER_PSI, pumps.max_pressure / PA_PER_PSI, "psi"),
+        check(
+            5,
+            ev.standpipe_pressure / PA_PER_PSI,
+            pumps.max_pressure / PA_PER_PSI,
+            "psi",
+        ),
         check(6, pumps.spm, pumps.rated_spm, "spm"),
-        check(7, pumps.input_power / 1e3, pumps.rated_input_power / 1e3, "kW"),
+        check(
+            7,
+            pumps.input_power / 1e3,
+            pumps.rated_input_power / 1e3,
+            "kW",
+        ),
     ];
-    let (worst_i, worst) = ev.margins.iter().enumerate().fold((0, f64::INFINITY), |(bi, bm), (i, &m)| if m < bm { (i, m) } else { (bi, bm) });
+    let (worst_i, worst) =
+        ev.margins
+            .iter()
+            .enumerate()
+            .fold(
+                (0, f64::INFINITY),
+                |(bi, bm), (i, &m)| if m < bm { (i, m) } else { (bi, bm) },
+            );
     let mut warnings = Vec::new();
     if let Some(limit) = pumps.valve_life_flow {
         let per_pump = pumps.flow / pumps.count as f64;
@@ -342,8 +417,14 @@ fn sizing(stack: &Stack, req: &Requirement, limits: &ToolLimits, pumps: &PumpSet
             warnings.push(format!("{:.0} gpm per pump is over the {:.0} gpm above which the {} table warns of reduced valve life", per_pump / GPM, limit / GPM, pumps.pump));
         }
     }
-    if stack.motor_flow > stack.motor.flow_max * (1.0 + 1e-9) || stack.motor_flow < stack.motor.flow_min * (1.0 - 1e-9) {
-        warnings.push(format!("{:.0} gpm per motor is outside the {}'s range", stack.motor_flow / GPM, stack.motor.name));
+    if stack.motor_flow > stack.motor.flow_max * (1.0 + 1e-9)
+        || stack.motor_flow < stack.motor.flow_min * (1.0 - 1e-9)
+    {
+        warnings.push(format!(
+            "{:.0} gpm per motor is outside the {}'s range",
+            stack.motor_flow / GPM,
+            stack.motor.name
+        ));
     }
     Sizing {
         motor: stack.motor.name.clone(),
@@ -375,8 +456,21 @@ fn sizing(stack: &Stack, req: &Requirement, limits: &ToolLimits, pumps: &PumpSet
 }
 
 /// Size one given stack: its output, the pumps it needs, and all eight checks.
-pub fn size_stack(stack: &Stack, req: &Requirement, limits: &ToolLimits, pumps: &[&Pump], choice: &PumpChoice) -> Result<Sizing, String> {
-    let out = tool_output(stack.motor, stack.motors, stack.arrangement, stack.gear_ratio, stack.gear_efficiency, stack.motor_flow);
+pub fn size_stack(
+    stack: &Stack,
+    req: &Requirement,
+    limits: &ToolLimits,
+    pumps: &[&Pump],
+    choice: &PumpChoice,
+) -> Result<Sizing, String> {
+    let out = tool_output(
+        stack.motor,
+        stack.motors,
+        stack.arrangement,
+        stack.gear_ratio,
+        stack.gear_efficiency,
+        stack.motor_flow,
+    );
     let pressure = out.pressure_drop + limits.circulating_loss;
     let (setup, pm) = choose_pumps(pumps, out.total_flow, pressure, choice)?;
     let ev = evaluate_stack(stack, req, limits, Some(pm));
@@ -442,8 +536,18 @@ fn flows(motor: &Motor, step: f64) -> Vec<f64> {
 /// Search motor model, count, arrangement, gear ratio and motor flow; for each, choose the
 /// pumps. Lists the feasible configurations ranked by their smallest margin (at most
 /// `keep`), or names the limit that makes every configuration infeasible.
-pub fn search(space: &DesignSpace, req: &Requirement, limits: &ToolLimits, keep: usize) -> Result<Search, String> {
-    if space.motors.is_empty() || space.pumps.is_empty() || space.gear_ratios.is_empty() || space.arrangements.is_empty() || space.max_motors == 0 {
+pub fn search(
+    space: &DesignSpace,
+    req: &Requirement,
+    limits: &ToolLimits,
+    keep: usize,
+) -> Result<Search, String> {
+    if space.motors.is_empty()
+        || space.pumps.is_empty()
+        || space.gear_ratios.is_empty()
+        || space.arrangements.is_empty()
+        || space.max_motors == 0
+    {
         return Err("the design space is empty (no motor, pump, gear ratio or arrangement)".into());
     }
     let mut evaluated = 0usize;
@@ -465,9 +569,17 @@ pub fn search(space: &DesignSpace, req: &Requirement, limits: &ToolLimits, keep:
                     // the pumps do not depend on the gear ratio
                     let probe = tool_output(motor, n, arrangement, 1.0, space.gear_efficiency, q);
                     let pressure = probe.pressure_drop + limits.circulating_loss;
-                    let (setup, pm) = choose_pumps(&space.pumps, probe.total_flow, pressure, &space.pump_choice)?;
+                    let (setup, pm) =
+                        choose_pumps(&space.pumps, probe.total_flow, pressure, &space.pump_choice)?;
                     for &i in &space.gear_ratios {
-                        let stack = Stack { motor, motors: n, arrangement, gear_ratio: i, gear_efficiency: space.gear_efficiency, motor_flow: q };
+                        let stack = Stack {
+                            motor,
+                            motors: n,
+                            arrangement,
+                            gear_ratio: i,
+                            gear_efficiency: space.gear_efficiency,
+                            motor_flow: q,
+                        };
                         let ev = evaluate_stack(&stack, req, limits, Some(pm));
                         evaluated += 1;
                         let mut worst = f64::INFINITY;
@@ -480,7 +592,8 @@ pub fn search(space: &DesignSpace, req: &Requirement, limits: &ToolLimits, keep:
                         }
                         if worst >= 0.0 {
                             feasible_count += 1;
-                            if feasible.len() < keep || feasible.last().is_some_and(|e| worst > e.0) {
+                            if feasible.len() < keep || feasible.last().is_some_and(|e| worst > e.0)
+                            {
                                 let pos = feasible.partition_point(|e| e.0 >= worst);
                                 feasible.insert(pos, (worst, stack.clone(), setup.clone(), ev));
                                 feasible.truncate(keep.max(1));
@@ -493,9 +606,16 @@ pub fn search(space: &DesignSpace, req: &Requirement, limits: &ToolLimits, keep:
             }
         }
     }
-    let ranked: Vec<Sizing> = feasible.iter().map(|(_, s, p, ev)| sizing(s, req, limits, p, ev)).collect();
+    let ranked: Vec<Sizing> = feasible
+        .iter()
+        .map(|(_, s, p, ev)| sizing(s, req, limits, p, ev))
+        .collect();
     let tally: Vec<CheckTally> = (0..8)
-        .map(|k| CheckTally { name: CHECK_NAMES[k].to_string(), failed_by: failed[k], best_margin: best_margin[k].is_finite().then_some(best_margin[k]) })
+        .map(|k| CheckTally {
+            name: CHECK_NAMES[k].to_string(),
+            failed_by: failed[k],
+            best_margin: best_margin[k].is_finite().then_some(best_margin[k]),
+        })
         .collect();
     let (best, limiting_factor, reason) = match ranked.first() {
         Some(b) => (b.clone(), None, None),
@@ -505,10 +625,18 @@ pub fn search(space: &DesignSpace, req: &Requirement, limits: &ToolLimits, keep:
             let everywhere: Vec<usize> = (0..8).filter(|&k| failed[k] == evaluated).collect();
             let (name, reason) = match everywhere.first() {
                 Some(&k) => {
-                    let mut text = format!("every one of the {evaluated} configurations fails the {} check: {}", CHECK_NAMES[k], explain(k, space, req, limits, &best_margin));
-                    let others: Vec<&str> = everywhere[1..].iter().map(|&j| CHECK_NAMES[j]).collect();
+                    let mut text = format!(
+                        "every one of the {evaluated} configurations fails the {} check: {}",
+                        CHECK_NAMES[k],
+                        explain(k, space, req, limits, &best_margin)
+                    );
+                    let others: Vec<&str> =
+                        everywhere[1..].iter().map(|&j| CHECK_NAMES[j]).collect();
                     if !others.is_empty() {
-                        text.push_str(&format!("; every configuration also fails: {}", others.join(", ")));
+                        text.push_str(&format!(
+                            "; every configuration also fails: {}",
+                            others.join(", ")
+                        ));
                     }
                     (CHECK_NAMES[k].to_string(), text)
                 }
@@ -526,12 +654,32 @@ pub fn search(space: &DesignSpace, req: &Requirement, limits: &ToolLimits, keep:
             (best, Some(name), Some(reason))
         }
     };
-    Ok(Search { evaluated, feasible: feasible_count, ranked, best, limiting_factor, reason, tally })
+    Ok(Search {
+        evaluated,
+        feasible: feasible_count,
+        ranked,
+        best,
+        limiting_factor,
+        reason,
+        tally,
+    })
 }
 
 /// Why check `k` cannot pass anywhere, with numbers.
-fn explain(k: usize, space: &DesignSpace, req: &Requirement, limits: &ToolLimits, best: &[f64; 8]) -> String {
-    let best_of = |k: usize| if best[k].is_finite() { format!("{:+.1} %", best[k] * 100.0) } else { "n/a".into() };
+fn explain(
+    k: usize,
+    space: &DesignSpace,
+    req: &Requirement,
+    limits: &ToolLimits,
+    best: &[f64; 8],
+) -> String {
+    let best_of = |k: usize| {
+        if best[k].is_finite() {
+            format!("{:+.1} %", best[k] * 100.0)
+        } else {
+            "n/a".into()
+        }
+    };
     match k {
         0 => {
             let per_motor = space.motors.iter().map(|m| m.operational_power).fold(0.0, f64::max);

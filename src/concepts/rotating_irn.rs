@@ -63,17 +63,53 @@ pub fn sequence(settings: &IrnSettings, speed: f64, transition: f64, make_up: f6
     let n = speed / RPM;
     let dn = settings.spin_speed_difference / RPM;
     let spin = spin_time(settings.thread_turns, settings.spin_speed_difference);
-    let s = |step: &str, td: Option<f64>, duration: Option<f64>, added: f64| Step { step: step.to_string(), top_drive_rpm: td, rkb_rpm: n, duration_s: duration, added_s: added };
+    let s = |step: &str, td: Option<f64>, duration: Option<f64>, added: f64| Step {
+        step: step.to_string(),
+        top_drive_rpm: td,
+        rkb_rpm: n,
+        duration_s: duration,
+        added_s: added,
+    };
     vec![
         s("top drive rotation", Some(n), None, 0.0),
-        s("spin up RKB and barrel to the top-drive speed (seamless transition)", Some(n), Some(transition / 2.0), transition / 2.0),
+        s(
+            "spin up RKB and barrel to the top-drive speed (seamless transition)",
+            Some(n),
+            Some(transition / 2.0),
+            transition / 2.0,
+        ),
         s("set slips, decrease hook load", Some(n), None, 0.0),
-        s("break out the upper stand with the rotating tong", Some(n), None, 0.0),
-        s("slow the top drive to unscrew the stand", Some(n - dn), Some(spin), 0.0),
+        s(
+            "break out the upper stand with the rotating tong",
+            Some(n),
+            None,
+            0.0,
+        ),
+        s(
+            "slow the top drive to unscrew the stand",
+            Some(n - dn),
+            Some(spin),
+            0.0,
+        ),
         s("rack the stand back, return the top drive", None, None, 0.0),
-        s("spin the top drive up to the RKB speed (seamless transition)", Some(n), Some(transition / 2.0), transition / 2.0),
-        s("speed the top drive up to stab and spin in", Some(n + dn), Some(spin), 0.0),
-        s("match speeds and make up with the rotating tong", Some(n), Some(make_up), make_up),
+        s(
+            "spin the top drive up to the RKB speed (seamless transition)",
+            Some(n),
+            Some(transition / 2.0),
+            transition / 2.0,
+        ),
+        s(
+            "speed the top drive up to stab and spin in",
+            Some(n + dn),
+            Some(spin),
+            0.0,
+        ),
+        s(
+            "match speeds and make up with the rotating tong",
+            Some(n),
+            Some(make_up),
+            make_up,
+        ),
         s("increase hook load, pull slips", Some(n), None, 0.0),
     ]
 }
@@ -97,18 +133,40 @@ pub struct RotatingIrnResult {
 /// torque and power against the surface torque `surface_torque` [N·m], the tong against the
 /// connection's make-up torque `make_up_torque` [N·m] (break-out sized for the full MUT,
 /// which covers the 80–90 % of section 7.1.2), and the top drive's speed for the spin-in.
-pub fn evaluate(settings: &IrnSettings, surface_torque: f64, min_speed: f64, make_up_torque: f64, transition: f64, make_up: f64) -> RotatingIrnResult {
+pub fn evaluate(
+    settings: &IrnSettings,
+    surface_torque: f64,
+    min_speed: f64,
+    make_up_torque: f64,
+    transition: f64,
+    make_up: f64,
+) -> RotatingIrnResult {
     let speed = min_speed;
     let seq = sequence(settings, speed, transition, make_up);
     let added: f64 = seq.iter().map(|s| s.added_s).sum();
     let power = surface_torque * speed;
     let checks = vec![
-        Check::new("RKB speed", speed / RPM, settings.rkb_max_speed / RPM, "rpm"),
+        Check::new(
+            "RKB speed",
+            speed / RPM,
+            settings.rkb_max_speed / RPM,
+            "rpm",
+        ),
         Check::new("RKB torque", surface_torque, settings.rkb_max_torque, "N·m"),
         Check::new("RKB power", power / 1e3, settings.rkb_power / 1e3, "kW"),
         Check::new("tong make-up", make_up_torque, settings.tong_make_up, "N·m"),
-        Check::new("tong break-out", make_up_torque, settings.tong_break_out, "N·m"),
-        Check::new("top drive spin-in speed", (speed + settings.spin_speed_difference) / RPM, settings.top_drive_max_speed / RPM, "rpm"),
+        Check::new(
+            "tong break-out",
+            make_up_torque,
+            settings.tong_break_out,
+            "N·m",
+        ),
+        Check::new(
+            "top drive spin-in speed",
+            (speed + settings.spin_speed_difference) / RPM,
+            settings.top_drive_max_speed / RPM,
+            "rpm",
+        ),
     ];
     RotatingIrnResult {
         operating_rpm: speed / RPM,

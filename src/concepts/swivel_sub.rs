@@ -33,7 +33,12 @@ pub fn critical_displacement_at(study: &Study, total_depth: f64) -> Result<f64, 
 /// string keeps its BHA stationary, section 5.3.1), searched between `shallowest` and the
 /// study's TD by bisection to `tolerance` [m]; `None` when x_crit stays below the limit down
 /// to TD. x_crit grows with string length (more drag, softer string), so the root is unique.
-pub fn depth_where_critical_displacement_reaches(study: &Study, limit: f64, shallowest: f64, tolerance: f64) -> Result<Option<(f64, f64)>, String> {
+pub fn depth_where_critical_displacement_reaches(
+    study: &Study,
+    limit: f64,
+    shallowest: f64,
+    tolerance: f64,
+) -> Result<Option<(f64, f64)>, String> {
     let td = study.total_depth;
     let at_td = critical_displacement_at(study, td)?;
     if at_td < limit {
@@ -152,9 +157,18 @@ pub fn evaluate(
     let restore = restore_time(twist, restore_fraction, operating);
     let budget = heave_period / 4.0;
     let needed = settings.activation_stop + restore;
-    let bearing = bearing_friction_torque(settings.bearing_friction, stand_weight, settings.bearing_diameter);
+    let bearing = bearing_friction_torque(
+        settings.bearing_friction,
+        stand_weight,
+        settings.bearing_diameter,
+    );
     let checks = vec![
-        Check::new("locked torque", surface_torque, settings.locked_torque_rating, "N·m"),
+        Check::new(
+            "locked torque",
+            surface_torque,
+            settings.locked_torque_rating,
+            "N·m",
+        ),
         Check::new("activation time budget", needed, budget, "s"),
     ];
     SwivelSubResult {
