@@ -4,6 +4,7 @@
 pub mod concepts;
 pub mod mechanics;
 pub mod output;
+pub mod vibration;
 
 use std::path::PathBuf;
 
@@ -58,6 +59,9 @@ pub enum Command {
     PumpSize(concepts::PumpSizeArgs),
     /// Show the motor or pump catalogue.
     Catalog(concepts::CatalogCmdArgs),
+    /// Torsional natural frequencies, resonance-free RPM bands, frequency response and
+    /// amplitude along the string (chapter 6, Dareing–Livesay, any number of sections).
+    Vibration(vibration::VibrationArgs),
 }
 
 /// The study a command reads, and how to change it.
@@ -132,5 +136,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Concepts(a) => concepts::run_concepts(&a),
         Command::PumpSize(a) => concepts::run_pump_size(&a),
         Command::Catalog(a) => concepts::run_catalog(&a),
+        Command::Vibration(a) => vibration::run_vibration(&a, units),
     }
 }

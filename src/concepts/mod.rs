@@ -994,6 +994,7 @@ pub fn size_pdm_tool(
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn concept(
     name: &str,
     checks: Vec<Check>,

@@ -187,7 +187,9 @@ pub fn choose_pumps(
     pressure: f64,
     choice: &PumpChoice,
 ) -> Result<(PumpSetup, [f64; 4]), String> {
-    let mut best: Option<(PumpSetup, [f64; 4], (bool, i64, f64))> = None;
+    // (setup, margins, rank key)
+    type Candidate = (PumpSetup, [f64; 4], (bool, i64, f64));
+    let mut best: Option<Candidate> = None;
     let counts: Vec<u32> = match choice.count {
         Some(n) => vec![n],
         None => (1..=choice.available.max(1)).collect(),
@@ -214,13 +216,7 @@ pub fn choose_pumps(
                 let ok = worst >= 0.0;
                 // rank: feasible first, then fewer pumps (feasible only), then the worst margin
                 let key = (ok, if ok { -(count as i64) } else { 0 }, worst);
-                let better = match &best {
-                    None => true,
-                    Some((_, _, k)) => {
-                        key.0 > k.0
-                            || (key.0 == k.0 && (key.1 > k.1 || (key.1 == k.1 && key.2 > k.2)))
-                    }
-                };
+                let better = best.as_ref().is_none_or(|(_, _, k)| key > *k);
                 if better {
                     best = Some((setup, m, key));
                 }
