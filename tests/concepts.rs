@@ -447,7 +447,7 @@ fn erd_study_mechanics_beside_the_thesis_47000_nm() {
     assert_eq!(r.interval.bottom_from, "x_crit = 2A");
     assert!(r.interval.bottom_md_m > 2050.0 && r.interval.bottom_md_m < 10_050.0);
     let x = r.interval.critical_displacement_at_bottom_m.unwrap();
-    assert!(x >= 3.0 && x < 3.01, "{x}");
+    assert!((3.0..3.01).contains(&x), "{x}");
     let above = stickslip::concepts::swivel_sub::critical_displacement_at(
         &study,
         r.interval.bottom_md_m - 1.0,
