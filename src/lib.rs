@@ -8,4 +8,5 @@ pub mod cli;
 pub mod concepts;
 pub mod input;
 pub mod mechanics;
+pub mod scoring;
 pub mod units;

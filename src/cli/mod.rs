@@ -5,6 +5,7 @@ pub mod concepts;
 pub mod mechanics;
 pub mod output;
 pub mod vibration;
+pub mod score;
 
 use std::path::PathBuf;
 
@@ -62,6 +63,8 @@ pub enum Command {
     /// Torsional natural frequencies, resonance-free RPM bands, frequency response and
     /// amplitude along the string (chapter 6, Dareing–Livesay, any number of sections).
     Vibration(vibration::VibrationArgs),
+    /// Trade-study scoring (Tables 10–11): ranking, weight stability, Monte-Carlo rank probabilities.
+    Score(score::ScoreArgs),
 }
 
 /// The study a command reads, and how to change it.
@@ -137,5 +140,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::PumpSize(a) => concepts::run_pump_size(&a),
         Command::Catalog(a) => concepts::run_catalog(&a),
         Command::Vibration(a) => vibration::run_vibration(&a, units),
+        Command::Score(a) => score::run_score(&a),
     }
 }

@@ -23,6 +23,7 @@ pub const DEFAULT_STUDY_LABEL: &str = "embedded default study (concepts/thesis-b
 /// Files `stickslip init` writes: (relative path, contents).
 pub const EMBEDDED_FILES: &[(&str, &str)] = &[
     ("thesis-base.ron", DEFAULT_STUDY),
+    ("criteria.ron", crate::scoring::DEFAULT_CRITERIA),
     ("erd-8km.ron", ERD_STUDY),
     ("catalog/motors.ron", crate::concepts::catalog::MOTORS_RON),
     ("catalog/pumps.ron", crate::concepts::catalog::PUMPS_RON),
