@@ -2,7 +2,8 @@
 //! one full mechanics evaluation (≤ 200 µs), the appendix K length sweep (≤ 2 ms).
 
 use stickslip::input::{self, Source, Study};
-use stickslip::mechanics::{self, torque_drag};
+use stickslip::mechanics::torque_drag::{self, Grid};
+use stickslip::mechanics::{self};
 
 fn main() {
     divan::main();
@@ -12,21 +13,25 @@ fn base() -> Study {
     input::load(Source::Default, &[]).unwrap()
 }
 
-#[divan::bench]
-fn torque_and_drag_hoisting(bencher: divan::Bencher) {
-    let s = base();
+fn grid(s: &Study) -> Grid {
     let sections = s.sections().unwrap();
-    let grid = torque_drag::build_grid(
+    torque_drag::build_grid(
         &s.trajectory,
         &sections,
         s.total_depth,
         s.step,
         s.buoyancy_factor,
         s.gravity,
-    );
+    )
+}
+
+#[divan::bench]
+fn torque_and_drag_hoisting(bencher: divan::Bencher) {
+    let s = base();
+    let g = grid(&s);
     bencher.bench(|| {
         torque_drag::torque_and_drag(
-            divan::black_box(&grid),
+            divan::black_box(&g),
             s.friction,
             torque_drag::Motion::Hoisting,
         )
@@ -34,35 +39,22 @@ fn torque_and_drag_hoisting(bencher: divan::Bencher) {
 }
 
 #[divan::bench]
-fn grid_and_torque_and_drag(bencher: divan::Bencher) {
+fn torque_and_drag_three_motions(bencher: divan::Bencher) {
     let s = base();
-    let sections = s.sections().unwrap();
-    bencher.bench(|| {
-        let grid = torque_drag::build_grid(
-            &s.trajectory,
-            &sections,
-            s.total_depth,
-            s.step,
-            s.buoyancy_factor,
-            s.gravity,
-        );
-        torque_drag::torque_and_drag(&grid, s.friction, torque_drag::Motion::Hoisting)
-    });
+    let g = grid(&s);
+    bencher.bench(|| torque_drag::torque_and_drag_all(divan::black_box(&g), s.friction));
 }
 
 #[divan::bench]
-fn torque_and_drag_three_motions(bencher: divan::Bencher) {
+fn grid_and_torque_and_drag(bencher: divan::Bencher) {
     let s = base();
-    let sections = s.sections().unwrap();
-    let grid = torque_drag::build_grid(
-        &s.trajectory,
-        &sections,
-        s.total_depth,
-        s.step,
-        s.buoyancy_factor,
-        s.gravity,
-    );
-    bencher.bench(|| torque_drag::torque_and_drag_all(divan::black_box(&grid), s.friction));
+    bencher.bench(|| {
+        torque_drag::torque_and_drag(
+            &grid(divan::black_box(&s)),
+            s.friction,
+            torque_drag::Motion::Hoisting,
+        )
+    });
 }
 
 #[divan::bench]

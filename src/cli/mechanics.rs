@@ -195,30 +195,31 @@ pub fn render_mechanics(study: &Study, r: &MechanicsResult, units: UnitSystem) -
         (Some(a), Some(b)) if a > 0.0 => format!("{:+.1} %", (b / a - 1.0) * 100.0),
         _ => String::new(),
     };
-    c.row([
-        "T1 [s]".to_string(),
-        opt(r.t1_exact_s, 3),
-        opt(r.t1_thesis_grid_s, 2),
-        diff(r.t1_exact_s, r.t1_thesis_grid_s),
-    ]);
-    c.row([
-        "T2 [s]".to_string(),
-        opt(r.t2_exact_s, 3),
-        opt(r.t2_thesis_grid_s, 2),
-        diff(r.t2_exact_s, r.t2_thesis_grid_s),
-    ]);
-    c.row([
-        "min RPM (T1)".to_string(),
-        opt(r.min_rpm_t1_exact, 1),
-        opt(r.min_rpm_t1_thesis_grid, 1),
-        diff(r.min_rpm_t1_exact, r.min_rpm_t1_thesis_grid),
-    ]);
-    c.row([
-        "min RPM (T2)".to_string(),
-        opt(r.min_rpm_t2_exact, 1),
-        opt(r.min_rpm_t2_thesis_grid, 1),
-        diff(r.min_rpm_t2_exact, r.min_rpm_t2_thesis_grid),
-    ]);
+    for (label, exact, grid, exact_digits, grid_digits) in [
+        ("T1 [s]", r.t1_exact_s, r.t1_thesis_grid_s, 3, 2),
+        ("T2 [s]", r.t2_exact_s, r.t2_thesis_grid_s, 3, 2),
+        (
+            "min RPM (T1)",
+            r.min_rpm_t1_exact,
+            r.min_rpm_t1_thesis_grid,
+            1,
+            1,
+        ),
+        (
+            "min RPM (T2)",
+            r.min_rpm_t2_exact,
+            r.min_rpm_t2_thesis_grid,
+            1,
+            1,
+        ),
+    ] {
+        c.row([
+            label.to_string(),
+            opt(exact, exact_digits),
+            opt(grid, grid_digits),
+            diff(exact, grid),
+        ]);
+    }
     out.push('\n');
     out.push_str(&c.render());
 

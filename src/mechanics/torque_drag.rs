@@ -267,10 +267,9 @@ pub fn twist_profile(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::input::{load, Source};
+    use crate::input::{load, Source, Study};
 
-    #[test]
-    fn one_pass_equals_three() {
+    fn base() -> (Study, Vec<Section>, Grid) {
         let s = load(Source::Default, &[]).unwrap();
         let sections = s.sections().unwrap();
         let grid = build_grid(
@@ -281,6 +280,12 @@ mod tests {
             s.buoyancy_factor,
             s.gravity,
         );
+        (s, sections, grid)
+    }
+
+    #[test]
+    fn one_pass_equals_three() {
+        let (s, _, grid) = base();
         let all = torque_and_drag_all(&grid, s.friction);
         for (k, motion) in [Motion::Hoisting, Motion::Lowering, Motion::Static]
             .into_iter()
@@ -295,16 +300,7 @@ mod tests {
 
     #[test]
     fn grid_splits_at_every_boundary() {
-        let s = load(Source::Default, &[]).unwrap();
-        let sections = s.sections().unwrap();
-        let grid = build_grid(
-            &s.trajectory,
-            &sections,
-            s.total_depth,
-            s.step,
-            s.buoyancy_factor,
-            s.gravity,
-        );
+        let (s, sections, grid) = base();
         for x in [1000.0, 2200.0, sections[0].top_md, 0.0, s.total_depth] {
             assert!(
                 grid.md.iter().any(|&m| (m - x).abs() < 1e-9),
