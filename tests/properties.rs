@@ -30,6 +30,16 @@ proptest! {
         }
     }
 
+    /// The `--set` RON tree parser on arbitrary text, and with an override applied to mutated
+    /// studies: never a panic, and a parsed tree prints back to text that parses the same.
+    #[test]
+    fn ron_tree_never_panics_and_round_trips(text in "\\PC{0,300}") {
+        if let Ok(node) = stickslip::input::tree::parse(&text) {
+            prop_assert_eq!(stickslip::input::tree::parse(&node.to_ron()).ok(), Some(node));
+        }
+        let _ = input::apply_overrides(&text, "fuzz", &["friction=0.2".to_string()]);
+    }
+
     /// Random `--set` overrides: never a panic.
     #[test]
     fn overrides_never_panic(path in "[a-z_.0-9]{0,20}", value in "\\PC{0,20}") {
