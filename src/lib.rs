@@ -5,8 +5,10 @@
 //! and the other layers compute serialisable results, renderers only read them.
 
 pub mod cli;
+pub mod concepts;
 pub mod input;
 pub mod mechanics;
 pub mod report;
+pub mod scoring;
 pub mod study;
 pub mod units;

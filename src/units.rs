@@ -53,6 +53,8 @@ pub enum Kind {
     RotationalSpeed,
     /// mass [kg]
     Mass,
+    /// motor speed per unit flow [rad/m³] (a PDM's "speed to flow ratio", e.g. 0.27 rev/gal)
+    SpeedPerFlow,
 }
 
 impl Kind {
@@ -77,6 +79,7 @@ impl Kind {
             Kind::Volume => Dim(3, 0, 0),
             Kind::RotationalSpeed => Dim(0, 0, -1),
             Kind::Mass => Dim(0, 1, 0),
+            Kind::SpeedPerFlow => Dim(-3, 0, 0),
         }
     }
 
@@ -105,13 +108,16 @@ impl Kind {
                 "a torsional stiffness such as \"250000 ft*lbf/rad\" or \"3.4e5 N*m/rad\""
             }
             Kind::TorsionalDamping => {
-                "a torsional damping per length (torque per length per rad/s) such as \"5 lbf*ft*s/ft\" or \"22 N*s\""
+                "a torsional damping (torque per length per angular velocity) such as \"5 lbf*ft*s/ft\" or \"22.2 N*m*s/m\""
             }
             Kind::Flow => "a flow rate such as \"285 gpm\", \"0.018 m3/s\" or \"1080 L/min\"",
             Kind::Power => "a power such as \"47 kW\", \"1600 hp\" or \"1.19e6 W\"",
             Kind::Volume => "a volume such as \"5.57 gal\" or \"0.021 m3\"",
             Kind::RotationalSpeed => "a rotational speed such as \"140 rpm\" or \"14.7 rad/s\"",
             Kind::Mass => "a mass such as \"3500 kg\" or \"7700 lb\"",
+            Kind::SpeedPerFlow => {
+                "a speed-to-flow ratio such as \"0.27 rev/gal\" or \"0.07 rev/L\""
+            }
         }
     }
 }
@@ -138,6 +144,7 @@ impl fmt::Display for Kind {
             Kind::Volume => "volume",
             Kind::RotationalSpeed => "rotational speed",
             Kind::Mass => "mass",
+            Kind::SpeedPerFlow => "speed-to-flow ratio (revolutions per volume)",
         };
         f.write_str(s)
     }
@@ -623,8 +630,9 @@ mod tests {
         assert_eq!(q("22.4 kN*m", Kind::Torque), 22_400.0);
         assert_eq!(q("22.4 kN·m", Kind::Torque), 22_400.0);
         assert_eq!(q("59090 Nm", Kind::Torque), 59_090.0);
-        // torque per length per rad/s: lbf*ft*s/ft = lbf*s
-        assert!((q("1 lbf*ft*s/ft", Kind::TorsionalDamping) - N_PER_LBF).abs() < 1e-9);
+        // torque per length per angular velocity: lbf*ft*s/ft = lbf*s (eq. 6.35's γ)
+        assert!((q("1 lbf*ft*s/ft", Kind::TorsionalDamping) - N_PER_LBF).abs() < 1e-12);
+        assert!((q("22.2 N*m*s/m", Kind::TorsionalDamping) - 22.2).abs() < 1e-12);
     }
 
     #[test]

@@ -35,6 +35,15 @@ pub struct StudyFile {
     pub windows: WindowMethod,
     #[serde(default)]
     pub sweeps: SweepsFile,
+    /// Settings of the tool concepts (chapter 7–8); every field optional.
+    #[serde(default)]
+    pub concepts: Option<crate::concepts::ConceptsFile>,
+    /// Torsional vibration (chapter 6); optional, thesis Table 8 defaults when absent.
+    #[serde(default)]
+    pub vibration: Option<crate::mechanics::vibration::study::VibrationFile>,
+    /// Trade-study scoring: criteria file, concept names, weights, method, Monte-Carlo.
+    #[serde(default)]
+    pub scoring: Option<crate::scoring::ScoringFile>,
 }
 
 fn default_gravity() -> String {
