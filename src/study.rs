@@ -43,6 +43,24 @@ pub struct StudyResult {
     pub wave_sweeps: Vec<WaveSweep>,
     /// the embedded thesis base case beside the thesis's published numbers
     pub validation: Validation,
+    /// `stickslip vibration --json --response` (issue 3), stored as its JSON contract
+    #[serde(default)]
+    pub vibration: Option<serde_json::Value>,
+    /// `stickslip concepts --json` (issue 4)
+    #[serde(default)]
+    pub concepts: Option<serde_json::Value>,
+    /// `stickslip score --json` with the report's weights (issue 5)
+    #[serde(default)]
+    pub scoring: Option<serde_json::Value>,
+}
+
+/// What the report changes in the study's own settings.
+#[derive(Clone, Debug, Default)]
+pub struct RunOptions {
+    /// `--weight NAME=W` for the scoring, as `stickslip score` takes them
+    pub weights: Vec<String>,
+    /// folder of the study file, for relative paths inside it (criteria file)
+    pub base_dir: Option<std::path::PathBuf>,
 }
 
 /// The study's inputs as read and as used.
@@ -147,11 +165,27 @@ pub const STAGES: &[&str] = &[
     "length sweep",
     "wave sweeps",
     "validation",
+    "vibration",
+    "concepts",
+    "scoring",
 ];
 
 /// Run every layer for `study`. `progress(stage)` is called before each of [`STAGES`].
 /// Errors are the message of the layer that failed (a user-input problem of the study).
 pub fn run(study: &Study, progress: &mut dyn FnMut(&str)) -> Result<StudyResult, String> {
+    run_with(study, &RunOptions::default(), progress)
+}
+
+fn json_of<T: Serialize>(layer: &str, value: &T) -> Result<serde_json::Value, String> {
+    serde_json::to_value(value).map_err(|e| format!("internal: {layer} result to JSON: {e}"))
+}
+
+/// [`run`] with the report's options.
+pub fn run_with(
+    study: &Study,
+    options: &RunOptions,
+    progress: &mut dyn FnMut(&str),
+) -> Result<StudyResult, String> {
     progress(STAGES[0]);
     let mechanics = mechanics::analyse(study)?;
     progress(STAGES[1]);
@@ -162,11 +196,35 @@ pub fn run(study: &Study, progress: &mut dyn FnMut(&str)) -> Result<StudyResult,
     let wave_sweeps = mechanics::sweep_waves(study).map_err(|e| format!("wave sweep: {e}"))?;
     progress(STAGES[4]);
     let validation = validation::against_thesis()?;
+    progress(STAGES[5]);
+    let vibration = {
+        use crate::mechanics::vibration::study as vib;
+        let settings = vib::settings(study).map_err(|e| e.to_string())?;
+        let r = vib::analyse(
+            study,
+            &settings,
+            vib::VibrationOptions {
+                response: true,
+                shape_rpm: None,
+            },
+        )?;
+        json_of("vibration", &r)?
+    };
+    progress(STAGES[6]);
+    let concepts = {
+        let settings = crate::concepts::settings(study).map_err(|e| e.to_string())?;
+        let catalogs = crate::concepts::catalog::Catalogs::embedded().map_err(|e| e.to_string())?;
+        let r = crate::concepts::evaluate_with(study, &mechanics, &catalogs, &settings)
+            .map_err(|e| e.to_string())?;
+        json_of("concepts", &r)?
+    };
+    progress(STAGES[7]);
+    let scoring = json_of("scoring", &score(study, options)?)?;
 
     let profile = decimate(full_profile, 600);
     let heave = heave_trace(study, &mechanics);
     let inputs = inputs(study, &mechanics, &profile);
-    let summary = summary(&mechanics, &length_sweep);
+    let summary = summary(&mechanics, &length_sweep, &scoring);
     Ok(StudyResult {
         format_version: FORMAT_VERSION,
         generator: format!("stickslip {}", env!("CARGO_PKG_VERSION")),
@@ -179,7 +237,60 @@ pub fn run(study: &Study, progress: &mut dyn FnMut(&str)) -> Result<StudyResult,
         length_sweep,
         wave_sweeps,
         validation,
+        vibration: Some(vibration),
+        concepts: Some(concepts),
+        scoring: Some(scoring),
     })
+}
+
+/// The scoring as `stickslip score` computes it: the study's criteria, weights, method and
+/// Monte-Carlo settings, then `--weight` overrides.
+fn score(study: &Study, options: &RunOptions) -> Result<crate::scoring::ScoreResult, String> {
+    use crate::scoring::{self, MonteCarloSettings, ScoreSettings, ScoreTable, WeightDistribution};
+    let settings =
+        scoring::from_study(study, options.base_dir.as_deref()).map_err(|e| e.to_string())?;
+    let names = settings.criteria.criterion_names();
+    let mut weights = settings.weights.clone();
+    let pairs = options
+        .weights
+        .iter()
+        .map(|a| scoring::parse_weight_arg(a))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    scoring::apply_named_weights(
+        &mut weights,
+        &names,
+        pairs.iter().map(|(n, w)| (n.as_str(), *w)),
+        "--weight",
+    )
+    .map_err(|e| e.to_string())?;
+    if weights.iter().all(|w| *w == 0.0) {
+        return Err("all criterion weights are zero: give at least one criterion a weight above 0 (e.g. --weight cost=1)".into());
+    }
+    let mut notes = Vec::new();
+    let table = ScoreTable::build(
+        &settings.criteria,
+        &std::collections::BTreeMap::<String, f64>::new(),
+        false,
+        &mut notes,
+    )
+    .map_err(|e| e.to_string())?;
+    let distribution = match settings.spread {
+        Some(spread) => WeightDistribution::AroundWeights { spread },
+        None => WeightDistribution::UniformSimplex,
+    };
+    let score_settings = ScoreSettings {
+        method: settings.method,
+        weights,
+        monte_carlo: (settings.samples > 0).then_some(MonteCarloSettings {
+            samples: settings.samples,
+            seed: settings.seed,
+            distribution,
+        }),
+    };
+    let mut result = scoring::score(&table, &score_settings, &|_| {})?;
+    result.notes.splice(0..0, notes);
+    Ok(result)
 }
 
 /// Keep about `target` rows: every k-th node, always the last (the bit).
@@ -290,9 +401,9 @@ fn inputs(study: &Study, m: &MechanicsResult, profile: &Profile) -> Inputs {
     }
 }
 
-fn summary(m: &MechanicsResult, sweep: &[LengthRow]) -> Summary {
+fn summary(m: &MechanicsResult, sweep: &[LengthRow], scoring: &serde_json::Value) -> Summary {
     let rpm1 = m.min_rpm_t1;
-    let recommendation = match (m.window_regime, rpm1) {
+    let mechanics_answer = match (m.window_regime, rpm1) {
         (WindowRegime::NoWallContact, _) => "No wall contact: nothing to stick on, no minimum top-drive speed.".to_string(),
         (WindowRegime::NoAxialSlip, _) => format!(
             "The heave cannot compress the string past its critical displacement ({:.2} m against a {:.1} m wave height): no axial stick-slip, no minimum speed.",
@@ -306,7 +417,28 @@ fn summary(m: &MechanicsResult, sweep: &[LengthRow]) -> Summary {
         ),
         (_, None) => "No finite window: no minimum top-drive speed.".to_string(),
     };
-    let mut findings = vec![format!("Window regime: {}.", m.window_regime.describe())];
+    let recommendation = match scoring["recommendation"].as_str() {
+        Some(best) => format!(
+            "Recommended concept: {best} (ranked first by the trade study). {mechanics_answer}"
+        ),
+        None => mechanics_answer,
+    };
+    let mut findings = Vec::new();
+    if let Some(best) = scoring["recommendation"].as_str() {
+        let method = scoring["method"].as_str().unwrap_or("");
+        findings.push(format!(
+            "Trade study ({method}): {best} ranks first; the full ranking is {}.",
+            scoring["ranking"]
+                .as_array()
+                .map(|r| r
+                    .iter()
+                    .filter_map(|c| c.as_str())
+                    .collect::<Vec<_>>()
+                    .join(" > "))
+                .unwrap_or_default()
+        ));
+    }
+    findings.push(format!("Window regime: {}.", m.window_regime.describe()));
     if let Some(rpm2) = m.min_rpm_t2 {
         findings.push(format!(
             "Over a crest or trough (T2 = {:.2} s) {rpm2:.0} rpm suffices.",
@@ -406,10 +538,6 @@ fn summary(m: &MechanicsResult, sweep: &[LengthRow]) -> Summary {
         recommendation,
         findings,
         key_numbers,
-        not_covered: vec![
-            "Torsional vibration (issue 3): not in this build.".into(),
-            "Tool concepts (issue 4): not in this build.".into(),
-            "Scoring of the concepts (issue 5): not in this build.".into(),
-        ],
+        not_covered: Vec::new(),
     }
 }

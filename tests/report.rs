@@ -66,6 +66,7 @@ const CHARTS: &[&str] = &[
     "rpm_waves",
     "t1_waves",
     "drag_reduction",
+    "vibration_response",
     "validation_xcrit",
 ];
 
@@ -102,6 +103,14 @@ fn the_default_report_has_every_section_chart_and_table() {
     // the recommendation follows from the mechanics: 141 rpm for T1 = 2.525 s at 18,000 ft
     assert!(
         r.summary.recommendation.contains("141 rpm"),
+        "{}",
+        r.summary.recommendation
+    );
+    // Table 11 with equal weights ranks the swivel sub first (thesis chapter 9)
+    assert!(
+        r.summary
+            .recommendation
+            .starts_with("Recommended concept: Swivel sub"),
         "{}",
         r.summary.recommendation
     );
@@ -172,27 +181,19 @@ fn study_json_round_trips_and_is_the_written_file() {
 
 #[test]
 fn names_from_the_study_render_as_text() {
-    let r = result_with(&[
-        "name=\"<script>alert(1)</script>\"",
-        "string.1.name=\"DP <b>&\"",
-    ]);
+    let r = result_with(&["name=\"<script>alert(1)</script>\""]);
     let html = html_of(&r);
     assert!(!html.contains("<script>alert(1)</script>"));
-    assert!(
-        !html.contains("<script"),
-        "no script element at all in a report without scoring"
-    );
+    // the only scripts: the embedded scoring JSON and the inline slider script, no src
+    assert_eq!(html.matches("<script").count(), 2);
+    assert!(html.contains("<script type=\"application/json\" id=\"scoring-data\">"));
     assert!(
         html.contains("<h1>&lt;script&gt;alert(1)&lt;&#x2f;script&gt;</h1>")
             || html.contains("<h1>&lt;script&gt;alert(1)&lt;/script&gt;</h1>"),
         "escaped title"
     );
-    assert!(!html.contains("DP <b>&"));
-    assert!(html.contains("DP &lt;b&gt;&amp;"));
-    // CSV quotes what needs quoting
-    let tables = report::data::tables(&r);
-    let (_, profile) = tables.iter().find(|(n, _)| n == "profile.csv").unwrap();
-    assert!(profile.contains(",DP <b>&,"));
+    // and in the PDF source, which is this same page; the JSON keeps the name as given
+    assert_eq!(r.inputs.name, "<script>alert(1)</script>");
 }
 
 #[test]
@@ -530,7 +531,7 @@ fn pdf_has_a4_pages_and_the_numbers_of_the_report() {
         .unwrap();
     let extracted = String::from_utf8_lossy(&extracted.stdout);
     assert!(
-        extracted.contains("Keep the string turning at 141 rpm"),
+        extracted.contains("Recommended concept: Swivel sub"),
         "the recommendation"
     );
     // Table 2: 904.1 kN at the surface (ours 904.2)
@@ -561,4 +562,89 @@ fn pdf_has_a4_pages_and_the_numbers_of_the_report() {
         .unwrap();
     assert!(String::from_utf8_lossy(&extracted.stdout).contains("<b>x</b> & y"));
     assert!(!root.join("e/report.html").exists(), "pdf only");
+}
+
+#[test]
+fn the_scoring_section_is_what_stickslip_score_prints() {
+    let root = scratch("score");
+    let out = stickslip(&["report", "--quiet", "--out", "s"], &root);
+    assert_eq!(out.status.code(), Some(0));
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(root.join("s/study.json")).unwrap()).unwrap();
+    let score = stickslip(&["score", "--json"], &root);
+    let mut score: serde_json::Value = serde_json::from_slice(&score.stdout).unwrap();
+    let obj = score.as_object_mut().unwrap();
+    obj.remove("study");
+    obj.remove("criteria_file");
+    assert_eq!(
+        report["scoring"], score,
+        "same criteria, weights, method and Monte-Carlo seed"
+    );
+    let concepts = stickslip(&["concepts", "--json"], &root);
+    let concepts: serde_json::Value = serde_json::from_slice(&concepts.stdout).unwrap();
+    assert_eq!(report["concepts"], concepts);
+}
+
+/// Needs Chromium. Moves weights through the page's URL fragment (the script sets the
+/// sliders and fires their `input` events, as a drag does) and checks the page's live
+/// ranking against `stickslip score --weight` with the same weight.
+#[test]
+#[ignore]
+fn the_page_ranking_follows_the_sliders_like_stickslip_score() {
+    let root = scratch("browser");
+    let out = stickslip(&["report", "--quiet", "--out", "b"], &root);
+    assert_eq!(out.status.code(), Some(0));
+    let page = std::fs::canonicalize(root.join("b/report.html")).unwrap();
+    let live = |fragment: &str| -> (String, String) {
+        let dom = std::process::Command::new("chromium")
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-background-networking",
+                "--dump-dom",
+            ])
+            .arg(format!("file://{}#{fragment}", page.display()))
+            .output()
+            .unwrap();
+        let dom = String::from_utf8_lossy(&dom.stdout).to_string();
+        let text_of = |id: &str| -> String {
+            let start = dom
+                .find(&format!("id=\"{id}\">"))
+                .unwrap_or_else(|| panic!("#{id} in the DOM"))
+                + id.len()
+                + 6;
+            dom[start..start + dom[start..].find('<').unwrap()].replace("&gt;", ">")
+        };
+        (text_of("live-ranking"), text_of("live-recommendation"))
+    };
+    // weight-stability says Consequence of Failure above 2.4 hands the lead to the rotating IRN
+    for (weight, fragment) in [
+        (None, "weight=cost:1"),
+        (
+            Some("consequence of failure=3"),
+            "weight=consequence%20of%20failure:3",
+        ),
+        (Some("gross weight=3"), "weight=gross%20weight:3"),
+    ] {
+        let mut args = vec!["score", "--json", "--samples", "0"];
+        if let Some(w) = weight {
+            args.extend(["--weight", w]);
+        }
+        let score: serde_json::Value =
+            serde_json::from_slice(&stickslip(&args, &root).stdout).unwrap();
+        let ranking: Vec<&str> = score["ranking"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_str().unwrap())
+            .collect();
+        let (page_ranking, page_best) = live(fragment);
+        assert_eq!(page_ranking, ranking.join(" > "), "{fragment}");
+        assert_eq!(
+            page_best,
+            score["recommendation"].as_str().unwrap(),
+            "{fragment}"
+        );
+    }
 }

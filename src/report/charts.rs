@@ -510,6 +510,10 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
         },
     )?);
 
+    if let Some(v) = &r.vibration {
+        charts.push(vibration_response(v, r.mechanics.min_rpm_t1)?);
+    }
+
     // Validation: Table 5 x_crit, thesis points beside ours.
     let v = &r.validation.rows;
     let table5 =
@@ -536,6 +540,41 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
         },
     )?);
     Ok(charts)
+}
+
+/// Frequency response of the vibration layer's JSON (`response`: case, rpm, max_amplitude).
+fn vibration_response(v: &serde_json::Value, min_rpm: Option<f64>) -> Result<Chart, String> {
+    let nums = |x: &serde_json::Value| -> Vec<f64> {
+        x.as_array()
+            .map(|a| a.iter().filter_map(|n| n.as_f64()).collect())
+            .unwrap_or_default()
+    };
+    let lines = v["response"]
+        .as_array()
+        .map(|curves| {
+            curves
+                .iter()
+                .enumerate()
+                .map(|(k, c)| {
+                    let pts = nums(&c["rpm"])
+                        .into_iter()
+                        .zip(nums(&c["max_amplitude"]))
+                        .collect();
+                    Line::new(c["case"].as_str().unwrap_or("response"), pts, k)
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    let mut vlines = Vec::new();
+    if let Some(rpm) = min_rpm {
+        vlines.push((rpm, "RPM1".to_string()));
+    }
+    chart(
+        "vibration_response",
+        "Torsional frequency response",
+        "Largest amplitude along the string over the bit amplitude vs top-drive speed for each damping case, with the minimum speed for T1 (Figs. 28, 29).",
+        Plot { x_label: "Top-drive speed [rpm]".into(), y_label: "max |theta(x)| / theta0 [-]".into(), lines, vlines, hlines: vec![], y_from_zero: true },
+    )
 }
 
 #[cfg(test)]

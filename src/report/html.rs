@@ -12,6 +12,7 @@ use crate::units::{display, N_PER_LBF};
 
 pub const TEMPLATE: &str = include_str!("../../templates/report.html.j2");
 pub const CSS: &str = include_str!("../../templates/report.css");
+pub const SCORING_JS: &str = include_str!("../../templates/scoring.js");
 
 /// `value|u(unit, digits)`: an SI value shown in `unit` with `digits` decimals; null is
 /// "no limit" (an unbounded window or an absent requirement).
@@ -81,6 +82,7 @@ pub fn render(result: &StudyResult, charts: &[Chart]) -> Result<String, String> 
         r => Value::from_serialize(result),
         charts => Value::from_serialize(&charts),
         css => CSS,
+        scoring_js => SCORING_JS,
         study_ron => study_ron(result),
     })
     .map_err(|e| format!("rendering report.html: {e:#}"))
