@@ -1,4 +1,5 @@
 //! Trade-study scoring (issue 5): thesis section 7.4, Tables 10 and 11, Figure 35.
+#![allow(clippy::needless_range_loop)] // the tests index hand-written matrices by row and column
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
