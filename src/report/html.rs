@@ -98,10 +98,10 @@ mod tests {
             unit_filter(Value::from(904_100.0), "kN", 1).unwrap(),
             "904.1"
         );
-        // 1 klbf = 4448.2216 N
+        // 1 klbf = 1000 lbf = 4448.2216 N
         assert_eq!(
             unit_filter(Value::from(4448.2216152605), "klbf", 3).unwrap(),
-            "0.001"
+            "1.000"
         );
         assert_eq!(unit_filter(Value::from(0.3048), "ft", 2).unwrap(), "1.00");
         assert_eq!(unit_filter(Value::from(()), "s", 2).unwrap(), "no limit");

@@ -972,7 +972,8 @@ mod tests {
             for (xi, ai) in x.iter().zip(&a) {
                 assert!((r.angle(*xi).norm() - ai).abs() < 1e-9 * ai.max(1.0));
             }
-            assert!(r.max_residual() < 1e-12);
+            // issue 3: every boundary condition to 1e-9 relative (4.5e-11 here at 30 rad/s)
+            assert!(r.max_residual() < 1e-9, "residual {:e}", r.max_residual());
         }
     }
 }
