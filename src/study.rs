@@ -438,6 +438,21 @@ fn summary(m: &MechanicsResult, sweep: &[LengthRow], scoring: &serde_json::Value
                 .unwrap_or_default()
         ));
     }
+    if let (Some(best), Some(probabilities), Some(concepts)) = (
+        scoring["recommendation"].as_str(),
+        scoring["rank_probabilities"].as_array(),
+        scoring["concepts"].as_array(),
+    ) {
+        if let Some(k) = concepts.iter().position(|c| c.as_str() == Some(best)) {
+            if let Some(p) = probabilities
+                .get(k)
+                .and_then(|row| row.get(0))
+                .and_then(|p| p.as_f64())
+            {
+                findings.push(format!("Robustness: with the weights drawn at random (Monte-Carlo), {best} ranks first in {:.0} % of the draws; section 7 gives the weight-stability limits.", p * 100.0));
+            }
+        }
+    }
     findings.push(format!("Window regime: {}.", m.window_regime.describe()));
     if let Some(rpm2) = m.min_rpm_t2 {
         findings.push(format!(

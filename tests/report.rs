@@ -648,3 +648,49 @@ fn the_page_ranking_follows_the_sliders_like_stickslip_score() {
         );
     }
 }
+
+#[test]
+fn cli_weight_reaches_the_scoring_section() {
+    let root = scratch("weight");
+    // weight stability (stickslip score): Consequence of Failure above 2.4 hands the lead
+    // to the rotating IRN
+    let out = stickslip(
+        &[
+            "report",
+            "--quiet",
+            "--out",
+            "w",
+            "--weight",
+            "consequence of failure=3",
+        ],
+        &root,
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(root.join("w/study.json")).unwrap()).unwrap();
+    assert_eq!(report["scoring"]["recommendation"], "Rotating IRN");
+    assert!(report["summary"]["recommendation"]
+        .as_str()
+        .unwrap()
+        .starts_with("Recommended concept: Rotating IRN"));
+    let score = stickslip(
+        &["score", "--json", "--weight", "consequence of failure=3"],
+        &root,
+    );
+    let score: serde_json::Value = serde_json::from_slice(&score.stdout).unwrap();
+    assert_eq!(report["scoring"]["scores"], score["scores"]);
+    // an unknown criterion is a user error, and nothing is written
+    let out = stickslip(&["report", "--out", "bad", "--weight", "colour=3"], &root);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("colour"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!root.join("bad").exists());
+}

@@ -23,6 +23,10 @@ pub struct ReportArgs {
     /// with a headless Chromium found on PATH.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "html")]
     pub format: Vec<Format>,
+    /// Set a criterion's relative weight for the scoring section (repeatable), as
+    /// `stickslip score --weight`: --weight cost=3 --weight "gross weight=0.5".
+    #[arg(long = "weight", value_name = "NAME=W")]
+    pub weight: Vec<String>,
     /// Open the HTML in the default browser afterwards, when there is one.
     #[arg(long)]
     pub open: bool,
@@ -72,7 +76,17 @@ pub fn run_report(a: &ReportArgs) -> Result<(), CliError> {
             b.inc(1);
         }
     };
-    let result = study::run(&study, &mut |stage| step(stage)).map_err(CliError::Study)?;
+    let options = study::RunOptions {
+        weights: a.weight.clone(),
+        base_dir: a
+            .study
+            .study
+            .as_deref()
+            .and_then(|p| p.parent())
+            .map(|p| p.to_path_buf()),
+    };
+    let result =
+        study::run_with(&study, &options, &mut |stage| step(stage)).map_err(CliError::Study)?;
     let analysis = started.elapsed();
     step("rendering");
     let rendered = report::render(&result, &a.format)?;
