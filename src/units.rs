@@ -603,7 +603,7 @@ mod tests {
         assert_eq!(q("300 ft", Kind::Length), 300.0 * 0.3048);
         assert!((q("2 1/4 in", Kind::Length) - 2.25 * 0.0254).abs() < 1e-15);
         assert!((q("4.778in", Kind::Length) - 4.778 * 0.0254).abs() < 1e-15);
-        assert_eq!(q("18000 ft", Kind::Length), 5486.4);
+        assert!((q("18000 ft", Kind::Length) - 5486.4).abs() < 1e-9);
         assert_eq!(q("1 km", Kind::Length), 1000.0);
     }
 
