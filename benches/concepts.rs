@@ -16,7 +16,7 @@ fn design_space_search_base_case(bencher: divan::Bencher) {
     let mech = stickslip::mechanics::analyse(&study).unwrap();
     let settings = concepts::settings(&study).unwrap();
     let cat = Catalogs::embedded().unwrap();
-    let (req, _) = concepts::requirement(&study, &mech, &settings).unwrap();
+    let (req, _) = concepts::requirement(&study, &mech, &settings, None).unwrap();
     bencher.bench(|| {
         concepts::size_pdm_tool(divan::black_box(&cat), &settings, &req, "bench", 10).unwrap()
     });
@@ -36,7 +36,7 @@ fn design_space_search_feasible(bencher: divan::Bencher) {
     let mech = stickslip::mechanics::analyse(&study).unwrap();
     let settings = concepts::settings(&study).unwrap();
     let cat = Catalogs::embedded().unwrap();
-    let (req, _) = concepts::requirement(&study, &mech, &settings).unwrap();
+    let (req, _) = concepts::requirement(&study, &mech, &settings, None).unwrap();
     bencher.bench(|| {
         concepts::size_pdm_tool(divan::black_box(&cat), &settings, &req, "bench", 10).unwrap()
     });

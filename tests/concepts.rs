@@ -846,3 +846,55 @@ fn negative_rig_rate_and_other_bad_settings_are_errors() {
     );
     fails_with(&["concepts", "--set", "concepts.bogus=1"], &["bogus"]);
 }
+
+#[test]
+fn speed_envelope_over_the_slip_interval() {
+    // Section 5.3.2 / Table 5: the minimum RPM falls as the string gets longer, so the
+    // shallowest connections of the interval need the most speed. The envelope samples the bit
+    // depths from the end of the build (2,200 m) to TD; its maximum is at the shallow end.
+    let study = input::load(Source::Default, &[]).unwrap();
+    let mech = stickslip::mechanics::analyse(&study).unwrap();
+    let r = concepts::evaluate(&study, &mech, &cat()).unwrap();
+    let e = &r.speed_envelope;
+    assert_eq!(e.samples.len(), concepts::ENVELOPE_SAMPLES);
+    assert!(
+        close(e.samples[0].0, 2200.0, 1e-6) && close(e.samples.last().unwrap().0, 5486.4, 1e-9)
+    );
+    let at_eob = stickslip::mechanics::analyse(&study.with_total_depth(2200.0).unwrap())
+        .unwrap()
+        .min_rpm_t1
+        .unwrap();
+    assert!(close(e.max_rpm.unwrap(), at_eob, 1e-12));
+    assert!(close(e.at_md_m.unwrap(), 2200.0, 1e-6));
+    assert!(at_eob > 1.3 * mech.min_rpm_t1.unwrap(), "{at_eob}");
+    // the default basis is the study's TD (the thesis's), and the note says what it misses
+    assert!(close(
+        r.requirements.required_rpm,
+        mech.min_rpm_t1.unwrap(),
+        1e-12
+    ));
+    assert!(r
+        .concept("Swivel sub")
+        .unwrap()
+        .notes
+        .iter()
+        .any(|n| n.contains("requirement_basis: interval")));
+    // with the interval basis every concept is sized for the envelope
+    let study_i = input::load(
+        Source::Default,
+        &["concepts.requirement_basis=interval".into()],
+    )
+    .unwrap();
+    let ri = concepts::evaluate(&study_i, &mech, &cat()).unwrap();
+    assert!(close(ri.requirements.required_rpm, at_eob, 1e-12));
+    assert!(close(ri.rotating_irn.operating_rpm, at_eob, 1e-12));
+    let (code, out, err) = run(&[
+        "pump-size",
+        "--set",
+        "concepts.requirement_basis=interval",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(close(v["required_rpm"].as_f64().unwrap(), at_eob, 1e-9));
+}

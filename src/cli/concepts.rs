@@ -301,7 +301,18 @@ pub fn run_pump_size(a: &PumpSizeArgs) -> Result<(), CliError> {
     let (study, mech, mut settings) = prepare(&a.study)?;
     apply_flags(a, &mut settings)?;
     let cat = a.catalogs.load()?;
-    let (req, requirements) = concepts::requirement(&study, &mech, &settings).map_err(err)?;
+    let envelope = match settings.requirement_basis {
+        concepts::RequirementBasis::Interval => {
+            let interval = concepts::slip_interval(&study, &mech, &settings).map_err(err)?;
+            Some(
+                concepts::speed_envelope(&study, &interval, concepts::ENVELOPE_SAMPLES)
+                    .map_err(err)?,
+            )
+        }
+        concepts::RequirementBasis::TotalDepth => None,
+    };
+    let (req, requirements) =
+        concepts::requirement(&study, &mech, &settings, envelope.as_ref()).map_err(err)?;
     let (sizing, search) =
         concepts::size_pdm_tool(&cat, &settings, &req, &study.origin, a.top.max(1)).map_err(err)?;
     if a.json {

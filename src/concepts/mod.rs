@@ -63,6 +63,10 @@ impl Check {
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ConceptsFile {
+    /// where the speed requirement is taken: the study's TD (default) or the worst bit depth
+    /// of the slip interval
+    #[serde(default)]
+    pub requirement_basis: Option<RequirementBasis>,
     /// torque the tools must deliver; default: the mechanics core's (at the PDM's install depth)
     #[serde(default)]
     pub required_torque: Option<String>,
@@ -214,6 +218,18 @@ pub struct RotatingIrnFile {
     pub installation: Option<String>,
 }
 
+/// Where the speed requirement is taken.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum RequirementBasis {
+    /// the minimum RPM for T1 of the study as given (bit at TD): the thesis's basis
+    #[default]
+    TotalDepth,
+    /// the largest minimum RPM for T1 over the bit depths of the slip interval (the minimum
+    /// RPM falls with string length, section 5.3.2, so shallower connections need more)
+    Interval,
+}
+
 // ---------------------------------------------------------------- checked settings, SI
 
 #[derive(Clone, Debug, Serialize, PartialEq)]
@@ -262,6 +278,7 @@ pub struct PdmSettings {
 /// All concept settings, checked, SI.
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct ConceptSettings {
+    pub requirement_basis: RequirementBasis,
     /// [N·m]
     pub required_torque: Option<f64>,
     /// [rad/s]
@@ -656,6 +673,7 @@ pub fn settings_from(file: &ConceptsFile, origin: &str) -> Result<ConceptSetting
         }
     }
     Ok(ConceptSettings {
+        requirement_basis: file.requirement_basis.unwrap_or_default(),
         required_torque: opt_some(
             &c,
             "concepts.required_torque",
@@ -696,6 +714,12 @@ pub struct Requirements {
     pub twist_rad: f64,
     pub heave_period_s: f64,
     pub make_up_torque_nm: f64,
+    /// where the speed requirement is taken
+    pub basis: RequirementBasis,
+    /// the largest minimum RPM for T1 over the slip interval's bit depths, when computed [rpm]
+    pub interval_max_rpm: Option<f64>,
+    /// the bit depth where it occurs [m]
+    pub interval_max_rpm_md_m: Option<f64>,
     /// where the numbers came from
     pub source: String,
 }
@@ -731,6 +755,8 @@ pub struct ConceptResults {
     pub study: String,
     pub requirements: Requirements,
     pub interval: SlipInterval,
+    /// the minimum RPM for T1 over the slip interval's bit depths
+    pub speed_envelope: SpeedEnvelope,
     pub stand_length_m: f64,
     pub rig_rate_usd_per_day: f64,
     /// the three concepts, in the thesis's order: PDM tool, swivel sub, rotating IRN
@@ -748,6 +774,9 @@ impl ConceptResults {
             .find(|c| c.name.eq_ignore_ascii_case(name))
     }
 }
+
+/// Bit depths sampled for [`speed_envelope`].
+pub const ENVELOPE_SAMPLES: usize = 12;
 
 pub const PDM_TOOL: &str = "PDM tool";
 pub const SWIVEL_SUB: &str = "Swivel sub";
@@ -782,6 +811,7 @@ pub fn requirement(
     study: &Study,
     mech: &MechanicsResult,
     s: &ConceptSettings,
+    envelope: Option<&SpeedEnvelope>,
 ) -> Result<(Requirement, Requirements), ConceptError> {
     let c = Checker {
         origin: &study.origin,
@@ -808,9 +838,20 @@ pub fn requirement(
             ),
         ),
     };
-    let (speed, speed_source) = match s.required_speed {
-        Some(w) => (w, "speed from concepts.required_rpm".to_string()),
-        None => match mech.min_rpm_t1 {
+    let interval_speed = match (s.requirement_basis, envelope) {
+        (RequirementBasis::Interval, Some(e)) => Some(e),
+        _ => None,
+    };
+    let (speed, speed_source) = match (s.required_speed, interval_speed) {
+        (Some(w), _) => (w, "speed from concepts.required_rpm".to_string()),
+        (None, Some(e)) => (
+            e.max_rpm.unwrap_or(0.0) * RPM,
+            format!(
+                "speed: the largest minimum RPM for T1 over the slip interval (bit at {:.0} m)",
+                e.at_md_m.unwrap_or(study.total_depth)
+            ),
+        ),
+        (None, None) => match mech.min_rpm_t1 {
             Some(rpm) => (rpm * RPM, "speed: the minimum RPM for T1".to_string()),
             None => (
                 0.0,
@@ -831,9 +872,81 @@ pub fn requirement(
             twist_rad: mech.twist_rad,
             heave_period_s: study.heave.period,
             make_up_torque_nm: s.make_up_torque,
+            basis: s.requirement_basis,
+            interval_max_rpm: envelope.and_then(|e| e.max_rpm),
+            interval_max_rpm_md_m: envelope.and_then(|e| e.at_md_m),
             source: format!("{source}; {speed_source}"),
         },
     ))
+}
+
+/// The minimum RPM for T1 over the bit depths of the slip interval.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct SpeedEnvelope {
+    /// the largest minimum RPM found [rpm]; `None` when no depth has a limit
+    pub max_rpm: Option<f64>,
+    /// the bit depth where it occurs [m]
+    pub at_md_m: Option<f64>,
+    /// (bit depth [m], minimum RPM for T1 [rpm]) at each depth sampled
+    pub samples: Vec<(f64, Option<f64>)>,
+}
+
+/// Sample the minimum RPM for T1 (eq. 5.30, the mechanics core re-run with the string cut
+/// to each bit depth, section 5.3.2) at `samples` depths evenly spread over the slip
+/// interval, from the end of the build (a J-shaped well cannot end inside it) to its bottom.
+pub fn speed_envelope(
+    study: &Study,
+    interval: &SlipInterval,
+    samples: usize,
+) -> Result<SpeedEnvelope, ConceptError> {
+    let fixed: f64 = study
+        .string
+        .iter()
+        .map(|sp| {
+            if let crate::mechanics::string::StringLength::Fixed(l) = sp.length {
+                l
+            } else {
+                0.0
+            }
+        })
+        .sum();
+    let lo = interval
+        .top_md_m
+        .max(study.trajectory.end_of_build_md())
+        .max(fixed + study.step)
+        .min(interval.bottom_md_m);
+    let hi = interval.bottom_md_m;
+    let n = samples.max(2);
+    let mut out = Vec::with_capacity(n);
+    let mut best: Option<(f64, f64)> = None;
+    for k in 0..n {
+        let md = if hi > lo {
+            lo + (hi - lo) * k as f64 / (n - 1) as f64
+        } else {
+            hi
+        };
+        let rpm = if (md - study.total_depth).abs() < 1e-9 {
+            crate::mechanics::analyse(study)
+        } else {
+            crate::mechanics::analyse(&study.with_total_depth(md).map_err(ConceptError::Model)?)
+        }
+        .map_err(ConceptError::Model)?
+        .min_rpm_t1;
+        if let Some(r) = rpm {
+            if best.is_none_or(|(b, _)| r > b) {
+                best = Some((r, md));
+            }
+        }
+        out.push((md, rpm));
+        if hi <= lo {
+            break;
+        }
+    }
+    Ok(SpeedEnvelope {
+        max_rpm: best.map(|b| b.0),
+        at_md_m: best.map(|b| b.1),
+        samples: out,
+    })
 }
 
 /// The slip interval: from the kick-off point (first wall contact) to where x_crit reaches
@@ -1038,11 +1151,20 @@ pub fn evaluate_with(
     cat: &Catalogs,
     s: &ConceptSettings,
 ) -> Result<ConceptResults, ConceptError> {
-    let (req, requirements) = requirement(study, mech, s)?;
     let interval = slip_interval(study, mech, s)?;
+    let envelope = speed_envelope(study, &interval, ENVELOPE_SAMPLES)?;
+    let (req, requirements) = requirement(study, mech, s, Some(&envelope))?;
     let stand = s.connection.stand_length;
     let connections = connection::connections(interval.length_m, stand);
     let operating_speed = req.speed;
+    // shallower connections need more speed than the study's TD (section 5.3.2)
+    let envelope_note = match (envelope.max_rpm, envelope.at_md_m) {
+        (Some(m), Some(at)) if s.requirement_basis == RequirementBasis::TotalDepth && s.required_speed.is_none() && m > req.speed / RPM * 1.001 => Some(format!(
+            "Sized for {:.1} rpm at TD; shallower in the slip interval the minimum RPM rises to {m:.1} rpm (bit at {at:.0} m): set concepts.requirement_basis: interval to size for the whole trip.",
+            req.speed / RPM
+        )),
+        _ => None,
+    };
 
     // PDM tool
     let (sizing, search) = size_pdm_tool(cat, s, &req, &study.origin, 10)?;
@@ -1076,6 +1198,7 @@ pub fn evaluate_with(
         interval.length_m,
         s.pdm.installation_per_run / 60.0
     ));
+    pdm_notes.extend(envelope_note.clone());
     let pdm_concept = concept(
         PDM_TOOL,
         sizing.checks.clone(),
@@ -1106,7 +1229,7 @@ pub fn evaluate_with(
         operating_speed,
         study.heave.period,
     );
-    let swivel_notes = vec![
+    let mut swivel_notes = vec![
         format!(
             "{} subs: one per {:.1} m stand from {:.0} m ({}) to {:.0} m ({}).",
             swivel.subs, stand, interval.top_md_m, interval.top_from, interval.bottom_md_m, interval.bottom_from
@@ -1123,6 +1246,7 @@ pub fn evaluate_with(
         ),
         format!("Bearing friction torque {:.1} N·m under one stand ({:.1} kN).", swivel.bearing_friction_torque_nm, swivel.bearing_load_n / 1e3),
     ];
+    swivel_notes.extend(envelope_note.clone());
     let swivel_concept = concept(
         SWIVEL_SUB,
         swivel.checks.clone(),
@@ -1143,10 +1267,11 @@ pub fn evaluate_with(
         s.connection.transition,
         s.connection.irn_make_up,
     );
-    let irn_notes = vec![
+    let mut irn_notes = vec![
         format!("Spin-out and spin-in at {:.0} rpm speed difference over {:.0} turns take {:.1} s each.", irn.spin_speed_difference_rpm, s.irn.thread_turns, irn.spin_time_s),
         format!("One-off installation on the drill floor: {:.1} h (Table 10), not counted per trip.", irn.installation_hours),
     ];
+    irn_notes.extend(envelope_note.clone());
     let irn_concept = concept(
         ROTATING_IRN,
         irn.checks.clone(),
@@ -1162,6 +1287,7 @@ pub fn evaluate_with(
         study: study.name.clone(),
         requirements,
         interval,
+        speed_envelope: envelope,
         stand_length_m: stand,
         rig_rate_usd_per_day: s.connection.rig_rate_usd_per_day,
         concepts: vec![pdm_concept, swivel_concept, irn_concept],

@@ -68,11 +68,21 @@ struct Tally {
 
 impl Tally {
     fn new(m: usize, n: usize) -> Tally {
-        Tally { rank_counts: vec![0; m * m], winning_weight_sums: vec![0.0; m * n], ties: 0 }
+        Tally {
+            rank_counts: vec![0; m * m],
+            winning_weight_sums: vec![0.0; m * n],
+            ties: 0,
+        }
     }
     fn merge(mut self, other: Tally) -> Tally {
-        self.rank_counts.iter_mut().zip(&other.rank_counts).for_each(|(a, b)| *a += b);
-        self.winning_weight_sums.iter_mut().zip(&other.winning_weight_sums).for_each(|(a, b)| *a += b);
+        self.rank_counts
+            .iter_mut()
+            .zip(&other.rank_counts)
+            .for_each(|(a, b)| *a += b);
+        self.winning_weight_sums
+            .iter_mut()
+            .zip(&other.winning_weight_sums)
+            .for_each(|(a, b)| *a += b);
         self.ties += other.ties;
         self
     }
@@ -95,7 +105,8 @@ fn unit_open_closed(rng: &mut Pcg64) -> f64 {
 fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk: u64) -> Tally {
     let n = scorer.criteria;
     let m = scorer.concepts;
-    let state = ((splitmix64(settings.seed) as u128) << 64) | splitmix64(settings.seed ^ 0xD1B5_4A32_D192_ED03) as u128;
+    let state = ((splitmix64(settings.seed) as u128) << 64)
+        | splitmix64(settings.seed ^ 0xD1B5_4A32_D192_ED03) as u128;
     let mut rng = Pcg64::new(state, chunk as u128);
     let start = chunk * CHUNK;
     let count = CHUNK.min(settings.samples - start);
@@ -132,7 +143,10 @@ fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk
         }
         for i in 1..m {
             let mut p = i;
-            while p > 0 && scores[order[p]] > scores[order[p - 1]] && !tied(scores[order[p]], scores[order[p - 1]]) {
+            while p > 0
+                && scores[order[p]] > scores[order[p - 1]]
+                && !tied(scores[order[p]], scores[order[p - 1]])
+            {
                 order.swap(p, p - 1);
                 p -= 1;
             }
@@ -144,7 +158,10 @@ fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk
             tally.ties += 1;
         }
         let winner = order[0];
-        for (acc, wi) in tally.winning_weight_sums[winner * n..(winner + 1) * n].iter_mut().zip(&w) {
+        for (acc, wi) in tally.winning_weight_sums[winner * n..(winner + 1) * n]
+            .iter_mut()
+            .zip(&w)
+        {
             *acc += wi;
         }
     }
@@ -154,7 +171,12 @@ fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk
 /// Run the SMAA sampling. `base` are the set weights (normalised), used by
 /// [`WeightDistribution::AroundWeights`]. `progress` is called with the samples done so far
 /// (from worker threads). Errors for no samples or a spread outside [0, 1].
-pub fn run(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, progress: &(dyn Fn(u64) + Sync)) -> Result<MonteCarloResult, String> {
+pub fn run(
+    scorer: &Scorer,
+    base: &[f64],
+    settings: &MonteCarloSettings,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<MonteCarloResult, String> {
     let n = scorer.criteria;
     let m = scorer.concepts;
     if settings.samples == 0 {
@@ -180,11 +202,22 @@ pub fn run(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, progres
         .collect();
     let tally = tallies.into_iter().fold(Tally::new(m, n), Tally::merge);
     let total = settings.samples as f64;
-    let rank_probabilities: Vec<Vec<f64>> = (0..m).map(|j| (0..m).map(|r| tally.rank_counts[j * m + r] as f64 / total).collect()).collect();
+    let rank_probabilities: Vec<Vec<f64>> = (0..m)
+        .map(|j| {
+            (0..m)
+                .map(|r| tally.rank_counts[j * m + r] as f64 / total)
+                .collect()
+        })
+        .collect();
     let central_weights: Vec<Option<Vec<f64>>> = (0..m)
         .map(|j| {
             let wins = tally.rank_counts[j * m];
-            (wins > 0).then(|| tally.winning_weight_sums[j * n..(j + 1) * n].iter().map(|s| s / wins as f64).collect())
+            (wins > 0).then(|| {
+                tally.winning_weight_sums[j * n..(j + 1) * n]
+                    .iter()
+                    .map(|s| s / wins as f64)
+                    .collect()
+            })
         })
         .collect();
     let mut notes = Vec::new();
