@@ -356,10 +356,27 @@ pub struct Sizing {
     pub feasible: bool,
     /// the check with the smallest margin: what fails, or what binds first
     pub limiting_factor: String,
-    /// the smallest margin of all checks
+    /// the smallest margin of the checks (pump flow only when it fails: its margin is spm rounding)
     pub min_margin: Option<f64>,
     pub checks: Vec<Check>,
     pub warnings: Vec<String>,
+}
+
+/// The binding check and its margin: the smallest margin of all checks, except that the
+/// pump-flow margin counts only when it fails (the pump speed is chosen to just meet the
+/// flow, so that margin is rounding, not headroom). Ranks configurations and names the
+/// limiting factor.
+fn binding(margins: &[f64; 8]) -> (usize, f64) {
+    let mut best = (0, f64::INFINITY);
+    for (k, &m) in margins.iter().enumerate() {
+        if k == 4 && m >= 0.0 {
+            continue;
+        }
+        if m < best.1 {
+            best = (k, m);
+        }
+    }
+    best
 }
 
 fn sizing(
@@ -398,14 +415,7 @@ fn sizing(
             "kW",
         ),
     ];
-    let (worst_i, worst) =
-        ev.margins
-            .iter()
-            .enumerate()
-            .fold(
-                (0, f64::INFINITY),
-                |(bi, bm), (i, &m)| if m < bm { (i, m) } else { (bi, bm) },
-            );
+    let (worst_i, worst) = binding(&ev.margins);
     let mut warnings = Vec::new();
     if let Some(limit) = pumps.valve_life_flow {
         let per_pump = pumps.flow / pumps.count as f64;
@@ -578,14 +588,13 @@ pub fn search(
                         };
                         let ev = evaluate_stack(&stack, req, limits, Some(pm));
                         evaluated += 1;
-                        let mut worst = f64::INFINITY;
                         for (k, &m) in ev.margins.iter().enumerate() {
                             if m < 0.0 {
                                 failed[k] += 1;
                             }
                             best_margin[k] = best_margin[k].max(m);
-                            worst = worst.min(m);
                         }
+                        let worst = binding(&ev.margins).1;
                         if worst >= 0.0 {
                             feasible_count += 1;
                             if feasible.len() < keep || feasible.last().is_some_and(|e| worst > e.0)
