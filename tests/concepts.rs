@@ -94,10 +94,7 @@ fn thesis_example_sized_end_to_end_against_47000_nm() {
         gear_efficiency: 1.0,
         motor_flow: 285.0 * GPM,
     };
-    let req = Requirement {
-        torque: 47_000.0,
-        speed: 0.0,
-    };
+    let req = Requirement::new(47_000.0, 0.0);
     let limits = ToolLimits {
         circulating_loss: 2000.0 * PA_PER_PSI,
         make_up_torque: 59_090.0,
@@ -179,10 +176,7 @@ fn breakout_check_with_the_thesis_make_up_torque() {
         spm: None,
         spm_step: 1.0,
     };
-    let req = Requirement {
-        torque: 40_000.0,
-        speed: 0.0,
-    };
+    let req = Requirement::new(40_000.0, 0.0);
     let size = |n: u32| {
         let stack = Stack {
             motor: m,
@@ -327,10 +321,7 @@ fn search_that_finds_nothing_says_power_is_the_limit() {
     // Issue: ~22.4 kN·m at ~140 rpm is over 300 kW, against 47 kW per DuraMax motor; at most 6
     // motors give 282 kW. No gear ratio changes power, so power is reported first.
     let c = cat();
-    let req = Requirement {
-        torque: 22_440.0,
-        speed: 141.0 * RPM,
-    };
+    let req = Requirement::new(22_440.0, 141.0 * RPM);
     assert!(req.power() > 300e3);
     let space = DesignSpace {
         motors: c.motors.iter().collect(),
@@ -376,10 +367,7 @@ fn search_that_finds_nothing_says_power_is_the_limit() {
 fn search_ranks_feasible_configurations_by_margin() {
     // An easy requirement (15 kN·m at 15 rpm = 23.6 kW) has many feasible stacks.
     let c = cat();
-    let req = Requirement {
-        torque: 15_000.0,
-        speed: 15.0 * RPM,
-    };
+    let req = Requirement::new(15_000.0, 15.0 * RPM);
     let space = DesignSpace {
         motors: c.motors.iter().collect(),
         pumps: c.pumps.iter().collect(),
@@ -888,6 +876,16 @@ fn speed_envelope_over_the_slip_interval() {
     let ri = concepts::evaluate(&study_i, &mech, &cat()).unwrap();
     assert!(close(ri.requirements.required_rpm, at_eob, 1e-12));
     assert!(close(ri.rotating_irn.operating_rpm, at_eob, 1e-12));
+    // power pairs each depth's torque with its own speed: the largest of T(L)·n(L) over the
+    // samples, below the envelope product T(TD)·n(EOB)
+    let by_hand = e
+        .samples
+        .iter()
+        .filter_map(|&(_, rpm, t)| rpm.map(|n| t * n * RPM / 1e3))
+        .fold(0.0, f64::max);
+    assert!(close(ri.requirements.power_kw, by_hand, 1e-12));
+    assert!(close(e.max_power_kw.unwrap(), by_hand, 1e-12));
+    assert!(ri.requirements.power_kw < mech.surface_torque_nm * at_eob * RPM / 1e3);
     let (code, out, err) = run(&[
         "pump-size",
         "--set",

@@ -305,8 +305,13 @@ pub fn run_pump_size(a: &PumpSizeArgs) -> Result<(), CliError> {
         concepts::RequirementBasis::Interval => {
             let interval = concepts::slip_interval(&study, &mech, &settings).map_err(err)?;
             Some(
-                concepts::speed_envelope(&study, &interval, concepts::ENVELOPE_SAMPLES)
-                    .map_err(err)?,
+                concepts::speed_envelope(
+                    &study,
+                    &interval,
+                    settings.pdm.install_depth,
+                    concepts::ENVELOPE_SAMPLES,
+                )
+                .map_err(err)?,
             )
         }
         concepts::RequirementBasis::TotalDepth => None,

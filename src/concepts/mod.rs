@@ -859,7 +859,16 @@ pub fn requirement(
             ),
         },
     };
-    let req = Requirement { torque, speed };
+    // the interval envelope pairs each depth's torque with its own speed
+    let power_demand = match (s.required_speed, s.required_torque, interval_speed) {
+        (None, None, Some(e)) => e.max_power_kw.map(|p| p * 1e3),
+        _ => None,
+    };
+    let req = Requirement {
+        torque,
+        speed,
+        power_demand,
+    };
     Ok((
         req,
         Requirements {
@@ -868,7 +877,7 @@ pub fn requirement(
             surface_torque_nm: s.required_torque.unwrap_or(mech.surface_torque_nm),
             surface_torque_rotating_nm: mech.surface_torque_rotating_nm,
             required_rpm: speed / RPM,
-            power_kw: torque * speed / 1e3,
+            power_kw: req.power() / 1e3,
             twist_rad: mech.twist_rad,
             heave_period_s: study.heave.period,
             make_up_torque_nm: s.make_up_torque,
@@ -887,8 +896,13 @@ pub struct SpeedEnvelope {
     pub max_rpm: Option<f64>,
     /// the bit depth where it occurs [m]
     pub at_md_m: Option<f64>,
-    /// (bit depth [m], minimum RPM for T1 [rpm]) at each depth sampled
-    pub samples: Vec<(f64, Option<f64>)>,
+    /// the largest torque at the install depth × minimum RPM over the depths [kW]
+    pub max_power_kw: Option<f64>,
+    /// the bit depth where it occurs [m]
+    pub max_power_md_m: Option<f64>,
+    /// (bit depth [m], minimum RPM for T1 [rpm], torque at the install depth [N·m]) at each
+    /// depth sampled
+    pub samples: Vec<(f64, Option<f64>, f64)>,
 }
 
 /// Sample the minimum RPM for T1 (eq. 5.30, the mechanics core re-run with the string cut
@@ -897,6 +911,7 @@ pub struct SpeedEnvelope {
 pub fn speed_envelope(
     study: &Study,
     interval: &SlipInterval,
+    install_depth: f64,
     samples: usize,
 ) -> Result<SpeedEnvelope, ConceptError> {
     let fixed: f64 = study
@@ -919,25 +934,36 @@ pub fn speed_envelope(
     let n = samples.max(2);
     let mut out = Vec::with_capacity(n);
     let mut best: Option<(f64, f64)> = None;
+    let mut best_power: Option<(f64, f64)> = None;
     for k in 0..n {
         let md = if hi > lo {
             lo + (hi - lo) * k as f64 / (n - 1) as f64
         } else {
             hi
         };
-        let rpm = if (md - study.total_depth).abs() < 1e-9 {
-            crate::mechanics::analyse(study)
+        let cut = if (md - study.total_depth).abs() < 1e-9 {
+            study.clone()
         } else {
-            crate::mechanics::analyse(&study.with_total_depth(md).map_err(ConceptError::Model)?)
-        }
-        .map_err(ConceptError::Model)?
-        .min_rpm_t1;
+            study.with_total_depth(md).map_err(ConceptError::Model)?
+        };
+        let mech = crate::mechanics::analyse(&cut).map_err(ConceptError::Model)?;
+        let rpm = mech.min_rpm_t1;
+        // above the kick-off there is no friction: the torque there is the surface torque
+        let torque = if install_depth <= mech.kick_off_md_m {
+            mech.surface_torque_nm
+        } else {
+            torque_at_depth(&cut, install_depth.min(md)).map_err(ConceptError::Model)?
+        };
         if let Some(r) = rpm {
             if best.is_none_or(|(b, _)| r > b) {
                 best = Some((r, md));
             }
+            let p = torque * r * RPM;
+            if best_power.is_none_or(|(b, _)| p > b) {
+                best_power = Some((p, md));
+            }
         }
-        out.push((md, rpm));
+        out.push((md, rpm, torque));
         if hi <= lo {
             break;
         }
@@ -945,6 +971,8 @@ pub fn speed_envelope(
     Ok(SpeedEnvelope {
         max_rpm: best.map(|b| b.0),
         at_md_m: best.map(|b| b.1),
+        max_power_kw: best_power.map(|b| b.0 / 1e3),
+        max_power_md_m: best_power.map(|b| b.1),
         samples: out,
     })
 }
@@ -1152,7 +1180,7 @@ pub fn evaluate_with(
     s: &ConceptSettings,
 ) -> Result<ConceptResults, ConceptError> {
     let interval = slip_interval(study, mech, s)?;
-    let envelope = speed_envelope(study, &interval, ENVELOPE_SAMPLES)?;
+    let envelope = speed_envelope(study, &interval, s.pdm.install_depth, ENVELOPE_SAMPLES)?;
     let (req, requirements) = requirement(study, mech, s, Some(&envelope))?;
     let stand = s.connection.stand_length;
     let connections = connection::connections(interval.length_m, stand);

@@ -234,12 +234,24 @@ pub struct Requirement {
     pub torque: f64,
     /// minimum speed [rad/s] (0: no requirement)
     pub speed: f64,
+    /// power the tool must deliver [W] when it is not torque × speed (an envelope over bit
+    /// depths pairs each depth's torque with its own speed)
+    pub power_demand: Option<f64>,
 }
 
 impl Requirement {
+    /// Torque [N·m] and speed [rad/s], power = torque × speed.
+    pub fn new(torque: f64, speed: f64) -> Requirement {
+        Requirement {
+            torque,
+            speed,
+            power_demand: None,
+        }
+    }
+
     /// [W]
     pub fn power(&self) -> f64 {
-        self.torque * self.speed
+        self.power_demand.unwrap_or(self.torque * self.speed)
     }
 }
 
@@ -688,11 +700,13 @@ fn explain(
     match k {
         0 => {
             let per_motor = space.motors.iter().map(|m| m.operational_power).fold(0.0, f64::max);
+            let basis = match req.power_demand {
+                Some(_) => "the largest torque × minimum RPM over the slip interval".to_string(),
+                None => format!("{:.0} N·m at {:.1} rpm", req.torque, req.speed / RPM),
+            };
             format!(
-                "the tool must deliver {:.0} kW ({:.0} N·m at {:.1} rpm), but at most {} motors of {:.0} kW give {:.0} kW (best margin {}); no gear ratio or arrangement changes power",
+                "the tool must deliver {:.0} kW ({basis}), but at most {} motors of {:.0} kW give {:.0} kW (best margin {}); no gear ratio or arrangement changes power",
                 req.power() / 1e3,
-                req.torque,
-                req.speed / RPM,
                 space.max_motors,
                 per_motor / 1e3,
                 space.max_motors as f64 * per_motor * space.gear_efficiency / 1e3,
