@@ -314,6 +314,21 @@ fn base_case_concepts_swivel_count_and_costs() {
         1e-12
     ));
     assert!(r.concept("Rotating IRN").unwrap().feasible);
+    // what the scoring layer reads, by name
+    let power = r.concept("pdm tool").unwrap().margin("power").unwrap();
+    assert!(close(
+        power,
+        235.0 / (mech.surface_torque_nm * mech.min_rpm_t1.unwrap() * RPM / 1e3) - 1.0,
+        1e-9
+    ));
+    assert!(
+        r.concept("Swivel sub")
+            .unwrap()
+            .check("locked torque")
+            .unwrap()
+            .pass
+    );
+    assert_eq!(r.concept("Rotating IRN").unwrap().gross_weight_kg, 1000.0);
 }
 
 #[test]

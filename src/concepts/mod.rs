@@ -766,6 +766,20 @@ pub struct ConceptResults {
     pub rotating_irn: RotatingIrnResult,
 }
 
+impl Concept {
+    /// A check by name ("power", "output torque", "locked torque", "RKB speed", …).
+    pub fn check(&self, name: &str) -> Option<&Check> {
+        self.checks
+            .iter()
+            .find(|c| c.name.eq_ignore_ascii_case(name))
+    }
+
+    /// The margin of a check by name (capacity / requirement − 1).
+    pub fn margin(&self, name: &str) -> Option<f64> {
+        self.check(name).and_then(|c| c.margin)
+    }
+}
+
 impl ConceptResults {
     /// A concept by name ("PDM tool", "Swivel sub", "Rotating IRN"; case-insensitive).
     pub fn concept(&self, name: &str) -> Option<&Concept> {
