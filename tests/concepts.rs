@@ -911,3 +911,35 @@ fn speed_envelope_over_the_slip_interval() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(close(v["required_rpm"].as_f64().unwrap(), at_eob, 1e-9));
 }
+
+#[test]
+fn survey_wells_work_a_slant_well_has_contact_from_the_surface() {
+    // A straight 60° slant from the surface (survey) touches the wall everywhere: the slip
+    // interval starts at 0 m; 2,000 m of 9.144 m stands is 219 subs (2000/9.144 = 218.7).
+    let dir = std::env::temp_dir().join(format!("stickslip-concepts-slant-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("slant.csv"), "md,inc,azi\n0,60,45\n2000,60,45\n").unwrap();
+    let study = input::load_text(
+        input::DEFAULT_STUDY,
+        "slant",
+        Some(&dir),
+        &["well=Survey(file: \"slant.csv\")".to_string()],
+    )
+    .unwrap();
+    let mech = stickslip::mechanics::analyse(&study).unwrap();
+    let r = concepts::evaluate(&study, &mech, &cat()).unwrap();
+    assert_eq!(r.interval.top_md_m, 0.0);
+    // x_crit by hand (eq. 5.17): μ·sin 60°·Σ w_b·L / (E·A_DP/L) with the base string (91.44 m
+    // of DC at 174.11 kg/m, 1908.56 m of DP at 32.59 kg/m, buoyancy 0.82):
+    // 0.18 × 0.866 × (128.1 + 500.3) kN / (200 GPa × 0.0037607 m² / 2000 m) = 97.9 kN / 376.1 kN/m
+    // = 0.260 m < 2A = 3 m, so the interval runs to TD
+    assert_eq!(r.interval.bottom_from, "total depth");
+    assert!(
+        close(mech.critical_displacement_m, 0.2604, 0.002),
+        "{}",
+        mech.critical_displacement_m
+    );
+    assert_eq!(r.swivel_sub.subs, 219);
+    assert!(!r.speed_envelope.samples.is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
