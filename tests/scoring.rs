@@ -1,12 +1,15 @@
 //! Trade-study scoring (issue 5): thesis section 7.4, Tables 10 and 11, Figure 35.
 
+// Hand calculations over matrices read best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::Command;
 
 use stickslip::scoring::{
-    self, ahp, montecarlo, stability, Criteria, LinearScale, Method, MonteCarloSettings, NoInputs, ScoreResult, ScoreSettings, ScoreSource, ScoreTable, Scorer,
-    WeightDistribution,
+    self, ahp, montecarlo, stability, Criteria, LinearScale, Method, MonteCarloSettings, NoInputs,
+    ScoreResult, ScoreSettings, ScoreSource, ScoreTable, Scorer, WeightDistribution,
 };
 
 // Thesis Table 11, in its order: PDM tool, swivel sub, rotating IRN.
@@ -39,7 +42,16 @@ fn thesis_table() -> ScoreTable {
 }
 
 fn run(method: Method, weights: Vec<f64>, mc: Option<MonteCarloSettings>) -> ScoreResult {
-    scoring::score(&thesis_table(), &ScoreSettings { method, weights, monte_carlo: mc }, &no_progress).unwrap()
+    scoring::score(
+        &thesis_table(),
+        &ScoreSettings {
+            method,
+            weights,
+            monte_carlo: mc,
+        },
+        &no_progress,
+    )
+    .unwrap()
 }
 
 fn equal() -> Vec<f64> {
@@ -67,7 +79,11 @@ fn embedded_criteria_are_table_11_in_order_with_table_10_comments() {
     for (i, cr) in c.criteria.iter().enumerate() {
         assert_eq!(cr.scores, [PDM[i], SWIVEL[i], IRN[i]], "{}", cr.name);
         assert_eq!(cr.weight, 1.0);
-        assert!(cr.comments.iter().all(|s| !s.is_empty()), "{} lacks Table 10 comments", cr.name);
+        assert!(
+            cr.comments.iter().all(|s| !s.is_empty()),
+            "{} lacks Table 10 comments",
+            cr.name
+        );
     }
     // spot checks of Table 10's wording
     assert!(c.criteria[13].comments[2].contains("1000 kg"));
@@ -108,7 +124,11 @@ fn weighted_product_equal_weights_by_hand() {
     for (j, col) in [PDM, SWIVEL, IRN].iter().enumerate() {
         let product: f64 = col.iter().product();
         let expected = product.powf(1.0 / 14.0);
-        assert!((r.scores[j] - expected).abs() < 1e-12, "{} vs {expected}", r.scores[j]);
+        assert!(
+            (r.scores[j] - expected).abs() < 1e-12,
+            "{} vs {expected}",
+            r.scores[j]
+        );
     }
     // 5.824, 5.976, 5.661: swivel sub first, PDM second
     assert_eq!(r.ranking, ["Swivel sub", "PDM tool", "Rotating IRN"]);
@@ -124,12 +144,22 @@ fn topsis_by_hand(cols: &[[f64; 14]], w: &[f64]) -> Vec<f64> {
             v[j][i] = w[i] * cols[j][i] / norm;
         }
     }
-    let ideal: Vec<f64> = (0..14).map(|i| (0..m).map(|j| v[j][i]).fold(f64::MIN, f64::max)).collect();
-    let anti: Vec<f64> = (0..14).map(|i| (0..m).map(|j| v[j][i]).fold(f64::MAX, f64::min)).collect();
+    let ideal: Vec<f64> = (0..14)
+        .map(|i| (0..m).map(|j| v[j][i]).fold(f64::MIN, f64::max))
+        .collect();
+    let anti: Vec<f64> = (0..14)
+        .map(|i| (0..m).map(|j| v[j][i]).fold(f64::MAX, f64::min))
+        .collect();
     (0..m)
         .map(|j| {
-            let dp = (0..14).map(|i| (v[j][i] - ideal[i]).powi(2)).sum::<f64>().sqrt();
-            let dm = (0..14).map(|i| (v[j][i] - anti[i]).powi(2)).sum::<f64>().sqrt();
+            let dp = (0..14)
+                .map(|i| (v[j][i] - ideal[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            let dm = (0..14)
+                .map(|i| (v[j][i] - anti[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
             dm / (dp + dm)
         })
         .collect()
@@ -185,7 +215,11 @@ fn consequence_of_failure_hands_first_place_to_the_rotating_irn() {
     let s = &r.stability[COF];
     assert_eq!(s.criterion, "Consequence of Failure");
     assert!(s.exact);
-    assert!((s.upper_weight - 12.0 / 77.0).abs() < 1e-14, "{}", s.upper_weight);
+    assert!(
+        (s.upper_weight - 12.0 / 77.0).abs() < 1e-14,
+        "{}",
+        s.upper_weight
+    );
     assert_eq!(s.lower_weight, 0.0);
     assert_eq!(s.winner_above.as_deref(), Some("Rotating IRN"));
     assert_eq!(s.winner_below, None);
@@ -194,9 +228,15 @@ fn consequence_of_failure_hands_first_place_to_the_rotating_irn() {
     // and scoring at raw weights either side of 2.4 confirms it
     let mut w = equal();
     w[COF] = 2.39;
-    assert_eq!(run(Method::WeightedSum, w.clone(), None).recommendation, "Swivel sub");
+    assert_eq!(
+        run(Method::WeightedSum, w.clone(), None).recommendation,
+        "Swivel sub"
+    );
     w[COF] = 2.41;
-    assert_eq!(run(Method::WeightedSum, w, None).recommendation, "Rotating IRN");
+    assert_eq!(
+        run(Method::WeightedSum, w, None).recommendation,
+        "Rotating IRN"
+    );
 }
 
 /// The closed form derived independently: for criterion k, every rival j's crossing
@@ -226,8 +266,20 @@ fn every_weighted_sum_limit_matches_the_closed_form() {
             }
         }
         let s = &r.stability[k];
-        assert!((s.upper_weight - upper.0).abs() < 1e-13, "{}: {} vs {}", NAMES[k], s.upper_weight, upper.0);
-        assert!((s.lower_weight - lower.0).abs() < 1e-13, "{}: {} vs {}", NAMES[k], s.lower_weight, lower.0);
+        assert!(
+            (s.upper_weight - upper.0).abs() < 1e-13,
+            "{}: {} vs {}",
+            NAMES[k],
+            s.upper_weight,
+            upper.0
+        );
+        assert!(
+            (s.lower_weight - lower.0).abs() < 1e-13,
+            "{}: {} vs {}",
+            NAMES[k],
+            s.lower_weight,
+            lower.0
+        );
         let name = |j: Option<usize>| j.map(|j| r.concepts[j].clone());
         assert_eq!(s.winner_above, name(upper.1), "{}", NAMES[k]);
         assert_eq!(s.winner_below, name(lower.1), "{}", NAMES[k]);
@@ -242,11 +294,19 @@ fn every_weighted_sum_limit_matches_the_closed_form() {
 fn bracketing_agrees_with_the_closed_form_on_the_weighted_sum() {
     let flat: Vec<f64> = (0..14).flat_map(|i| [PDM[i], SWIVEL[i], IRN[i]]).collect();
     let scorer = Scorer::new(Method::WeightedSum, &flat, 14, 3);
-    for weights in [vec![1.0 / 14.0; 14], (0..14).map(|i| (1.0 + i as f64) / 105.0).collect::<Vec<_>>()] {
+    for weights in [
+        vec![1.0 / 14.0; 14],
+        (0..14)
+            .map(|i| (1.0 + i as f64) / 105.0)
+            .collect::<Vec<_>>(),
+    ] {
         for k in 0..14 {
             let exact = stability::closed_form(&scorer, &weights, k);
             let refined = stability::bracketed(&scorer, &weights, k);
-            assert!((exact.0 - refined.0).abs() < 1e-9 && (exact.1 - refined.1).abs() < 1e-9, "{k}: {exact:?} vs {refined:?}");
+            assert!(
+                (exact.0 - refined.0).abs() < 1e-9 && (exact.1 - refined.1).abs() < 1e-9,
+                "{k}: {exact:?} vs {refined:?}"
+            );
             assert_eq!((exact.2, exact.3), (refined.2, refined.3), "{k}");
         }
     }
@@ -268,14 +328,34 @@ fn topsis_and_product_limits_are_real_changes_of_leader() {
             assert!(!s.exact);
             assert!(s.lower_weight <= 1.0 / 14.0 + 1e-12 && s.upper_weight >= 1.0 / 14.0 - 1e-12);
             if let Some(who) = &s.winner_above {
-                assert_eq!(leader(k, s.upper_weight - 1e-7), 1, "{method:?} {}", s.criterion);
-                assert_eq!(&r.concepts[leader(k, s.upper_weight + 1e-7)], who, "{method:?} {}", s.criterion);
+                assert_eq!(
+                    leader(k, s.upper_weight - 1e-7),
+                    1,
+                    "{method:?} {}",
+                    s.criterion
+                );
+                assert_eq!(
+                    &r.concepts[leader(k, s.upper_weight + 1e-7)],
+                    who,
+                    "{method:?} {}",
+                    s.criterion
+                );
             } else {
                 assert_eq!(s.upper_weight, 1.0);
             }
             if let Some(who) = &s.winner_below {
-                assert_eq!(leader(k, s.lower_weight + 1e-7), 1, "{method:?} {}", s.criterion);
-                assert_eq!(&r.concepts[leader(k, s.lower_weight - 1e-7)], who, "{method:?} {}", s.criterion);
+                assert_eq!(
+                    leader(k, s.lower_weight + 1e-7),
+                    1,
+                    "{method:?} {}",
+                    s.criterion
+                );
+                assert_eq!(
+                    &r.concepts[leader(k, s.lower_weight - 1e-7)],
+                    who,
+                    "{method:?} {}",
+                    s.criterion
+                );
             } else {
                 assert_eq!(s.lower_weight, 0.0);
             }
@@ -286,7 +366,11 @@ fn topsis_and_product_limits_are_real_changes_of_leader() {
 // ------------------------------------------------------------------ Monte-Carlo
 
 fn uniform(samples: u64, seed: u64) -> Option<MonteCarloSettings> {
-    Some(MonteCarloSettings { samples, seed, distribution: WeightDistribution::UniformSimplex })
+    Some(MonteCarloSettings {
+        samples,
+        seed,
+        distribution: WeightDistribution::UniformSimplex,
+    })
 }
 
 #[test]
@@ -300,7 +384,12 @@ fn monte_carlo_converges_and_sums_to_one() {
             let row: f64 = pa[j].iter().sum();
             assert!((row - 1.0).abs() < 1e-12, "concept {j} row sums to {row}");
             for r in 0..3 {
-                assert!((pa[j][r] - pb[j][r]).abs() < 0.01, "{method:?} concept {j} rank {r}: {} vs {}", pa[j][r], pb[j][r]);
+                assert!(
+                    (pa[j][r] - pb[j][r]).abs() < 0.01,
+                    "{method:?} concept {j} rank {r}: {} vs {}",
+                    pa[j][r],
+                    pb[j][r]
+                );
             }
         }
         for r in 0..3 {
@@ -309,7 +398,14 @@ fn monte_carlo_converges_and_sums_to_one() {
         }
         assert_ne!(pa, pb, "different seeds must give different draws");
         // central weights are weight vectors
-        for w in a.monte_carlo.as_ref().unwrap().central_weights.iter().flatten() {
+        for w in a
+            .monte_carlo
+            .as_ref()
+            .unwrap()
+            .central_weights
+            .iter()
+            .flatten()
+        {
             assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-9);
         }
     }
@@ -318,10 +414,16 @@ fn monte_carlo_converges_and_sums_to_one() {
 #[test]
 fn monte_carlo_is_reproducible_whatever_the_thread_count() {
     let a = run(Method::Topsis, equal(), uniform(50_000, 7));
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     let b = pool.install(|| run(Method::Topsis, equal(), uniform(50_000, 7)));
     assert_eq!(a.rank_probabilities, b.rank_probabilities);
-    assert_eq!(a.monte_carlo.unwrap().central_weights, b.monte_carlo.unwrap().central_weights);
+    assert_eq!(
+        a.monte_carlo.unwrap().central_weights,
+        b.monte_carlo.unwrap().central_weights
+    );
 }
 
 #[test]
@@ -330,8 +432,18 @@ fn uniform_simplex_two_criteria_by_hand() {
     // 6w + 4(1 − w) > 4w + 8(1 − w), i.e. w > 2/3. Uniform on the 2-simplex makes w ~ U(0, 1),
     // so P(A first) = 1/3 and A's central weight on criterion 1 is the mean of U(2/3, 1) = 5/6.
     let scorer = Scorer::new(Method::WeightedSum, &[6.0, 4.0, 4.0, 8.0], 2, 2);
-    let r = montecarlo::run(&scorer, &[0.5, 0.5], &uniform(200_000, 3).unwrap(), &no_progress).unwrap();
-    assert!((r.rank_probabilities[0][0] - 1.0 / 3.0).abs() < 0.005, "{:?}", r.rank_probabilities);
+    let r = montecarlo::run(
+        &scorer,
+        &[0.5, 0.5],
+        &uniform(200_000, 3).unwrap(),
+        &no_progress,
+    )
+    .unwrap();
+    assert!(
+        (r.rank_probabilities[0][0] - 1.0 / 3.0).abs() < 0.005,
+        "{:?}",
+        r.rank_probabilities
+    );
     let central = r.central_weights[0].as_ref().unwrap();
     assert!((central[0] - 5.0 / 6.0).abs() < 0.003, "{central:?}");
     let central_b = r.central_weights[1].as_ref().unwrap();
@@ -341,20 +453,32 @@ fn uniform_simplex_two_criteria_by_hand() {
 #[test]
 fn weights_around_the_set_ones() {
     // Spread 0: every draw is the set weights, so the swivel sub is always first.
-    let mc = Some(MonteCarloSettings { samples: 10_000, seed: 1, distribution: WeightDistribution::AroundWeights { spread: 0.0 } });
+    let mc = Some(MonteCarloSettings {
+        samples: 10_000,
+        seed: 1,
+        distribution: WeightDistribution::AroundWeights { spread: 0.0 },
+    });
     let r = run(Method::WeightedSum, equal(), mc);
     assert_eq!(r.rank_probabilities[1][0], 1.0);
     assert_eq!(r.rank_probabilities[0][1], 1.0);
     // ±50 % around equal weights keeps every weight within [1/3, 3] × the others: the swivel
     // sub usually stays first but not always.
-    let mc = Some(MonteCarloSettings { samples: 100_000, seed: 1, distribution: WeightDistribution::AroundWeights { spread: 0.5 } });
+    let mc = Some(MonteCarloSettings {
+        samples: 100_000,
+        seed: 1,
+        distribution: WeightDistribution::AroundWeights { spread: 0.5 },
+    });
     let r = run(Method::WeightedSum, equal(), mc);
     let p = r.rank_probabilities[1][0];
     assert!(p > 0.8 && p < 1.0, "{p}");
     // a weight set to zero stays zero in every draw
     let mut w = equal();
     w[0] = 0.0;
-    let mc = Some(MonteCarloSettings { samples: 20_000, seed: 1, distribution: WeightDistribution::AroundWeights { spread: 0.9 } });
+    let mc = Some(MonteCarloSettings {
+        samples: 20_000,
+        seed: 1,
+        distribution: WeightDistribution::AroundWeights { spread: 0.9 },
+    });
     let r = run(Method::WeightedSum, w, mc);
     for c in r.monte_carlo.unwrap().central_weights.iter().flatten() {
         assert_eq!(c[0], 0.0);
@@ -369,7 +493,13 @@ fn monte_carlo_progress_reaches_the_sample_count() {
     };
     let flat: Vec<f64> = (0..14).flat_map(|i| [PDM[i], SWIVEL[i], IRN[i]]).collect();
     let scorer = Scorer::new(Method::WeightedSum, &flat, 14, 3);
-    montecarlo::run(&scorer, &[1.0 / 14.0; 14], &uniform(10_001, 1).unwrap(), &progress).unwrap();
+    montecarlo::run(
+        &scorer,
+        &[1.0 / 14.0; 14],
+        &uniform(10_001, 1).unwrap(),
+        &progress,
+    )
+    .unwrap();
     assert_eq!(seen.into_inner(), 10_001);
 }
 
@@ -382,15 +512,24 @@ fn ahp_textbook_matrix() {
     // det(A − λI) = 0 reduces to λ³ − 3λ² − (c + 1/c − 2) = 0 with c = a12·a23/a13 = 9/5;
     // solved here by Newton's method: λmax = 3.0385, CI = (λ − 3)/2 = 0.0193, RI(3) = 0.58,
     // CR = 0.0332 (published: 0.033); weights 0.637, 0.258, 0.105.
-    let a = vec![vec![1.0, 3.0, 5.0], vec![1.0 / 3.0, 1.0, 3.0], vec![0.2, 1.0 / 3.0, 1.0]];
+    let a = vec![
+        vec![1.0, 3.0, 5.0],
+        vec![1.0 / 3.0, 1.0, 3.0],
+        vec![0.2, 1.0 / 3.0, 1.0],
+    ];
     let r = ahp::priorities(&a).unwrap();
     let c: f64 = 3.0 * 3.0 / 5.0;
     let k = c + 1.0 / c - 2.0;
     let mut lambda: f64 = 3.1;
     for _ in 0..50 {
-        lambda -= (lambda.powi(3) - 3.0 * lambda * lambda - k) / (3.0 * lambda * lambda - 6.0 * lambda);
+        lambda -=
+            (lambda.powi(3) - 3.0 * lambda * lambda - k) / (3.0 * lambda * lambda - 6.0 * lambda);
     }
-    assert!((r.lambda_max - lambda).abs() < 1e-10, "{} vs {lambda}", r.lambda_max);
+    assert!(
+        (r.lambda_max - lambda).abs() < 1e-10,
+        "{} vs {lambda}",
+        r.lambda_max
+    );
     assert!((r.lambda_max - 3.0385).abs() < 1e-4);
     assert!((r.consistency_index - (lambda - 3.0) / 2.0).abs() < 1e-10);
     assert!((r.consistency_ratio - (lambda - 3.0) / 2.0 / 0.58).abs() < 1e-10);
@@ -409,17 +548,27 @@ fn ahp_textbook_matrix() {
 #[test]
 fn ahp_consistent_matrix_recovers_the_weights_and_inconsistent_one_warns() {
     let w = [0.5, 0.3, 0.15, 0.05];
-    let a: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|j| w[i] / w[j]).collect()).collect();
+    let a: Vec<Vec<f64>> = (0..4)
+        .map(|i| (0..4).map(|j| w[i] / w[j]).collect())
+        .collect();
     let r = ahp::priorities(&a).unwrap();
     for i in 0..4 {
         assert!((r.weights[i] - w[i]).abs() < 1e-12);
     }
     assert!(r.consistency_ratio.abs() < 1e-12);
     // a cycle: 1 ≫ 2 ≫ 3 ≫ 1
-    let bad = vec![vec![1.0, 9.0, 1.0 / 9.0], vec![1.0 / 9.0, 1.0, 9.0], vec![9.0, 1.0 / 9.0, 1.0]];
+    let bad = vec![
+        vec![1.0, 9.0, 1.0 / 9.0],
+        vec![1.0 / 9.0, 1.0, 9.0],
+        vec![9.0, 1.0 / 9.0, 1.0],
+    ];
     let r = ahp::priorities(&bad).unwrap();
     assert!(r.consistency_ratio > 0.1);
-    assert!(r.warning.as_deref().unwrap().contains("above Saaty's limit of 0.1"));
+    assert!(r
+        .warning
+        .as_deref()
+        .unwrap()
+        .contains("above Saaty's limit of 0.1"));
 }
 
 #[test]
@@ -439,7 +588,10 @@ fn ahp_rejects_bad_matrices() {
 #[test]
 fn linear_scale_is_clamped() {
     // The issue's example: added connection time 0 s → 9, 30 s → 3.
-    let s = LinearScale { input: (0.0, 30.0), score: (9.0, 3.0) };
+    let s = LinearScale {
+        input: (0.0, 30.0),
+        score: (9.0, 3.0),
+    };
     assert_eq!(s.score(0.0), 9.0);
     assert_eq!(s.score(15.0), 6.0);
     assert_eq!(s.score(5.0), 8.0);
@@ -454,17 +606,34 @@ fn derived_scores_stay_off_by_default_and_come_from_named_numbers() {
     let mut inputs = BTreeMap::new();
     inputs.insert("added_seconds_per_connection.pdm_tool".to_string(), 5.0);
     inputs.insert("added_seconds_per_connection.Swivel sub".to_string(), 15.0);
-    inputs.insert("ADDED_SECONDS_PER_CONNECTION.rotating-irn".to_string(), 15.0);
+    inputs.insert(
+        "ADDED_SECONDS_PER_CONNECTION.rotating-irn".to_string(),
+        15.0,
+    );
     let mut notes = Vec::new();
     let off = ScoreTable::build(&criteria, &inputs, false, &mut notes).unwrap();
     assert_eq!(off.scores[11], [7.0, 4.0, 4.0]);
-    assert!(off.sources[11].iter().all(|s| *s == ScoreSource::Subjective));
+    assert!(off.sources[11]
+        .iter()
+        .all(|s| *s == ScoreSource::Subjective));
     let on = ScoreTable::build(&criteria, &inputs, true, &mut notes).unwrap();
     assert_eq!(on.scores[11], [8.0, 6.0, 6.0]);
-    assert_eq!(on.sources[11][1], ScoreSource::Derived { input: "added_seconds_per_connection.swivel_sub".into(), value: 15.0, subjective_score: 4.0 });
+    assert_eq!(
+        on.sources[11][1],
+        ScoreSource::Derived {
+            input: "added_seconds_per_connection.swivel_sub".into(),
+            value: 15.0,
+            subjective_score: 4.0
+        }
+    );
     // no numbers for gross weight or power: those keep the thesis scores, with a note
     assert_eq!(on.scores[13], [7.0, 3.0, 4.0]);
-    assert!(notes.iter().any(|n| n.contains("Gross Weight") && n.contains("gross_weight_kg.pdm_tool")), "{notes:?}");
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.contains("Gross Weight") && n.contains("gross_weight_kg.pdm_tool")),
+        "{notes:?}"
+    );
 }
 
 // ------------------------------------------------------------------ degenerate cases
@@ -475,7 +644,13 @@ fn table_from(text: &str) -> ScoreTable {
 }
 
 fn all_finite(r: &ScoreResult) -> bool {
-    let mut v: Vec<f64> = r.scores.iter().chain(&r.totals).chain(&r.averages).copied().collect();
+    let mut v: Vec<f64> = r
+        .scores
+        .iter()
+        .chain(&r.totals)
+        .chain(&r.averages)
+        .copied()
+        .collect();
     for s in &r.stability {
         v.extend([s.lower_weight, s.upper_weight]);
     }
@@ -487,21 +662,50 @@ fn all_finite(r: &ScoreResult) -> bool {
 fn degenerate_cases_give_messages_not_nan() {
     let mc = uniform(5_000, 1);
     // a single concept
-    let t = table_from(r#"Criteria(concepts: ["Only"], criteria: [(name: "A", scores: [5]), (name: "B", scores: [0])])"#);
+    let t = table_from(
+        r#"Criteria(concepts: ["Only"], criteria: [(name: "A", scores: [5]), (name: "B", scores: [0])])"#,
+    );
     for method in [Method::WeightedSum, Method::WeightedProduct, Method::Topsis] {
-        let r = scoring::score(&t, &ScoreSettings { method, weights: vec![1.0, 1.0], monte_carlo: mc }, &no_progress).unwrap();
+        let r = scoring::score(
+            &t,
+            &ScoreSettings {
+                method,
+                weights: vec![1.0, 1.0],
+                monte_carlo: mc,
+            },
+            &no_progress,
+        )
+        .unwrap();
         assert!(all_finite(&r), "{method:?}: {r:?}");
         assert_eq!(r.ranking, ["Only"]);
         assert_eq!(r.rank_probabilities, [[1.0]]);
         assert!(r.notes.iter().any(|n| n.contains("only one concept")));
     }
     // identical concepts: a tie everywhere, TOPSIS distances all zero
-    let t = table_from(r#"Criteria(concepts: ["X", "Y"], criteria: [(name: "A", scores: [5, 5]), (name: "B", scores: [0, 0])])"#);
+    let t = table_from(
+        r#"Criteria(concepts: ["X", "Y"], criteria: [(name: "A", scores: [5, 5]), (name: "B", scores: [0, 0])])"#,
+    );
     for method in [Method::WeightedSum, Method::WeightedProduct, Method::Topsis] {
-        let r = scoring::score(&t, &ScoreSettings { method, weights: vec![1.0, 1.0], monte_carlo: mc }, &no_progress).unwrap();
+        let r = scoring::score(
+            &t,
+            &ScoreSettings {
+                method,
+                weights: vec![1.0, 1.0],
+                monte_carlo: mc,
+            },
+            &no_progress,
+        )
+        .unwrap();
         assert!(all_finite(&r), "{method:?}: {r:?}");
-        assert!(r.notes.iter().any(|n| n.contains("tie")), "{method:?} {:?}", r.notes);
-        assert!(r.notes.iter().any(|n| n.contains("cannot change the ranking")));
+        assert!(
+            r.notes.iter().any(|n| n.contains("tie")),
+            "{method:?} {:?}",
+            r.notes
+        );
+        assert!(r
+            .notes
+            .iter()
+            .any(|n| n.contains("cannot change the ranking")));
         assert_eq!(r.ranks, [1, 1]);
         assert_eq!(r.monte_carlo.as_ref().unwrap().tied_samples, 5_000);
         if method == Method::Topsis {
@@ -510,21 +714,67 @@ fn degenerate_cases_give_messages_not_nan() {
         }
     }
     // a zero score under the weighted product
-    let t = table_from(r#"Criteria(concepts: ["X", "Y"], criteria: [(name: "A", scores: [0, 5]), (name: "B", scores: [9, 5])])"#);
-    let r = scoring::score(&t, &ScoreSettings { method: Method::WeightedProduct, weights: vec![1.0, 1.0], monte_carlo: None }, &no_progress).unwrap();
+    let t = table_from(
+        r#"Criteria(concepts: ["X", "Y"], criteria: [(name: "A", scores: [0, 5]), (name: "B", scores: [9, 5])])"#,
+    );
+    let r = scoring::score(
+        &t,
+        &ScoreSettings {
+            method: Method::WeightedProduct,
+            weights: vec![1.0, 1.0],
+            monte_carlo: None,
+        },
+        &no_progress,
+    )
+    .unwrap();
     assert_eq!(r.scores[0], 0.0);
     assert!(r.notes.iter().any(|n| n.contains("product is 0")));
     // ... but not when that criterion has weight 0
-    let r = scoring::score(&t, &ScoreSettings { method: Method::WeightedProduct, weights: vec![0.0, 1.0], monte_carlo: None }, &no_progress).unwrap();
-    assert!((r.scores[0] - 9.0).abs() < 1e-12 && (r.scores[1] - 5.0).abs() < 1e-12, "{:?}", r.scores);
+    let r = scoring::score(
+        &t,
+        &ScoreSettings {
+            method: Method::WeightedProduct,
+            weights: vec![0.0, 1.0],
+            monte_carlo: None,
+        },
+        &no_progress,
+    )
+    .unwrap();
+    assert!(
+        (r.scores[0] - 9.0).abs() < 1e-12 && (r.scores[1] - 5.0).abs() < 1e-12,
+        "{:?}",
+        r.scores
+    );
     // all weights zero
-    let e = scoring::score(&t, &ScoreSettings { method: Method::WeightedSum, weights: vec![0.0, 0.0], monte_carlo: None }, &no_progress).unwrap_err();
+    let e = scoring::score(
+        &t,
+        &ScoreSettings {
+            method: Method::WeightedSum,
+            weights: vec![0.0, 0.0],
+            monte_carlo: None,
+        },
+        &no_progress,
+    )
+    .unwrap_err();
     assert!(e.contains("all criterion weights are zero"), "{e}");
     // the only weighted criterion's stability: the others share the rest equally
-    let r = scoring::score(&t, &ScoreSettings { method: Method::WeightedSum, weights: vec![1.0, 0.0], monte_carlo: None }, &no_progress).unwrap();
+    let r = scoring::score(
+        &t,
+        &ScoreSettings {
+            method: Method::WeightedSum,
+            weights: vec![1.0, 0.0],
+            monte_carlo: None,
+        },
+        &no_progress,
+    )
+    .unwrap();
     assert!(all_finite(&r));
     // Y leads (5 vs 0); with criterion A alone weighted at t, X = 9(1 − t), Y = 5: X takes over below t = 4/9
-    assert!((r.stability[0].lower_weight - 4.0 / 9.0).abs() < 1e-12, "{:?}", r.stability[0]);
+    assert!(
+        (r.stability[0].lower_weight - 4.0 / 9.0).abs() < 1e-12,
+        "{:?}",
+        r.stability[0]
+    );
     assert_eq!(r.stability[0].winner_below.as_deref(), Some("X"));
 }
 
@@ -534,31 +784,65 @@ fn degenerate_cases_give_messages_not_nan() {
 fn criterion_names_case_insensitive_with_unambiguous_prefixes() {
     let names: Vec<String> = NAMES.iter().map(|s| s.to_string()).collect();
     assert_eq!(scoring::resolve_name("cost", &names, "criterion"), Ok(0));
-    assert_eq!(scoring::resolve_name("GROSS weight", &names, "criterion"), Ok(13));
+    assert_eq!(
+        scoring::resolve_name("GROSS weight", &names, "criterion"),
+        Ok(13)
+    );
     assert_eq!(scoring::resolve_name("cons", &names, "criterion"), Ok(3));
-    assert_eq!(scoring::resolve_name("added connection time", &names, "criterion"), Ok(11));
+    assert_eq!(
+        scoring::resolve_name("added connection time", &names, "criterion"),
+        Ok(11)
+    );
     assert_eq!(scoring::resolve_name("rig", &names, "criterion"), Ok(12));
     let e = scoring::resolve_name("s", &names, "criterion").unwrap_err();
-    assert!(e.contains("ambiguous") && e.contains("Simplicity") && e.contains("Safety") && e.contains("Stability"), "{e}");
+    assert!(
+        e.contains("ambiguous")
+            && e.contains("Simplicity")
+            && e.contains("Safety")
+            && e.contains("Stability"),
+        "{e}"
+    );
     let e = scoring::resolve_name("price", &names, "criterion").unwrap_err();
-    assert!(e.contains("unknown criterion \"price\"") && e.contains("\"Gross Weight\""), "{e}");
+    assert!(
+        e.contains("unknown criterion \"price\"") && e.contains("\"Gross Weight\""),
+        "{e}"
+    );
 }
 
 // ------------------------------------------------------------------ CLI
 
 fn score_json(args: &[&str]) -> serde_json::Value {
-    let out = bin().arg("score").args(args).arg("--json").output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    assert!(out.stderr.is_empty(), "progress output when piped: {}", String::from_utf8_lossy(&out.stderr));
+    let out = bin()
+        .arg("score")
+        .args(args)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        out.stderr.is_empty(),
+        "progress output when piped: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
 #[test]
 fn cli_json_contract() {
     let v = score_json(&["--samples", "20000"]);
-    assert_eq!(v["concepts"], serde_json::json!(["PDM tool", "Swivel sub", "Rotating IRN"]));
+    assert_eq!(
+        v["concepts"],
+        serde_json::json!(["PDM tool", "Swivel sub", "Rotating IRN"])
+    );
     assert_eq!(v["totals"], serde_json::json!([84.0, 90.0, 83.0]));
-    assert_eq!(v["ranking"], serde_json::json!(["Swivel sub", "PDM tool", "Rotating IRN"]));
+    assert_eq!(
+        v["ranking"],
+        serde_json::json!(["Swivel sub", "PDM tool", "Rotating IRN"])
+    );
     assert_eq!(v["method"], "weighted-sum");
     assert!((v["scores"][1].as_f64().unwrap() - 90.0 / 14.0).abs() < 1e-12);
     assert!((v["averages"][0].as_f64().unwrap() - 6.0).abs() < 1e-12);
@@ -581,13 +865,23 @@ fn cli_weights_methods_and_prefixes() {
     let v = score_json(&["--weight", "CONS=2.41", "--samples", "0"]);
     assert_eq!(v["ranking"][0], "Rotating IRN");
     assert_eq!(v["rank_probabilities"], serde_json::json!([]));
-    let v = score_json(&["--weight", "cost=3", "--weight", "gross weight=0.5", "--samples", "0"]);
+    let v = score_json(&[
+        "--weight",
+        "cost=3",
+        "--weight",
+        "gross weight=0.5",
+        "--samples",
+        "0",
+    ]);
     let c = v["criteria"].as_array().unwrap();
     assert_eq!(c[0]["weight"], 3.0);
     assert_eq!(c[13]["weight"], 0.5);
     // Σw = 12 + 3 + 0.5 = 15.5 → the cost weight is 3/15.5
     assert!((c[0]["normalised_weight"].as_f64().unwrap() - 3.0 / 15.5).abs() < 1e-12);
-    for (m, name) in [("weighted-product", "weighted-product"), ("topsis", "topsis")] {
+    for (m, name) in [
+        ("weighted-product", "weighted-product"),
+        ("topsis", "topsis"),
+    ] {
         let v = score_json(&["--method", m, "--samples", "1000"]);
         assert_eq!(v["method"], name);
         assert_eq!(v["ranking"][0], "Swivel sub");
@@ -596,7 +890,10 @@ fn cli_weights_methods_and_prefixes() {
 
 #[test]
 fn cli_text_output_states_normalisation() {
-    let out = bin().args(["score", "--method", "topsis", "--samples", "2000"]).output().unwrap();
+    let out = bin()
+        .args(["score", "--method", "topsis", "--samples", "2000"])
+        .output()
+        .unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("normalised to sum 1"));
@@ -618,11 +915,19 @@ fn cli_weights_file_and_ahp() {
     let cr = v["ahp"]["result"]["consistency_ratio"].as_f64().unwrap();
     assert!((cr - 0.0332).abs() < 2e-3, "{cr}");
     assert_eq!(v["criteria"][1]["weight"], 0.0);
-    assert!(v["notes"].as_array().unwrap().iter().any(|n| n.as_str().unwrap().contains("not in the comparison")));
+    assert!(v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|n| n.as_str().unwrap().contains("not in the comparison")));
     let bad = d.join("bad-ahp.ron");
     std::fs::write(&bad, r#"Weights(ahp: (criteria: ["cost", "safety", "feasibility"], matrix: [[1, 9, 0.1111], [0.1111, 1, 9], [9, 0.1111, 1]]))"#).unwrap();
     let v = score_json(&["--weights", bad.to_str().unwrap(), "--samples", "0"]);
-    assert!(v["notes"].as_array().unwrap().iter().any(|n| n.as_str().unwrap().contains("above Saaty's limit")));
+    assert!(v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|n| n.as_str().unwrap().contains("above Saaty's limit")));
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -639,7 +944,10 @@ fn cli_derived_inputs() {
         "--samples",
         "0",
     ]);
-    assert_eq!(v["criteria"][11]["scores"], serde_json::json!([8.0, 6.0, 6.0]));
+    assert_eq!(
+        v["criteria"][11]["scores"],
+        serde_json::json!([8.0, 6.0, 6.0])
+    );
     assert_eq!(v["criteria"][11]["sources"][0]["kind"], "derived");
     // 84 − 7 + 8, 90 − 4 + 6, 83 − 4 + 6
     assert_eq!(v["totals"], serde_json::json!([85.0, 92.0, 85.0]));
@@ -659,11 +967,20 @@ fn cli_study_scoring_section() {
     let d = temp_dir("study");
     let criteria = scoring::DEFAULT_CRITERIA.replace("scores: [6, 8, 5]", "scores: [9, 8, 5]");
     std::fs::write(d.join("mine.ron"), criteria).unwrap();
-    let p = study_with_scoring(&d, r#"(criteria: "mine.ron", concepts: ["Rotating IRN", "pdm tool", "Swivel Sub"], weights: {"cost": 2}, method: Topsis, samples: 3000, seed: 5)"#);
+    let p = study_with_scoring(
+        &d,
+        r#"(criteria: "mine.ron", concepts: ["Rotating IRN", "pdm tool", "Swivel Sub"], weights: {"cost": 2}, method: Topsis, samples: 3000, seed: 5)"#,
+    );
     let v = score_json(&[p.to_str().unwrap()]);
     // columns follow the study's concept order
-    assert_eq!(v["concepts"], serde_json::json!(["Rotating IRN", "PDM tool", "Swivel sub"]));
-    assert_eq!(v["criteria"][0]["scores"], serde_json::json!([5.0, 9.0, 8.0]));
+    assert_eq!(
+        v["concepts"],
+        serde_json::json!(["Rotating IRN", "PDM tool", "Swivel sub"])
+    );
+    assert_eq!(
+        v["criteria"][0]["scores"],
+        serde_json::json!([5.0, 9.0, 8.0])
+    );
     assert_eq!(v["criteria"][0]["weight"], 2.0);
     assert_eq!(v["method"], "topsis");
     assert_eq!(v["monte_carlo"]["samples"], 3000);
@@ -673,7 +990,9 @@ fn cli_study_scoring_section() {
 
 #[test]
 fn init_writes_the_criteria_file() {
-    assert!(stickslip::input::EMBEDDED_FILES.iter().any(|(name, text)| *name == "criteria.ron" && *text == scoring::DEFAULT_CRITERIA));
+    assert!(stickslip::input::EMBEDDED_FILES
+        .iter()
+        .any(|(name, text)| *name == "criteria.ron" && *text == scoring::DEFAULT_CRITERIA));
 }
 
 // ------------------------------------------------------------------ bad input
@@ -682,7 +1001,11 @@ fn score_fails(args: &[&str], expect: &[&str]) {
     let out = bin().arg("score").args(args).output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
-    assert!(out.stdout.is_empty(), "{args:?} printed {}", String::from_utf8_lossy(&out.stdout));
+    assert!(
+        out.stdout.is_empty(),
+        "{args:?} printed {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     for e in expect {
         assert!(err.contains(e), "{args:?}: expected {e:?} in {err}");
     }
@@ -695,10 +1018,24 @@ fn bad_weights_on_the_command_line() {
     score_fails(&["--weight", "cost=inf"], &["finite"]);
     score_fails(&["--weight", "cost=heavy"], &["\"heavy\" is not a number"]);
     score_fails(&["--weight", "cost"], &["expected NAME=W"]);
-    score_fails(&["--weight", "price=2"], &["unknown criterion \"price\"", "\"Cost\"", "\"Gross Weight\"", "prefixes"]);
-    score_fails(&["--weight", "s=2"], &["ambiguous", "Simplicity", "Safety", "Stability"]);
+    score_fails(
+        &["--weight", "price=2"],
+        &[
+            "unknown criterion \"price\"",
+            "\"Cost\"",
+            "\"Gross Weight\"",
+            "prefixes",
+        ],
+    );
+    score_fails(
+        &["--weight", "s=2"],
+        &["ambiguous", "Simplicity", "Safety", "Stability"],
+    );
     score_fails(&["--spread", "1.5"], &["--spread", "0 to 1"]);
-    score_fails(&["--input", "added_seconds_per_connection=5"], &["name the concept"]);
+    score_fails(
+        &["--input", "added_seconds_per_connection=5"],
+        &["name the concept"],
+    );
 }
 
 #[test]
@@ -721,27 +1058,84 @@ fn bad_criteria_files() {
         score_fails(&["--criteria", p.to_str().unwrap()], expect);
     };
     let base = scoring::DEFAULT_CRITERIA;
-    case("high.ron", base.replace("scores: [6, 8, 5]", "scores: [6, 11, 5]"), &["criteria.0.scores.1", "Cost", "Swivel sub", "11", "from 0 (catastrophic) to 10"]);
-    case("negative.ron", base.replace("scores: [4, 3, 8]", "scores: [4, -3, 8]"), &["criteria.3.scores.1", "-3", "from 0"]);
-    case("short.ron", base.replace("scores: [6, 8, 5]", "scores: [6, 8]"), &["criteria.0.scores", "one score per concept: 3"]);
-    case("weight.ron", base.replace("name: \"Cost\",", "name: \"Cost\", weight: -2,"), &["criteria.0.weight", "-2", "≥ 0"]);
-    case("dup.ron", base.replace("name: \"Simplicity\"", "name: \"cost\""), &["criteria.1.name", "repeats criteria.0"]);
-    case("unknown.ron", base.replace("name: \"Cost\",", "name: \"Cost\", wieght: 2,"), &["wieght"]);
-    case("scale.ron", base.replace("input: (0.0, 30.0)", "input: (30.0, 30.0)"), &["criteria.11.derived.scale.input", "two different"]);
-    case("noconcepts.ron", "Criteria(concepts: [], criteria: [])".into(), &["`concepts` is empty"]);
-    score_fails(&["--criteria", d.join("missing.ron").to_str().unwrap()], &["cannot read", "missing.ron"]);
+    case(
+        "high.ron",
+        base.replace("scores: [6, 8, 5]", "scores: [6, 11, 5]"),
+        &[
+            "criteria.0.scores.1",
+            "Cost",
+            "Swivel sub",
+            "11",
+            "from 0 (catastrophic) to 10",
+        ],
+    );
+    case(
+        "negative.ron",
+        base.replace("scores: [4, 3, 8]", "scores: [4, -3, 8]"),
+        &["criteria.3.scores.1", "-3", "from 0"],
+    );
+    case(
+        "short.ron",
+        base.replace("scores: [6, 8, 5]", "scores: [6, 8]"),
+        &["criteria.0.scores", "one score per concept: 3"],
+    );
+    case(
+        "weight.ron",
+        base.replace("name: \"Cost\",", "name: \"Cost\", weight: -2,"),
+        &["criteria.0.weight", "-2", "≥ 0"],
+    );
+    case(
+        "dup.ron",
+        base.replace("name: \"Simplicity\"", "name: \"cost\""),
+        &["criteria.1.name", "repeats criteria.0"],
+    );
+    case(
+        "unknown.ron",
+        base.replace("name: \"Cost\",", "name: \"Cost\", wieght: 2,"),
+        &["wieght"],
+    );
+    case(
+        "scale.ron",
+        base.replace("input: (0.0, 30.0)", "input: (30.0, 30.0)"),
+        &["criteria.11.derived.scale.input", "two different"],
+    );
+    case(
+        "noconcepts.ron",
+        "Criteria(concepts: [], criteria: [])".into(),
+        &["`concepts` is empty"],
+    );
+    score_fails(
+        &["--criteria", d.join("missing.ron").to_str().unwrap()],
+        &["cannot read", "missing.ron"],
+    );
     std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn criteria_concepts_must_match_the_study() {
     let d = temp_dir("concepts");
-    let p = study_with_scoring(&d, r#"(concepts: ["PDM tool", "Swivel sub", "Roller centralizer"])"#);
-    score_fails(&[p.to_str().unwrap()], &["Roller centralizer", "Rotating IRN", "must name the same concepts"]);
+    let p = study_with_scoring(
+        &d,
+        r#"(concepts: ["PDM tool", "Swivel sub", "Roller centralizer"])"#,
+    );
+    score_fails(
+        &[p.to_str().unwrap()],
+        &[
+            "Roller centralizer",
+            "Rotating IRN",
+            "must name the same concepts",
+        ],
+    );
     let p = study_with_scoring(&d, r#"(weights: {"durability": 2})"#);
-    score_fails(&[p.to_str().unwrap()], &["scoring.weights", "unknown criterion \"durability\""]);
+    score_fails(
+        &[p.to_str().unwrap()],
+        &["scoring.weights", "unknown criterion \"durability\""],
+    );
     let p = study_with_scoring(&d, r#"(criteria: "nowhere.ron")"#);
-    score_fails(&[p.to_str().unwrap()], &["scoring.criteria", "nowhere.ron", "cannot read"]);
+    score_fails(
+        &[p.to_str().unwrap()],
+        &["scoring.criteria", "nowhere.ron", "cannot read"],
+    );
     let p = study_with_scoring(&d, r#"(spread: 2.0)"#);
     score_fails(&[p.to_str().unwrap()], &["scoring.spread"]);
     std::fs::remove_dir_all(&d).unwrap();
@@ -755,10 +1149,26 @@ fn bad_weights_files() {
         std::fs::write(&p, text).unwrap();
         score_fails(&["--weights", p.to_str().unwrap()], expect);
     };
-    case("neg.ron", r#"Weights(weights: {"cost": -1})"#, &["neg.ron", "Cost", "≥ 0"]);
-    case("name.ron", r#"Weights(weights: {"colour": 1})"#, &["unknown criterion \"colour\""]);
-    case("ahp.ron", r#"Weights(ahp: (criteria: ["cost", "safety"], matrix: [[1, 3], [3, 1]]))"#, &["ahp.matrix", "not reciprocal"]);
-    case("ahpsize.ron", r#"Weights(ahp: (criteria: ["cost", "safety", "feasibility"], matrix: [[1, 3], [0.3333, 1]]))"#, &["ahp.matrix", "3×3"]);
+    case(
+        "neg.ron",
+        r#"Weights(weights: {"cost": -1})"#,
+        &["neg.ron", "Cost", "≥ 0"],
+    );
+    case(
+        "name.ron",
+        r#"Weights(weights: {"colour": 1})"#,
+        &["unknown criterion \"colour\""],
+    );
+    case(
+        "ahp.ron",
+        r#"Weights(ahp: (criteria: ["cost", "safety"], matrix: [[1, 3], [3, 1]]))"#,
+        &["ahp.matrix", "not reciprocal"],
+    );
+    case(
+        "ahpsize.ron",
+        r#"Weights(ahp: (criteria: ["cost", "safety", "feasibility"], matrix: [[1, 3], [0.3333, 1]]))"#,
+        &["ahp.matrix", "3×3"],
+    );
     case("syntax.ron", r#"Weights(weights: {"cost": }"#, &["line 1"]);
     std::fs::remove_dir_all(&d).unwrap();
 }

@@ -13,7 +13,10 @@ use serde::Serialize;
 use super::output::Table;
 use super::{to_json, CliError, StudyArgs};
 use crate::input::InputError;
-use crate::scoring::{self, Criteria, Method, MonteCarloSettings, ScoreResult, ScoreSettings, ScoreSource, ScoreTable, WeightDistribution};
+use crate::scoring::{
+    self, Criteria, Method, MonteCarloSettings, ScoreResult, ScoreSettings, ScoreSource,
+    ScoreTable, WeightDistribution,
+};
 
 #[derive(Args, Debug)]
 pub struct ScoreArgs {
@@ -64,14 +67,26 @@ struct ScoreOutput<'a> {
 }
 
 fn parse_input_arg(arg: &str) -> Result<(String, f64), InputError> {
-    let err = |m: String| InputError::Override { arg: arg.to_string(), message: m };
-    let (name, value) = arg.rsplit_once('=').ok_or_else(|| err("expected NAME=VALUE, e.g. --input added_seconds_per_connection.swivel_sub=15".into()))?;
-    let v: f64 = value.trim().parse().map_err(|_| err(format!("\"{}\" is not a number", value.trim())))?;
+    let err = |m: String| InputError::Override {
+        arg: arg.to_string(),
+        message: m,
+    };
+    let (name, value) = arg.rsplit_once('=').ok_or_else(|| {
+        err("expected NAME=VALUE, e.g. --input added_seconds_per_connection.swivel_sub=15".into())
+    })?;
+    let v: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| err(format!("\"{}\" is not a number", value.trim())))?;
     if !v.is_finite() {
         return Err(err(format!("{v} is not a finite number")));
     }
     if !name.contains('.') {
-        return Err(err(format!("\"{}\": name the concept too, e.g. {}.swivel_sub", name.trim(), name.trim())));
+        return Err(err(format!(
+            "\"{}\": name the concept too, e.g. {}.swivel_sub",
+            name.trim(),
+            name.trim()
+        )));
     }
     Ok((name.trim().to_string(), v))
 }
@@ -79,11 +94,21 @@ fn parse_input_arg(arg: &str) -> Result<(String, f64), InputError> {
 /// Load everything, score, and return the result with the criteria file's origin.
 pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliError> {
     let study = args.study.load()?;
-    let base_dir = args.study.study.as_deref().and_then(|p| p.parent()).map(|p| p.to_path_buf());
+    let base_dir = args
+        .study
+        .study
+        .as_deref()
+        .and_then(|p| p.parent())
+        .map(|p| p.to_path_buf());
     let mut settings = scoring::from_study(&study, base_dir.as_deref())?;
     if let Some(p) = &args.criteria {
         let mut criteria = Criteria::from_path(p)?;
-        if let Some(concepts) = study.file.scoring.as_ref().and_then(|s| s.concepts.as_ref()) {
+        if let Some(concepts) = study
+            .file
+            .scoring
+            .as_ref()
+            .and_then(|s| s.concepts.as_ref())
+        {
             criteria.match_concepts(concepts, &study.origin)?;
         }
         settings.weights = criteria.criteria.iter().map(|c| c.weight).collect();
@@ -95,8 +120,17 @@ pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliErr
     if let Some(p) = &args.weights {
         ahp = scoring::apply_weights_file(&mut weights, &names, p)?;
     }
-    let pairs = args.weight.iter().map(|a| scoring::parse_weight_arg(a)).collect::<Result<Vec<_>, _>>()?;
-    scoring::apply_named_weights(&mut weights, &names, pairs.iter().map(|(n, w)| (n.as_str(), *w)), "--weight")?;
+    let pairs = args
+        .weight
+        .iter()
+        .map(|a| scoring::parse_weight_arg(a))
+        .collect::<Result<Vec<_>, _>>()?;
+    scoring::apply_named_weights(
+        &mut weights,
+        &names,
+        pairs.iter().map(|(n, w)| (n.as_str(), *w)),
+        "--weight",
+    )?;
     if weights.iter().all(|w| *w == 0.0) {
         return Err(CliError::Study("all criterion weights are zero: give at least one criterion a weight above 0 (e.g. --weight cost=1)".into()));
     }
@@ -112,7 +146,10 @@ pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliErr
     let spread = args.spread.or(settings.spread);
     if let Some(s) = spread {
         if !(0.0..=1.0).contains(&s) {
-            return Err(CliError::Input(InputError::Override { arg: format!("--spread {s}"), message: "expected a fraction from 0 to 1".into() }));
+            return Err(CliError::Input(InputError::Override {
+                arg: format!("--spread {s}"),
+                message: "expected a fraction from 0 to 1".into(),
+            }));
         }
     }
     let distribution = match spread {
@@ -120,12 +157,22 @@ pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliErr
         None => WeightDistribution::UniformSimplex,
     };
     let method = args.method.unwrap_or(settings.method);
-    let score_settings = ScoreSettings { method, weights, monte_carlo: (samples > 0).then_some(MonteCarloSettings { samples, seed, distribution }) };
+    let score_settings = ScoreSettings {
+        method,
+        weights,
+        monte_carlo: (samples > 0).then_some(MonteCarloSettings {
+            samples,
+            seed,
+            distribution,
+        }),
+    };
 
     // progress bar on a terminal for long runs only; silent when piped
     let bar = (samples >= 200_000 && std::io::stderr().is_terminal()).then(|| {
         let b = indicatif::ProgressBar::new(samples);
-        if let Ok(style) = indicatif::ProgressStyle::with_template("Monte-Carlo weights {bar:40} {pos}/{len} draws ({eta})") {
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "Monte-Carlo weights {bar:40} {pos}/{len} draws ({eta})",
+        ) {
             b.set_style(style);
         }
         b
@@ -148,7 +195,10 @@ pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliErr
             result.notes.push(w.clone());
         }
         if !a.not_compared.is_empty() {
-            result.notes.push(format!("AHP: criteria not in the comparison get weight 0: {}", a.not_compared.join(", ")));
+            result.notes.push(format!(
+                "AHP: criteria not in the comparison get weight 0: {}",
+                a.not_compared.join(", ")
+            ));
         }
     }
     result.ahp = ahp;
@@ -159,7 +209,14 @@ pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliErr
 pub fn run_score(args: &ScoreArgs) -> Result<(), CliError> {
     let (result, criteria_origin, study_name) = compute(args)?;
     if args.json {
-        println!("{}", to_json(&ScoreOutput { study: &study_name, criteria_file: &criteria_origin, result: &result })?);
+        println!(
+            "{}",
+            to_json(&ScoreOutput {
+                study: &study_name,
+                criteria_file: &criteria_origin,
+                result: &result
+            })?
+        );
     } else {
         print!("{}", render(&result, &study_name, &criteria_origin));
     }
@@ -181,16 +238,28 @@ pub fn render(r: &ScoreResult, study: &str, criteria_origin: &str) -> String {
     let _ = writeln!(out, "criteria: {criteria_origin}");
     let _ = writeln!(out, "scale 0 (catastrophic) … 5 (neutral) … 10 (optimal), thesis Figure 35; weights are relative and normalised to sum 1\n");
 
-    let mut header = vec!["Criterion".to_string(), "Weight".to_string(), "Norm.".to_string()];
+    let mut header = vec![
+        "Criterion".to_string(),
+        "Weight".to_string(),
+        "Norm.".to_string(),
+    ];
     header.extend(r.concepts.iter().cloned());
     let mut t = Table::new(header);
     let mut derived_lines = Vec::new();
     for c in &r.criteria {
-        let mut row = vec![c.name.clone(), number(c.weight), format!("{:.3}", c.normalised_weight)];
+        let mut row = vec![
+            c.name.clone(),
+            number(c.weight),
+            format!("{:.3}", c.normalised_weight),
+        ];
         for (j, s) in c.scores.iter().enumerate() {
             match &c.sources[j] {
                 ScoreSource::Subjective => row.push(number(*s)),
-                ScoreSource::Derived { input, value, subjective_score } => {
+                ScoreSource::Derived {
+                    input,
+                    value,
+                    subjective_score,
+                } => {
                     row.push(format!("{}*", number(*s)));
                     derived_lines.push(format!("  * {}, {}: {:.2} from {input} = {value} (thesis score {subjective_score})", c.name, r.concepts[j], s));
                 }
@@ -203,11 +272,27 @@ pub fn render(r: &ScoreResult, study: &str, criteria_origin: &str) -> String {
         row.extend(values);
         t.row(row);
     };
-    add(&mut t, "Total score", r.totals.iter().map(|v| format!("{v:.1}")).collect());
-    add(&mut t, "Average score", r.averages.iter().map(|v| format!("{v:.1}")).collect());
+    add(
+        &mut t,
+        "Total score",
+        r.totals.iter().map(|v| format!("{v:.1}")).collect(),
+    );
+    add(
+        &mut t,
+        "Average score",
+        r.averages.iter().map(|v| format!("{v:.1}")).collect(),
+    );
     let decimals = if r.method == Method::Topsis { 4 } else { 3 };
-    add(&mut t, &format!("{} score", r.method.label()), r.scores.iter().map(|v| format!("{v:.decimals$}")).collect());
-    add(&mut t, "Rank", r.ranks.iter().map(|v| v.to_string()).collect());
+    add(
+        &mut t,
+        &format!("{} score", r.method.label()),
+        r.scores.iter().map(|v| format!("{v:.decimals$}")).collect(),
+    );
+    add(
+        &mut t,
+        "Rank",
+        r.ranks.iter().map(|v| v.to_string()).collect(),
+    );
     out.push_str(&t.render());
     if !derived_lines.is_empty() {
         out.push_str("derived scores:\n");
@@ -217,7 +302,12 @@ pub fn render(r: &ScoreResult, study: &str, criteria_origin: &str) -> String {
         }
     }
     let _ = writeln!(out, "(totals and averages are Σ n·wᵢ·sᵢⱼ and its mean with the weights normalised to mean 1: Table 11's plain sums for equal weights)");
-    let _ = writeln!(out, "\nRecommendation: {} — ranking {}", r.recommendation, r.ranking.join(" > "));
+    let _ = writeln!(
+        out,
+        "\nRecommendation: {} — ranking {}",
+        r.recommendation,
+        r.ranking.join(" > ")
+    );
     let _ = writeln!(out, "normalisation: {}", r.normalisation);
 
     let _ = writeln!(
@@ -226,7 +316,15 @@ pub fn render(r: &ScoreResult, study: &str, criteria_origin: &str) -> String {
         if r.method == Method::WeightedSum { "exact, closed form" } else { "bracketed on a 1/1000 grid and bisected" },
         r.recommendation
     );
-    let mut t = Table::new(["Criterion", "now", "from", "to", "below that", "above that", "raw weight at limits"]);
+    let mut t = Table::new([
+        "Criterion",
+        "now",
+        "from",
+        "to",
+        "below that",
+        "above that",
+        "raw weight at limits",
+    ]);
     for s in &r.stability {
         let raw = |v: Option<f64>| v.map(|x| format!("{x:.3}")).unwrap_or_else(|| "∞".into());
         t.row([
@@ -245,9 +343,17 @@ pub fn render(r: &ScoreResult, study: &str, criteria_origin: &str) -> String {
     if let Some(mc) = &r.monte_carlo {
         let dist = match mc.distribution {
             WeightDistribution::UniformSimplex => "uniform on the simplex".to_string(),
-            WeightDistribution::AroundWeights { spread } => format!("each set weight × (1 ± {spread})"),
+            WeightDistribution::AroundWeights { spread } => {
+                format!("each set weight × (1 ± {spread})")
+            }
         };
-        let _ = writeln!(out, "\nMonte-Carlo weights (SMAA): {} draws, {dist}, seed {}, {}:", mc.samples, mc.seed, mc.method.label());
+        let _ = writeln!(
+            out,
+            "\nMonte-Carlo weights (SMAA): {} draws, {dist}, seed {}, {}:",
+            mc.samples,
+            mc.seed,
+            mc.method.label()
+        );
         let mut header = vec!["Concept".to_string()];
         header.extend((1..=r.concepts.len()).map(|k| format!("P(rank {k})")));
         header.push("central weights of its wins (largest three)".into());
@@ -260,7 +366,11 @@ pub fn render(r: &ScoreResult, study: &str, criteria_origin: &str) -> String {
                 Some(w) => {
                     let mut idx: Vec<usize> = (0..w.len()).collect();
                     idx.sort_by(|&a, &b| w[b].total_cmp(&w[a]));
-                    idx.iter().take(3).map(|&i| format!("{} {:.3}", r.criteria[i].name, w[i])).collect::<Vec<_>>().join(", ")
+                    idx.iter()
+                        .take(3)
+                        .map(|&i| format!("{} {:.3}", r.criteria[i].name, w[i]))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 }
             });
             t.row(row);

@@ -21,7 +21,10 @@ pub const DEFAULT_STUDY: &str = include_str!("../../concepts/thesis-base.ron");
 pub const DEFAULT_STUDY_LABEL: &str = "embedded default study (concepts/thesis-base.ron)";
 
 /// Files `stickslip init` writes: (relative path, contents).
-pub const EMBEDDED_FILES: &[(&str, &str)] = &[("thesis-base.ron", DEFAULT_STUDY), ("criteria.ron", crate::scoring::DEFAULT_CRITERIA)];
+pub const EMBEDDED_FILES: &[(&str, &str)] = &[
+    ("thesis-base.ron", DEFAULT_STUDY),
+    ("criteria.ron", crate::scoring::DEFAULT_CRITERIA),
+];
 
 #[derive(Debug, thiserror::Error)]
 pub enum InputError {

@@ -8,11 +8,16 @@
 //!   Saaty's random index RI; CR above 0.1 means the comparisons contradict each other too
 //!   much to trust the weights.
 
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use serde::Serialize;
 
 /// Saaty's random consistency index RI(n) for n = 1 … 15 (Saaty 1980, extended in Saaty 1990,
 /// *How to make a decision: the analytic hierarchy process*, EJOR 48, Table 2).
-pub const RANDOM_INDEX: [f64; 15] = [0.0, 0.0, 0.58, 0.90, 1.12, 1.24, 1.32, 1.41, 1.45, 1.49, 1.51, 1.48, 1.56, 1.57, 1.59];
+pub const RANDOM_INDEX: [f64; 15] = [
+    0.0, 0.0, 0.58, 0.90, 1.12, 1.24, 1.32, 1.41, 1.45, 1.49, 1.51, 1.48, 1.56, 1.57, 1.59,
+];
 
 /// Saaty's limit on the consistency ratio.
 pub const CONSISTENCY_LIMIT: f64 = 0.1;
@@ -41,11 +46,17 @@ pub fn priorities(matrix: &[Vec<f64>]) -> Result<AhpResult, String> {
         return Err("the comparison matrix is empty".into());
     }
     if n > RANDOM_INDEX.len() {
-        return Err(format!("{n} criteria: Saaty's random index is tabulated up to {} only", RANDOM_INDEX.len()));
+        return Err(format!(
+            "{n} criteria: Saaty's random index is tabulated up to {} only",
+            RANDOM_INDEX.len()
+        ));
     }
     for (i, row) in matrix.iter().enumerate() {
         if row.len() != n {
-            return Err(format!("row {i} has {} entries; the matrix must be square ({n}×{n})", row.len()));
+            return Err(format!(
+                "row {i} has {} entries; the matrix must be square ({n}×{n})",
+                row.len()
+            ));
         }
         for (j, &a) in row.iter().enumerate() {
             if !a.is_finite() || a <= 0.0 {
@@ -53,7 +64,10 @@ pub fn priorities(matrix: &[Vec<f64>]) -> Result<AhpResult, String> {
             }
         }
         if (row[i] - 1.0).abs() > 1e-9 {
-            return Err(format!("diagonal entry [{i}][{i}] = {}: a criterion compared with itself is 1", row[i]));
+            return Err(format!(
+                "diagonal entry [{i}][{i}] = {}: a criterion compared with itself is 1",
+                row[i]
+            ));
         }
     }
     for i in 0..n {
@@ -64,7 +78,11 @@ pub fn priorities(matrix: &[Vec<f64>]) -> Result<AhpResult, String> {
         }
     }
     // power iteration from the row geometric means (already close to the eigenvector)
-    let mut w: Vec<f64> = matrix.iter().map(|row| row.iter().map(|a| a.ln()).sum::<f64>() / n as f64).map(f64::exp).collect();
+    let mut w: Vec<f64> = matrix
+        .iter()
+        .map(|row| row.iter().map(|a| a.ln()).sum::<f64>() / n as f64)
+        .map(f64::exp)
+        .collect();
     let s: f64 = w.iter().sum();
     w.iter_mut().for_each(|x| *x /= s);
     let mut next = vec![0.0; n];
@@ -74,13 +92,20 @@ pub fn priorities(matrix: &[Vec<f64>]) -> Result<AhpResult, String> {
         }
         let s: f64 = next.iter().sum();
         next.iter_mut().for_each(|x| *x /= s);
-        let change = w.iter().zip(&next).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let change = w
+            .iter()
+            .zip(&next)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         std::mem::swap(&mut w, &mut next);
         if change < 1e-15 {
             break;
         }
     }
-    let lambda_max = (0..n).map(|i| (0..n).map(|j| matrix[i][j] * w[j]).sum::<f64>() / w[i]).sum::<f64>() / n as f64;
+    let lambda_max = (0..n)
+        .map(|i| (0..n).map(|j| matrix[i][j] * w[j]).sum::<f64>() / w[i])
+        .sum::<f64>()
+        / n as f64;
     let (consistency_index, random_index, consistency_ratio) = if n <= 2 {
         (0.0, RANDOM_INDEX[n - 1], 0.0)
     } else {
@@ -90,5 +115,12 @@ pub fn priorities(matrix: &[Vec<f64>]) -> Result<AhpResult, String> {
     let warning = (consistency_ratio > CONSISTENCY_LIMIT).then(|| {
         format!("AHP consistency ratio {consistency_ratio:.3} is above Saaty's limit of {CONSISTENCY_LIMIT}: the pairwise comparisons contradict each other; revise them before trusting the weights")
     });
-    Ok(AhpResult { weights: w, lambda_max, consistency_index, random_index, consistency_ratio, warning })
+    Ok(AhpResult {
+        weights: w,
+        lambda_max,
+        consistency_index,
+        random_index,
+        consistency_ratio,
+        warning,
+    })
 }

@@ -5,6 +5,9 @@
 //! to 1. A [`Scorer`] precomputes what does not depend on the weights, so the Monte-Carlo
 //! loop only does the weighted part.
 
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use serde::{Deserialize, Serialize};
 
 /// How the scores are aggregated.
@@ -68,7 +71,12 @@ impl Scorer {
         let mut zero_norm = Vec::new();
         let (first, second) = match method {
             Method::WeightedSum => (raw.clone(), Vec::new()),
-            Method::WeightedProduct => (raw.iter().map(|s| if *s > 0.0 { s.ln() } else { f64::NEG_INFINITY }).collect(), Vec::new()),
+            Method::WeightedProduct => (
+                raw.iter()
+                    .map(|s| if *s > 0.0 { s.ln() } else { f64::NEG_INFINITY })
+                    .collect(),
+                Vec::new(),
+            ),
             Method::Topsis => {
                 let mut plus = vec![0.0; raw.len()];
                 let mut minus = vec![0.0; raw.len()];
@@ -90,7 +98,15 @@ impl Scorer {
                 (plus, minus)
             }
         };
-        Scorer { method, criteria, concepts, raw, first, second, zero_norm }
+        Scorer {
+            method,
+            criteria,
+            concepts,
+            raw,
+            first,
+            second,
+            zero_norm,
+        }
     }
 
     /// The method's score per concept for weights that sum to 1 (written to `out`, one per
@@ -131,7 +147,11 @@ impl Scorer {
                     &mut minus_big
                 };
                 out.fill(0.0);
-                for ((w, plus_row), minus_row) in weights.iter().zip(self.first.chunks_exact(m)).zip(self.second.chunks_exact(m)) {
+                for ((w, plus_row), minus_row) in weights
+                    .iter()
+                    .zip(self.first.chunks_exact(m))
+                    .zip(self.second.chunks_exact(m))
+                {
                     let w2 = w * w;
                     for j in 0..m {
                         out[j] += w2 * plus_row[j];
@@ -175,12 +195,21 @@ impl Scorer {
 
     /// Notes about a weight vector: TOPSIS with all distances zero, weighted product zeroed
     /// by a 0 score.
-    pub fn degenerate_note(&self, weights: &[f64]) -> Vec<String> {
+    pub fn degenerate_note(
+        &self,
+        weights: &[f64],
+        criteria: &[String],
+        concepts: &[String],
+    ) -> Vec<String> {
         let m = self.concepts;
         let mut notes = Vec::new();
         match self.method {
             Method::Topsis => {
-                let all_zero = weights.iter().enumerate().all(|(i, w)| *w == 0.0 || (0..m).all(|j| self.first[i * m + j] == 0.0 && self.second[i * m + j] == 0.0));
+                let all_zero = weights.iter().enumerate().all(|(i, w)| {
+                    *w == 0.0
+                        || (0..m)
+                            .all(|j| self.first[i * m + j] == 0.0 && self.second[i * m + j] == 0.0)
+                });
                 if all_zero {
                     notes.push("TOPSIS: every concept is both ideal and anti-ideal on every weighted criterion (distances all 0): closeness set to 0.5 for all, a tie".into());
                 }
@@ -189,7 +218,7 @@ impl Scorer {
                 for i in 0..self.criteria {
                     for j in 0..m {
                         if weights[i] > 0.0 && self.raw[i * m + j] == 0.0 {
-                            notes.push(format!("weighted product: concept {} scores 0 on criterion {} (weight > 0), so its product is 0", j + 1, i + 1));
+                            notes.push(format!("weighted product: {} scores 0 on \"{}\" (weight > 0), so its product is 0", concepts[j], criteria[i]));
                         }
                     }
                 }

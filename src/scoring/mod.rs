@@ -179,28 +179,57 @@ pub struct Criteria {
 
 /// Key used to compare names: lower case, `-`/`_`/spaces folded to one space.
 pub fn name_key(name: &str) -> String {
-    let folded: String = name.chars().map(|c| if c == '-' || c == '_' { ' ' } else { c.to_ascii_lowercase() }).collect();
+    let folded: String = name
+        .chars()
+        .map(|c| {
+            if c == '-' || c == '_' {
+                ' '
+            } else {
+                c.to_ascii_lowercase()
+            }
+        })
+        .collect();
     folded.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// Identifier form of a concept name for derived-input keys: `Swivel sub` → `swivel_sub`.
 pub fn concept_slug(name: &str) -> String {
-    let s: String = name.chars().map(|c| if c.is_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect();
-    s.split('_').filter(|p| !p.is_empty()).collect::<Vec<_>>().join("_")
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    s.split('_')
+        .filter(|p| !p.is_empty())
+        .collect::<Vec<_>>()
+        .join("_")
 }
 
 /// Find `query` among `names`: exact (case-insensitive) match first, then a unique prefix.
 /// `what` names the kind of thing for the message ("criterion").
 pub fn resolve_name(query: &str, names: &[String], what: &str) -> Result<usize, String> {
     let q = name_key(query);
-    let valid = || names.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(", ");
+    let valid = || {
+        names
+            .iter()
+            .map(|n| format!("\"{n}\""))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     if q.is_empty() {
         return Err(format!("empty {what} name; valid: {}", valid()));
     }
     if let Some(i) = names.iter().position(|n| name_key(n) == q) {
         return Ok(i);
     }
-    let matches: Vec<usize> = (0..names.len()).filter(|&i| name_key(&names[i]).starts_with(&q)).collect();
+    let matches: Vec<usize> = (0..names.len())
+        .filter(|&i| name_key(&names[i]).starts_with(&q))
+        .collect();
     match matches.as_slice() {
         [i] => Ok(*i),
         [] => Err(format!("unknown {what} \"{query}\"; valid (case-insensitive, unambiguous prefixes accepted): {}", valid())),
@@ -214,7 +243,11 @@ pub fn resolve_name(query: &str, names: &[String], what: &str) -> Result<usize, 
 
 fn check_weight(c: &Checker, field: &str, w: f64) -> Result<f64, InputError> {
     if !w.is_finite() || w < 0.0 {
-        return Err(c.field_error(field, w, "expected a finite weight ≥ 0 (weights are relative and normalised to sum 1)"));
+        return Err(c.field_error(
+            field,
+            w,
+            "expected a finite weight ≥ 0 (weights are relative and normalised to sum 1)",
+        ));
     }
     Ok(w)
 }
@@ -222,7 +255,11 @@ fn check_weight(c: &Checker, field: &str, w: f64) -> Result<f64, InputError> {
 fn check_score(c: &Checker, field: &str, s: f64) -> Result<f64, InputError> {
     let (lo, hi) = SCORE_RANGE;
     if !s.is_finite() || !(lo..=hi).contains(&s) {
-        return Err(c.field_error(field, s, "expected a score from 0 (catastrophic) to 10 (optimal), thesis Figure 35"));
+        return Err(c.field_error(
+            field,
+            s,
+            "expected a score from 0 (catastrophic) to 10 (optimal), thesis Figure 35",
+        ));
     }
     Ok(s)
 }
@@ -230,12 +267,15 @@ fn check_score(c: &Checker, field: &str, s: f64) -> Result<f64, InputError> {
 impl Criteria {
     /// Parse and check RON criteria text.
     pub fn from_text(text: &str, origin: &str) -> Result<Criteria, InputError> {
-        let file: CriteriaFile = crate::input::ron_options().from_str(text).map_err(|e| InputError::Syntax {
-            origin: origin.to_string(),
-            line: e.position.line,
-            column: e.position.col,
-            message: e.code.to_string(),
-        })?;
+        let file: CriteriaFile =
+            crate::input::ron_options()
+                .from_str(text)
+                .map_err(|e| InputError::Syntax {
+                    origin: origin.to_string(),
+                    line: e.position.line,
+                    column: e.position.col,
+                    message: e.code.to_string(),
+                })?;
         Criteria::from_file(file, origin)
     }
 
@@ -245,7 +285,10 @@ impl Criteria {
     }
 
     pub fn from_path(path: &Path) -> Result<Criteria, InputError> {
-        let text = std::fs::read_to_string(path).map_err(|e| InputError::Io { path: path.display().to_string(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
         Criteria::from_text(&text, &path.display().to_string())
     }
 
@@ -257,10 +300,21 @@ impl Criteria {
         }
         for (j, name) in file.concepts.iter().enumerate() {
             if name_key(name).is_empty() {
-                return Err(c.field_error(&format!("concepts.{j}"), format!("\"{name}\""), "expected a non-empty concept name"));
+                return Err(c.field_error(
+                    &format!("concepts.{j}"),
+                    format!("\"{name}\""),
+                    "expected a non-empty concept name",
+                ));
             }
-            if let Some(k) = file.concepts[..j].iter().position(|o| name_key(o) == name_key(name)) {
-                return Err(c.field_error(&format!("concepts.{j}"), format!("\"{name}\""), format!("repeats concepts.{k} (names are compared case-insensitively)")));
+            if let Some(k) = file.concepts[..j]
+                .iter()
+                .position(|o| name_key(o) == name_key(name))
+            {
+                return Err(c.field_error(
+                    &format!("concepts.{j}"),
+                    format!("\"{name}\""),
+                    format!("repeats concepts.{k} (names are compared case-insensitively)"),
+                ));
             }
         }
         if file.criteria.is_empty() {
@@ -271,25 +325,55 @@ impl Criteria {
         for (i, cf) in file.criteria.iter().enumerate() {
             let f = |name: &str| format!("criteria.{i}.{name}");
             if name_key(&cf.name).is_empty() {
-                return Err(c.field_error(&f("name"), format!("\"{}\"", cf.name), "expected a non-empty criterion name"));
+                return Err(c.field_error(
+                    &f("name"),
+                    format!("\"{}\"", cf.name),
+                    "expected a non-empty criterion name",
+                ));
             }
-            if let Some(k) = file.criteria[..i].iter().position(|o| name_key(&o.name) == name_key(&cf.name)) {
-                return Err(c.field_error(&f("name"), format!("\"{}\"", cf.name), format!("repeats criteria.{k} (names are compared case-insensitively)")));
+            if let Some(k) = file.criteria[..i]
+                .iter()
+                .position(|o| name_key(&o.name) == name_key(&cf.name))
+            {
+                return Err(c.field_error(
+                    &f("name"),
+                    format!("\"{}\"", cf.name),
+                    format!("repeats criteria.{k} (names are compared case-insensitively)"),
+                ));
             }
             let weight = check_weight(&c, &f("weight"), cf.weight)?;
             if cf.scores.len() != m {
-                return Err(c.field_error(&f("scores"), format!("{:?}", cf.scores), format!("\"{}\" needs one score per concept: {m} ({})", cf.name, file.concepts.join(", "))));
+                return Err(c.field_error(
+                    &f("scores"),
+                    format!("{:?}", cf.scores),
+                    format!(
+                        "\"{}\" needs one score per concept: {m} ({})",
+                        cf.name,
+                        file.concepts.join(", ")
+                    ),
+                ));
             }
             let mut scores = Vec::with_capacity(m);
             for (j, &s) in cf.scores.iter().enumerate() {
-                scores.push(check_score(&c, &format!("criteria.{i}.scores.{j} (\"{}\", {})", cf.name, file.concepts[j]), s)?);
+                scores.push(check_score(
+                    &c,
+                    &format!(
+                        "criteria.{i}.scores.{j} (\"{}\", {})",
+                        cf.name, file.concepts[j]
+                    ),
+                    s,
+                )?);
             }
             let comments = if cf.comments.is_empty() {
                 vec![String::new(); m]
             } else if cf.comments.len() == m {
                 cf.comments.clone()
             } else {
-                return Err(c.field_error(&f("comments"), format!("{} comments", cf.comments.len()), format!("expected none or one per concept ({m})")));
+                return Err(c.field_error(
+                    &f("comments"),
+                    format!("{} comments", cf.comments.len()),
+                    format!("expected none or one per concept ({m})"),
+                ));
             };
             let derived = match &cf.derived {
                 None => None,
@@ -299,16 +383,34 @@ impl Criteria {
                     }
                     let (x0, x1) = d.scale.input;
                     if !x0.is_finite() || !x1.is_finite() || x0 == x1 {
-                        return Err(c.field_error(&f("derived.scale.input"), format!("({x0}, {x1})"), "expected two different finite input values"));
+                        return Err(c.field_error(
+                            &f("derived.scale.input"),
+                            format!("({x0}, {x1})"),
+                            "expected two different finite input values",
+                        ));
                     }
                     check_score(&c, &f("derived.scale.score.0"), d.scale.score.0)?;
                     check_score(&c, &f("derived.scale.score.1"), d.scale.score.1)?;
-                    Some(Derived { input: d.input.trim().to_string(), scale: d.scale, enabled: d.enabled })
+                    Some(Derived {
+                        input: d.input.trim().to_string(),
+                        scale: d.scale,
+                        enabled: d.enabled,
+                    })
                 }
             };
-            criteria.push(Criterion { name: cf.name.clone(), weight, scores, comments, derived });
+            criteria.push(Criterion {
+                name: cf.name.clone(),
+                weight,
+                scores,
+                comments,
+                derived,
+            });
         }
-        Ok(Criteria { concepts: file.concepts, criteria, origin: origin.to_string() })
+        Ok(Criteria {
+            concepts: file.concepts,
+            criteria,
+            origin: origin.to_string(),
+        })
     }
 
     pub fn criterion_names(&self) -> Vec<String> {
@@ -317,7 +419,11 @@ impl Criteria {
 
     /// Check the criteria score exactly the study's concepts (case-insensitive, any order)
     /// and reorder the columns to the study's order.
-    pub fn match_concepts(&mut self, study_concepts: &[String], study_origin: &str) -> Result<(), InputError> {
+    pub fn match_concepts(
+        &mut self,
+        study_concepts: &[String],
+        study_origin: &str,
+    ) -> Result<(), InputError> {
         let mine: Vec<String> = self.concepts.iter().map(|n| name_key(n)).collect();
         let theirs: Vec<String> = study_concepts.iter().map(|n| name_key(n)).collect();
         let mut a = mine.clone();
@@ -334,7 +440,10 @@ impl Criteria {
                 ),
             });
         }
-        let order: Vec<usize> = theirs.iter().map(|t| mine.iter().position(|m| m == t).unwrap_or(0)).collect();
+        let order: Vec<usize> = theirs
+            .iter()
+            .map(|t| mine.iter().position(|m| m == t).unwrap_or(0))
+            .collect();
         self.concepts = order.iter().map(|&j| self.concepts[j].clone()).collect();
         for cr in &mut self.criteria {
             cr.scores = order.iter().map(|&j| cr.scores[j]).collect();
@@ -357,20 +466,31 @@ pub trait DerivedInputs {
 }
 
 fn input_key(name: &str) -> String {
-    name.split('.').map(concept_slug).collect::<Vec<_>>().join(".")
+    name.split('.')
+        .map(concept_slug)
+        .collect::<Vec<_>>()
+        .join(".")
 }
 
 impl DerivedInputs for BTreeMap<String, f64> {
     fn value(&self, name: &str) -> Option<f64> {
         let key = input_key(name);
-        self.get(name).copied().or_else(|| self.iter().find(|(k, _)| input_key(k) == key).map(|(_, v)| *v))
+        self.get(name).copied().or_else(|| {
+            self.iter()
+                .find(|(k, _)| input_key(k) == key)
+                .map(|(_, v)| *v)
+        })
     }
 }
 
 impl DerivedInputs for HashMap<String, f64> {
     fn value(&self, name: &str) -> Option<f64> {
         let key = input_key(name);
-        self.get(name).copied().or_else(|| self.iter().find(|(k, _)| input_key(k) == key).map(|(_, v)| *v))
+        self.get(name).copied().or_else(|| {
+            self.iter()
+                .find(|(k, _)| input_key(k) == key)
+                .map(|(_, v)| *v)
+        })
     }
 }
 
@@ -390,7 +510,11 @@ pub enum ScoreSource {
     /// typed into the criteria file (the thesis's subjective score)
     Subjective,
     /// computed from a concept-model number through the criterion's scale
-    Derived { input: String, value: f64, subjective_score: f64 },
+    Derived {
+        input: String,
+        value: f64,
+        subjective_score: f64,
+    },
 }
 
 /// The score matrix after derived criteria are resolved.
@@ -410,16 +534,30 @@ impl ScoreTable {
     /// Resolve derived criteria: a criterion with `derived` uses its scale on the numbers in
     /// `inputs` when it is enabled (in the file, or for all with `force_derived`) and every
     /// concept's number is there; otherwise the subjective score stays, with a note.
-    pub fn build(criteria: &Criteria, inputs: &dyn DerivedInputs, force_derived: bool, notes: &mut Vec<String>) -> Result<ScoreTable, InputError> {
+    pub fn build(
+        criteria: &Criteria,
+        inputs: &dyn DerivedInputs,
+        force_derived: bool,
+        notes: &mut Vec<String>,
+    ) -> Result<ScoreTable, InputError> {
         let mut scores = Vec::new();
         let mut sources = Vec::new();
         for (i, cr) in criteria.criteria.iter().enumerate() {
             let mut row = cr.scores.clone();
             let mut src = vec![ScoreSource::Subjective; row.len()];
             if let Some(d) = cr.derived.as_ref().filter(|d| d.enabled || force_derived) {
-                let keys: Vec<String> = criteria.concepts.iter().map(|c| format!("{}.{}", d.input, concept_slug(c))).collect();
+                let keys: Vec<String> = criteria
+                    .concepts
+                    .iter()
+                    .map(|c| format!("{}.{}", d.input, concept_slug(c)))
+                    .collect();
                 let values: Vec<Option<f64>> = keys.iter().map(|k| inputs.value(k)).collect();
-                let missing: Vec<&str> = keys.iter().zip(&values).filter(|(_, v)| v.is_none()).map(|(k, _)| k.as_str()).collect();
+                let missing: Vec<&str> = keys
+                    .iter()
+                    .zip(&values)
+                    .filter(|(_, v)| v.is_none())
+                    .map(|(k, _)| k.as_str())
+                    .collect();
                 if missing.is_empty() {
                     for (j, v) in values.iter().enumerate() {
                         let v = v.unwrap_or(f64::NAN);
@@ -430,7 +568,11 @@ impl ScoreTable {
                             });
                         }
                         row[j] = d.scale.score(v);
-                        src[j] = ScoreSource::Derived { input: keys[j].clone(), value: v, subjective_score: cr.scores[j] };
+                        src[j] = ScoreSource::Derived {
+                            input: keys[j].clone(),
+                            value: v,
+                            subjective_score: cr.scores[j],
+                        };
                     }
                 } else {
                     notes.push(format!("\"{}\": derived from `{}` but no number for {}; the subjective scores are used", cr.name, d.input, missing.join(", ")));
@@ -444,7 +586,11 @@ impl ScoreTable {
             criteria: criteria.criterion_names(),
             scores,
             sources,
-            comments: criteria.criteria.iter().map(|c| c.comments.clone()).collect(),
+            comments: criteria
+                .criteria
+                .iter()
+                .map(|c| c.comments.clone())
+                .collect(),
             weights: criteria.criteria.iter().map(|c| c.weight).collect(),
         })
     }
@@ -461,10 +607,16 @@ impl ScoreTable {
 
 /// Apply `NAME=W` pairs (criterion names case-insensitive with unambiguous prefixes) to raw
 /// weights. `origin` says where they came from for messages (`--weight`, a file…).
-pub fn apply_named_weights<'a>(weights: &mut [f64], names: &[String], pairs: impl IntoIterator<Item = (&'a str, f64)>, origin: &str) -> Result<(), InputError> {
+pub fn apply_named_weights<'a>(
+    weights: &mut [f64],
+    names: &[String],
+    pairs: impl IntoIterator<Item = (&'a str, f64)>,
+    origin: &str,
+) -> Result<(), InputError> {
     let c = Checker { origin };
     for (name, w) in pairs {
-        let i = resolve_name(name, names, "criterion").map_err(|m| c.field_error("weight", format!("\"{name}\""), m))?;
+        let i = resolve_name(name, names, "criterion")
+            .map_err(|m| c.field_error("weight", format!("\"{name}\""), m))?;
         weights[i] = check_weight(&c, &format!("weight for \"{}\"", names[i]), w)?;
     }
     Ok(())
@@ -472,20 +624,38 @@ pub fn apply_named_weights<'a>(weights: &mut [f64], names: &[String], pairs: imp
 
 /// Parse one `--weight NAME=W` argument.
 pub fn parse_weight_arg(arg: &str) -> Result<(String, f64), InputError> {
-    let err = |m: String| InputError::Override { arg: arg.to_string(), message: m };
-    let (name, value) = arg.rsplit_once('=').ok_or_else(|| err("expected NAME=W, e.g. --weight cost=3 or --weight \"gross weight=0.5\"".into()))?;
-    let w: f64 = value.trim().parse().map_err(|_| err(format!("weight \"{}\" is not a number", value.trim())))?;
+    let err = |m: String| InputError::Override {
+        arg: arg.to_string(),
+        message: m,
+    };
+    let (name, value) = arg.rsplit_once('=').ok_or_else(|| {
+        err("expected NAME=W, e.g. --weight cost=3 or --weight \"gross weight=0.5\"".into())
+    })?;
+    let w: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| err(format!("weight \"{}\" is not a number", value.trim())))?;
     if !w.is_finite() || w < 0.0 {
-        return Err(err(format!("weight {w} for \"{}\": expected a finite number ≥ 0", name.trim())));
+        return Err(err(format!(
+            "weight {w} for \"{}\": expected a finite number ≥ 0",
+            name.trim()
+        )));
     }
     Ok((name.trim().to_string(), w))
 }
 
 /// Read a weights file and apply it to raw `weights`. Returns the AHP result when the file
 /// used pairwise comparisons.
-pub fn apply_weights_file(weights: &mut [f64], names: &[String], path: &Path) -> Result<Option<AhpWeights>, InputError> {
+pub fn apply_weights_file(
+    weights: &mut [f64],
+    names: &[String],
+    path: &Path,
+) -> Result<Option<AhpWeights>, InputError> {
     let origin = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| InputError::Io { path: origin.clone(), message: e.to_string() })?;
+    let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
+        path: origin.clone(),
+        message: e.to_string(),
+    })?;
     apply_weights_text(weights, names, &text, &origin)
 }
 
@@ -498,27 +668,48 @@ pub struct AhpWeights {
     pub not_compared: Vec<String>,
 }
 
-pub fn apply_weights_text(weights: &mut [f64], names: &[String], text: &str, origin: &str) -> Result<Option<AhpWeights>, InputError> {
-    let file: WeightsFile = crate::input::ron_options().from_str(text).map_err(|e| InputError::Syntax {
-        origin: origin.to_string(),
-        line: e.position.line,
-        column: e.position.col,
-        message: e.code.to_string(),
-    })?;
+pub fn apply_weights_text(
+    weights: &mut [f64],
+    names: &[String],
+    text: &str,
+    origin: &str,
+) -> Result<Option<AhpWeights>, InputError> {
+    let file: WeightsFile =
+        crate::input::ron_options()
+            .from_str(text)
+            .map_err(|e| InputError::Syntax {
+                origin: origin.to_string(),
+                line: e.position.line,
+                column: e.position.col,
+                message: e.code.to_string(),
+            })?;
     let c = Checker { origin };
     let mut ahp_out = None;
     if let Some(a) = &file.ahp {
         let mut idx = Vec::new();
         for (k, n) in a.criteria.iter().enumerate() {
-            let i = resolve_name(n, names, "criterion").map_err(|m| c.field_error(&format!("ahp.criteria.{k}"), format!("\"{n}\""), m))?;
+            let i = resolve_name(n, names, "criterion")
+                .map_err(|m| c.field_error(&format!("ahp.criteria.{k}"), format!("\"{n}\""), m))?;
             if idx.contains(&i) {
-                return Err(c.field_error(&format!("ahp.criteria.{k}"), format!("\"{n}\""), format!("\"{}\" is compared twice", names[i])));
+                return Err(c.field_error(
+                    &format!("ahp.criteria.{k}"),
+                    format!("\"{n}\""),
+                    format!("\"{}\" is compared twice", names[i]),
+                ));
             }
             idx.push(i);
         }
-        let result = ahp::priorities(&a.matrix).map_err(|m| c.field_error("ahp.matrix", format!("{} rows", a.matrix.len()), m))?;
+        let result = ahp::priorities(&a.matrix)
+            .map_err(|m| c.field_error("ahp.matrix", format!("{} rows", a.matrix.len()), m))?;
         if result.weights.len() != idx.len() {
-            return Err(c.field_error("ahp.matrix", format!("{}×{}", a.matrix.len(), a.matrix.len()), format!("expected a {0}×{0} matrix, one row and column per compared criterion", idx.len())));
+            return Err(c.field_error(
+                "ahp.matrix",
+                format!("{}×{}", a.matrix.len(), a.matrix.len()),
+                format!(
+                    "expected a {0}×{0} matrix, one row and column per compared criterion",
+                    idx.len()
+                ),
+            ));
         }
         let mut not_compared = Vec::new();
         for (i, w) in weights.iter_mut().enumerate() {
@@ -530,9 +721,18 @@ pub fn apply_weights_text(weights: &mut [f64], names: &[String], text: &str, ori
                 }
             }
         }
-        ahp_out = Some(AhpWeights { criteria: idx.iter().map(|&i| names[i].clone()).collect(), result, not_compared });
+        ahp_out = Some(AhpWeights {
+            criteria: idx.iter().map(|&i| names[i].clone()).collect(),
+            result,
+            not_compared,
+        });
     }
-    apply_named_weights(weights, names, file.weights.iter().map(|(k, v)| (k.as_str(), *v)), origin)?;
+    apply_named_weights(
+        weights,
+        names,
+        file.weights.iter().map(|(k, v)| (k.as_str(), *v)),
+        origin,
+    )?;
     Ok(ahp_out)
 }
 
@@ -543,7 +743,9 @@ pub fn normalise_weights(raw: &[f64]) -> Result<Vec<f64>, String> {
     }
     let sum: f64 = raw.iter().sum();
     if sum <= 0.0 {
-        return Err("all criterion weights are zero: give at least one criterion a weight above 0".into());
+        return Err(
+            "all criterion weights are zero: give at least one criterion a weight above 0".into(),
+        );
     }
     Ok(raw.iter().map(|w| w / sum).collect())
 }
@@ -615,18 +817,31 @@ pub(crate) fn tied(a: f64, b: f64) -> bool {
 /// Concept indices best first; ties keep the lower index first.
 pub fn ranking_order(scores: &[f64]) -> Vec<usize> {
     let mut order: Vec<usize> = (0..scores.len()).collect();
-    order.sort_by(|&a, &b| if tied(scores[a], scores[b]) { a.cmp(&b) } else { scores[b].total_cmp(&scores[a]) });
+    order.sort_by(|&a, &b| {
+        if tied(scores[a], scores[b]) {
+            a.cmp(&b)
+        } else {
+            scores[b].total_cmp(&scores[a])
+        }
+    });
     order
 }
 
 /// Score the table: the method's scores and ranking, Table 11's totals and averages, the
 /// weight-stability interval of each criterion and, when asked, the Monte-Carlo rank
 /// probabilities. `progress` is called with the number of samples done so far.
-pub fn score(table: &ScoreTable, settings: &ScoreSettings, progress: &(dyn Fn(u64) + Sync)) -> Result<ScoreResult, String> {
+pub fn score(
+    table: &ScoreTable,
+    settings: &ScoreSettings,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<ScoreResult, String> {
     let n = table.criteria.len();
     let m = table.concepts.len();
     if settings.weights.len() != n {
-        return Err(format!("{} weights for {n} criteria", settings.weights.len()));
+        return Err(format!(
+            "{} weights for {n} criteria",
+            settings.weights.len()
+        ));
     }
     let weights = normalise_weights(&settings.weights)?;
     let mut notes = vec!["weights are normalised to sum 1 before scoring".to_string()];
@@ -635,7 +850,7 @@ pub fn score(table: &ScoreTable, settings: &ScoreSettings, progress: &(dyn Fn(u6
     notes.extend(scorer.notes(&table.criteria));
     let mut scores = vec![0.0; m];
     scorer.scores_into(&weights, &mut scores);
-    let notes_for_scores = scorer.degenerate_note(&weights);
+    let notes_for_scores = scorer.degenerate_note(&weights, &table.criteria, &table.concepts);
     notes.extend(notes_for_scores);
 
     // n·wᵢ from the raw weights directly, so equal weights give exactly 1 (Table 11's sums)
@@ -652,19 +867,38 @@ pub fn score(table: &ScoreTable, settings: &ScoreSettings, progress: &(dyn Fn(u6
     let order = ranking_order(&scores);
     let mut ranks = vec![0; m];
     for (pos, &j) in order.iter().enumerate() {
-        ranks[j] = if pos > 0 && tied(scores[j], scores[order[pos - 1]]) { ranks[order[pos - 1]] } else { pos + 1 };
+        ranks[j] = if pos > 0 && tied(scores[j], scores[order[pos - 1]]) {
+            ranks[order[pos - 1]]
+        } else {
+            pos + 1
+        };
     }
     for pos in 1..m {
         let (a, b) = (order[pos - 1], order[pos]);
         if tied(scores[a], scores[b]) {
-            notes.push(format!("{} and {} tie on {} ({:.4}); the ranking keeps the file order", table.concepts[a], table.concepts[b], settings.method.label(), scores[a]));
+            notes.push(format!(
+                "{} and {} tie on {} ({:.4}); the ranking keeps the file order",
+                table.concepts[a],
+                table.concepts[b],
+                settings.method.label(),
+                scores[a]
+            ));
         }
     }
     if m == 1 {
-        notes.push(format!("only one concept ({}): it ranks first under any weights", table.concepts[0]));
+        notes.push(format!(
+            "only one concept ({}): it ranks first under any weights",
+            table.concepts[0]
+        ));
     }
 
-    let stability = stability::intervals(&scorer, &weights, &table.criteria, &table.concepts, &settings.weights);
+    let stability = stability::intervals(
+        &scorer,
+        &weights,
+        &table.criteria,
+        &table.concepts,
+        &settings.weights,
+    );
     let (rank_probabilities, monte_carlo) = match &settings.monte_carlo {
         Some(mc) => {
             let r = montecarlo::run(&scorer, &weights, mc, progress)?;
@@ -732,7 +966,9 @@ pub const DEFAULT_SEED: u64 = 1;
 /// the study's weights, method and Monte-Carlo settings.
 pub fn from_study(study: &Study, base_dir: Option<&Path>) -> Result<StudyScoring, InputError> {
     let section = study.file.scoring.clone().unwrap_or_default();
-    let c = Checker { origin: &study.origin };
+    let c = Checker {
+        origin: &study.origin,
+    };
     let mut criteria = match &section.criteria {
         None => Criteria::thesis()?,
         Some(p) => {
@@ -740,7 +976,13 @@ pub fn from_study(study: &Study, base_dir: Option<&Path>) -> Result<StudyScoring
                 Some(d) if Path::new(p).is_relative() => d.join(p),
                 _ => PathBuf::from(p),
             };
-            let text = std::fs::read_to_string(&resolved).map_err(|e| c.field_error("scoring.criteria", format!("\"{p}\""), format!("cannot read {}: {e}", resolved.display())))?;
+            let text = std::fs::read_to_string(&resolved).map_err(|e| {
+                c.field_error(
+                    "scoring.criteria",
+                    format!("\"{p}\""),
+                    format!("cannot read {}: {e}", resolved.display()),
+                )
+            })?;
             Criteria::from_text(&text, &resolved.display().to_string())?
         }
     };
@@ -750,7 +992,12 @@ pub fn from_study(study: &Study, base_dir: Option<&Path>) -> Result<StudyScoring
     let names = criteria.criterion_names();
     let mut weights: Vec<f64> = criteria.criteria.iter().map(|c| c.weight).collect();
     let origin = format!("{} (scoring.weights)", study.origin);
-    apply_named_weights(&mut weights, &names, section.weights.iter().map(|(k, v)| (k.as_str(), *v)), &origin)?;
+    apply_named_weights(
+        &mut weights,
+        &names,
+        section.weights.iter().map(|(k, v)| (k.as_str(), *v)),
+        &origin,
+    )?;
     if let Some(s) = section.spread {
         c.number_in("scoring.spread", s, 0.0, 1.0, false)?;
     }

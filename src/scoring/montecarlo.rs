@@ -5,13 +5,16 @@
 //! - the rank acceptability bᵣⱼ: the share of draws in which concept j takes rank r, and
 //! - the central weight vector of concept j: the mean of the weights under which it ranks first.
 //!
-//! Distributions: uniform on the simplex {w ≥ 0, Σw = 1} (wᵢ = Eᵢ / ΣE with Eᵢ = −ln Uᵢ
-//! exponential, i.e. Dirichlet(1, …, 1); Rubinstein & Kroese, *Simulation and the Monte Carlo
+//! Distributions: uniform on the simplex {w ≥ 0, Σw = 1} (wᵢ = Eᵢ / ΣE with Eᵢ ~ Exp(1),
+//! drawn by the ziggurat method, i.e. Dirichlet(1, …, 1); Rubinstein & Kroese, *Simulation and the Monte Carlo
 //! Method*, 2nd ed., section 2.8), or around the set weights: wᵢ = w⁰ᵢ·(1 + spread·(2Uᵢ − 1))
 //! renormalised, spread in [0, 1].
 //!
 //! Reproducible: samples are cut into chunks of [`CHUNK`], chunk c draws from PCG-64 stream c
 //! seeded from the seed, so the result depends on the seed and N only, not on the threads.
+
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
 
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -68,11 +71,21 @@ struct Tally {
 
 impl Tally {
     fn new(m: usize, n: usize) -> Tally {
-        Tally { rank_counts: vec![0; m * m], winning_weight_sums: vec![0.0; m * n], ties: 0 }
+        Tally {
+            rank_counts: vec![0; m * m],
+            winning_weight_sums: vec![0.0; m * n],
+            ties: 0,
+        }
     }
     fn merge(mut self, other: Tally) -> Tally {
-        self.rank_counts.iter_mut().zip(&other.rank_counts).for_each(|(a, b)| *a += b);
-        self.winning_weight_sums.iter_mut().zip(&other.winning_weight_sums).for_each(|(a, b)| *a += b);
+        self.rank_counts
+            .iter_mut()
+            .zip(&other.rank_counts)
+            .for_each(|(a, b)| *a += b);
+        self.winning_weight_sums
+            .iter_mut()
+            .zip(&other.winning_weight_sums)
+            .for_each(|(a, b)| *a += b);
         self.ties += other.ties;
         self
     }
@@ -86,6 +99,61 @@ fn splitmix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// Exponential(1) by the ziggurat method (Marsaglia & Tsang 2000, "The ziggurat method for
+/// generating random variables", J. Stat. Softw. 5(8)): 256 layers of equal area V; about 99 %
+/// of draws cost one random word, a table look-up and a multiply, the rest fall back to the
+/// exact density. The layer index takes the low 8 bits, the position the top 53 bits.
+struct Ziggurat {
+    /// layer right edges, x[0] = V/f(R) (base strip incl. tail), x[1] = R, …, x[256] = 0
+    x: [f64; 257],
+    /// f(x[i]) = exp(−x[i])
+    f: [f64; 257],
+}
+
+/// Right edge of the base layer and the common layer area for 256 layers (Marsaglia & Tsang).
+const ZIGGURAT_R: f64 = 7.697_117_470_131_05;
+const ZIGGURAT_V: f64 = 0.003_949_659_822_581_557;
+
+impl Ziggurat {
+    fn get() -> &'static Ziggurat {
+        static TABLES: std::sync::OnceLock<Ziggurat> = std::sync::OnceLock::new();
+        TABLES.get_or_init(|| {
+            let mut x = [0.0; 257];
+            x[0] = ZIGGURAT_V / (-ZIGGURAT_R).exp();
+            x[1] = ZIGGURAT_R;
+            for i in 1..256 {
+                let y = (-x[i]).exp() + ZIGGURAT_V / x[i];
+                x[i + 1] = if y < 1.0 { -y.ln() } else { 0.0 };
+            }
+            x[256] = 0.0;
+            let mut f = [0.0; 257];
+            for i in 0..257 {
+                f[i] = (-x[i]).exp();
+            }
+            Ziggurat { x, f }
+        })
+    }
+
+    #[inline]
+    fn sample(&self, rng: &mut Pcg64) -> f64 {
+        loop {
+            let bits = rng.next_u64();
+            let i = (bits & 0xff) as usize;
+            let x = (bits >> 11) as f64 * (1.0 / (1u64 << 53) as f64) * self.x[i];
+            if x < self.x[i + 1] {
+                return x;
+            }
+            if i == 0 {
+                // the tail beyond R: R + Exp(1) (memoryless)
+                return ZIGGURAT_R - unit_open_closed(rng).ln();
+            }
+            if self.f[i + 1] + (self.f[i] - self.f[i + 1]) * unit_open_closed(rng) < (-x).exp() {
+                return x;
+            }
+        }
+    }
+}
+
 /// Uniform in (0, 1] from 53 random bits.
 #[inline]
 fn unit_open_closed(rng: &mut Pcg64) -> f64 {
@@ -95,7 +163,8 @@ fn unit_open_closed(rng: &mut Pcg64) -> f64 {
 fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk: u64) -> Tally {
     let n = scorer.criteria;
     let m = scorer.concepts;
-    let state = ((splitmix64(settings.seed) as u128) << 64) | splitmix64(settings.seed ^ 0xD1B5_4A32_D192_ED03) as u128;
+    let state = ((splitmix64(settings.seed) as u128) << 64)
+        | splitmix64(settings.seed ^ 0xD1B5_4A32_D192_ED03) as u128;
     let mut rng = Pcg64::new(state, chunk as u128);
     let start = chunk * CHUNK;
     let count = CHUNK.min(settings.samples - start);
@@ -103,12 +172,13 @@ fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk
     let mut w = vec![0.0; n];
     let mut scores = vec![0.0; m];
     let mut order: Vec<usize> = (0..m).collect();
+    let ziggurat = Ziggurat::get();
     for _ in 0..count {
         let mut sum = 0.0;
         match settings.distribution {
             WeightDistribution::UniformSimplex => {
                 for wi in w.iter_mut() {
-                    *wi = -unit_open_closed(&mut rng).ln();
+                    *wi = ziggurat.sample(&mut rng);
                     sum += *wi;
                 }
             }
@@ -132,7 +202,10 @@ fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk
         }
         for i in 1..m {
             let mut p = i;
-            while p > 0 && scores[order[p]] > scores[order[p - 1]] && !tied(scores[order[p]], scores[order[p - 1]]) {
+            while p > 0
+                && scores[order[p]] > scores[order[p - 1]]
+                && !tied(scores[order[p]], scores[order[p - 1]])
+            {
                 order.swap(p, p - 1);
                 p -= 1;
             }
@@ -144,7 +217,10 @@ fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk
             tally.ties += 1;
         }
         let winner = order[0];
-        for (acc, wi) in tally.winning_weight_sums[winner * n..(winner + 1) * n].iter_mut().zip(&w) {
+        for (acc, wi) in tally.winning_weight_sums[winner * n..(winner + 1) * n]
+            .iter_mut()
+            .zip(&w)
+        {
             *acc += wi;
         }
     }
@@ -154,7 +230,12 @@ fn run_chunk(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, chunk
 /// Run the SMAA sampling. `base` are the set weights (normalised), used by
 /// [`WeightDistribution::AroundWeights`]. `progress` is called with the samples done so far
 /// (from worker threads). Errors for no samples or a spread outside [0, 1].
-pub fn run(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, progress: &(dyn Fn(u64) + Sync)) -> Result<MonteCarloResult, String> {
+pub fn run(
+    scorer: &Scorer,
+    base: &[f64],
+    settings: &MonteCarloSettings,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<MonteCarloResult, String> {
     let n = scorer.criteria;
     let m = scorer.concepts;
     if settings.samples == 0 {
@@ -180,11 +261,22 @@ pub fn run(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, progres
         .collect();
     let tally = tallies.into_iter().fold(Tally::new(m, n), Tally::merge);
     let total = settings.samples as f64;
-    let rank_probabilities: Vec<Vec<f64>> = (0..m).map(|j| (0..m).map(|r| tally.rank_counts[j * m + r] as f64 / total).collect()).collect();
+    let rank_probabilities: Vec<Vec<f64>> = (0..m)
+        .map(|j| {
+            (0..m)
+                .map(|r| tally.rank_counts[j * m + r] as f64 / total)
+                .collect()
+        })
+        .collect();
     let central_weights: Vec<Option<Vec<f64>>> = (0..m)
         .map(|j| {
             let wins = tally.rank_counts[j * m];
-            (wins > 0).then(|| tally.winning_weight_sums[j * n..(j + 1) * n].iter().map(|s| s / wins as f64).collect())
+            (wins > 0).then(|| {
+                tally.winning_weight_sums[j * n..(j + 1) * n]
+                    .iter()
+                    .map(|s| s / wins as f64)
+                    .collect()
+            })
         })
         .collect();
     let mut notes = Vec::new();
@@ -206,4 +298,39 @@ pub fn run(scorer: &Scorer, base: &[f64], settings: &MonteCarloSettings, progres
         tied_samples: tally.ties,
         notes,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ziggurat_gives_exponential_one() {
+        // Exp(1): mean 1, variance 1, P(X > x) = e^(−x); checked at 400,000 draws against
+        // standard errors (mean ±0.0016, variance ±0.007, tails ±0.0008, 4σ).
+        let z = Ziggurat::get();
+        let mut rng = Pcg64::new(12345, 0);
+        let n = 400_000;
+        let draws: Vec<f64> = (0..n).map(|_| z.sample(&mut rng)).collect();
+        let mean = draws.iter().sum::<f64>() / n as f64;
+        let var = draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+        assert!((mean - 1.0).abs() < 0.0064, "{mean}");
+        assert!((var - 1.0).abs() < 0.028, "{var}");
+        for x in [0.05, 0.5, 1.0, 2.0, 4.0, 7.0, 8.0] {
+            let p = draws.iter().filter(|d| **d > x).count() as f64 / n as f64;
+            let expected = f64::exp(-x);
+            let se = (expected * (1.0 - expected) / n as f64).sqrt();
+            assert!(
+                (p - expected).abs() < 4.0 * se + 1e-6,
+                "P(X > {x}) = {p}, expected {expected}"
+            );
+        }
+        assert!(draws.iter().all(|d| d.is_finite() && *d >= 0.0));
+        // the table: 256 layers shrinking to 0, each of area V
+        assert_eq!(z.x[256], 0.0);
+        for i in 1..256 {
+            let area = z.x[i] * (z.f[i + 1] - z.f[i]);
+            assert!((area - ZIGGURAT_V).abs() < 1e-12, "layer {i}: {area}");
+        }
+    }
 }

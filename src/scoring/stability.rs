@@ -14,6 +14,9 @@
 //! and each change of leader is refined by bisection to 1e-12 (a lead change and change back
 //! within one grid step would be missed).
 
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use serde::Serialize;
 
 use super::methods::{Method, Scorer};
@@ -51,7 +54,12 @@ pub struct StabilityInterval {
 pub fn weights_at(base: &[f64], k: usize, t: f64, out: &mut [f64]) {
     let n = base.len();
     let others = 1.0 - base[k];
-    let others_sum: f64 = base.iter().enumerate().filter(|(i, _)| *i != k).map(|(_, w)| w).sum();
+    let others_sum: f64 = base
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| *i != k)
+        .map(|(_, w)| w)
+        .sum();
     for i in 0..n {
         out[i] = if i == k {
             t
@@ -67,18 +75,41 @@ pub fn weights_at(base: &[f64], k: usize, t: f64, out: &mut [f64]) {
 /// who leads instead.
 fn challenger(scorer: &Scorer, weights: &[f64], top: usize, buf: &mut [f64]) -> Option<usize> {
     scorer.scores_into(weights, buf);
-    let best_other = (0..buf.len()).filter(|&j| j != top).max_by(|&a, &b| buf[a].total_cmp(&buf[b]).then(b.cmp(&a)))?;
+    let best_other = (0..buf.len())
+        .filter(|&j| j != top)
+        .max_by(|&a, &b| buf[a].total_cmp(&buf[b]).then(b.cmp(&a)))?;
     (buf[best_other] > buf[top] && !tied(buf[best_other], buf[top])).then_some(best_other)
 }
 
 /// Intervals for every criterion. `weights` are normalised; `raw` the user's raw weights
 /// (for the raw-weight equivalents).
-pub fn intervals(scorer: &Scorer, weights: &[f64], criteria: &[String], concepts: &[String], raw: &[f64]) -> Vec<StabilityInterval> {
+pub fn intervals(
+    scorer: &Scorer,
+    weights: &[f64],
+    criteria: &[String],
+    concepts: &[String],
+    raw: &[f64],
+) -> Vec<StabilityInterval> {
     (0..weights.len())
         .map(|k| {
-            let (lower, upper, below, above, exact) = if scorer.method == Method::WeightedSum { closed_form(scorer, weights, k) } else { bracketed(scorer, weights, k) };
-            let others_raw: f64 = raw.iter().enumerate().filter(|(i, _)| *i != k).map(|(_, w)| w).sum();
-            let to_raw = |t: f64| if t < 1.0 { Some(t / (1.0 - t) * others_raw) } else { None };
+            let (lower, upper, below, above, exact) = if scorer.method == Method::WeightedSum {
+                closed_form(scorer, weights, k)
+            } else {
+                bracketed(scorer, weights, k)
+            };
+            let others_raw: f64 = raw
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != k)
+                .map(|(_, w)| w)
+                .sum();
+            let to_raw = |t: f64| {
+                if t < 1.0 {
+                    Some(t / (1.0 - t) * others_raw)
+                } else {
+                    None
+                }
+            };
             StabilityInterval {
                 criterion: criteria[k].clone(),
                 weight: weights[k],
@@ -95,7 +126,11 @@ pub fn intervals(scorer: &Scorer, weights: &[f64], criteria: &[String], concepts
 }
 
 /// Exact interval for the weighted sum: (lower, upper, winner below, winner above, true).
-pub fn closed_form(scorer: &Scorer, weights: &[f64], k: usize) -> (f64, f64, Option<usize>, Option<usize>, bool) {
+pub fn closed_form(
+    scorer: &Scorer,
+    weights: &[f64],
+    k: usize,
+) -> (f64, f64, Option<usize>, Option<usize>, bool) {
     let n = scorer.criteria;
     let m = scorer.concepts;
     let s = &scorer.raw;
@@ -105,7 +140,14 @@ pub fn closed_form(scorer: &Scorer, weights: &[f64], k: usize) -> (f64, f64, Opt
     // B_j: score of concept j on the other criteria with their proportions kept
     let mut u = vec![0.0; n];
     weights_at(weights, k, 0.0, &mut u);
-    let b: Vec<f64> = (0..m).map(|j| (0..n).filter(|&i| i != k).map(|i| u[i] * s[i * m + j]).sum()).collect();
+    let b: Vec<f64> = (0..m)
+        .map(|j| {
+            (0..n)
+                .filter(|&i| i != k)
+                .map(|i| u[i] * s[i * m + j])
+                .sum()
+        })
+        .collect();
     let at = |j: usize, t: f64| t * s[k * m + j] + (1.0 - t) * b[j];
     let slope = |j: usize| s[k * m + j] - b[j];
     let t0 = weights[k];
@@ -131,16 +173,32 @@ pub fn closed_form(scorer: &Scorer, weights: &[f64], k: usize) -> (f64, f64, Opt
     let beyond = |t: f64, direction: f64| -> usize {
         let best = (0..m).map(|j| at(j, t)).fold(f64::NEG_INFINITY, f64::max);
         let mut cands: Vec<usize> = (0..m).filter(|&j| tied(at(j, t), best)).collect();
-        cands.sort_by(|&a, &c| (direction * slope(c)).total_cmp(&(direction * slope(a))).then(a.cmp(&c)));
+        cands.sort_by(|&a, &c| {
+            (direction * slope(c))
+                .total_cmp(&(direction * slope(a)))
+                .then(a.cmp(&c))
+        });
         cands[0]
     };
-    let above = if upper < 1.0 { Some(beyond(upper, 1.0)).filter(|&j| j != top) } else { None };
-    let below = if lower > 0.0 { Some(beyond(lower, -1.0)).filter(|&j| j != top) } else { None };
+    let above = if upper < 1.0 {
+        Some(beyond(upper, 1.0)).filter(|&j| j != top)
+    } else {
+        None
+    };
+    let below = if lower > 0.0 {
+        Some(beyond(lower, -1.0)).filter(|&j| j != top)
+    } else {
+        None
+    };
     (lower, upper, below, above, true)
 }
 
 /// Bracketed and bisected interval for any method: (lower, upper, below, above, false).
-pub fn bracketed(scorer: &Scorer, weights: &[f64], k: usize) -> (f64, f64, Option<usize>, Option<usize>, bool) {
+pub fn bracketed(
+    scorer: &Scorer,
+    weights: &[f64],
+    k: usize,
+) -> (f64, f64, Option<usize>, Option<usize>, bool) {
     let n = scorer.criteria;
     let m = scorer.concepts;
     if n == 1 || m == 1 {
@@ -161,7 +219,11 @@ pub fn bracketed(scorer: &Scorer, weights: &[f64], k: usize) -> (f64, f64, Optio
         let end = if direction > 0.0 { 1.0 } else { 0.0 };
         let mut inside = t0;
         loop {
-            let next = if direction > 0.0 { (inside + h).min(1.0) } else { (inside - h).max(0.0) };
+            let next = if direction > 0.0 {
+                (inside + h).min(1.0)
+            } else {
+                (inside - h).max(0.0)
+            };
             if challenger_at(next).is_some() {
                 // bisect between inside (top leads) and next (another leads)
                 let (mut a, mut b) = (inside, next);
