@@ -933,24 +933,34 @@ fn cli_weights_file_and_ahp() {
 
 #[test]
 fn cli_derived_inputs() {
+    // --input numbers take precedence over the concept models: 0 s → 9, 30 s → 3, 10 s → 7
     let v = score_json(&[
         "--derived",
         "--input",
-        "added_seconds_per_connection.pdm_tool=5",
+        "added_seconds_per_connection.pdm_tool=0",
         "--input",
-        "added_seconds_per_connection.swivel_sub=15",
+        "added_seconds_per_connection.swivel_sub=30",
         "--input",
-        "added_seconds_per_connection.rotating_irn=15",
+        "added_seconds_per_connection.rotating_irn=10",
         "--samples",
         "0",
     ]);
     assert_eq!(
         v["criteria"][11]["scores"],
-        serde_json::json!([8.0, 6.0, 6.0])
+        serde_json::json!([9.0, 3.0, 7.0])
     );
     assert_eq!(v["criteria"][11]["sources"][0]["kind"], "derived");
-    // 84 − 7 + 8, 90 − 4 + 6, 83 − 4 + 6
-    assert_eq!(v["totals"], serde_json::json!([85.0, 92.0, 85.0]));
+    // gross weight still from the concept models (200 kg → 8.4, 14,730 kg → 3, 1000 kg → 6):
+    // 84 − 7 + 9 − 7 + 8.4, 90 − 4 + 3 − 3 + 3, 83 − 4 + 7 − 4 + 6
+    let totals: Vec<f64> = v["totals"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t.as_f64().unwrap())
+        .collect();
+    for (t, e) in totals.iter().zip([87.4, 89.0, 88.0]) {
+        assert!((t - e).abs() < 1e-9, "{totals:?}");
+    }
 }
 
 fn study_with_scoring(dir: &std::path::Path, scoring: &str) -> PathBuf {
@@ -1171,4 +1181,56 @@ fn bad_weights_files() {
     );
     case("syntax.ron", r#"Weights(weights: {"cost": }"#, &["line 1"]);
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn cli_derived_from_the_concept_models() {
+    // `stickslip concepts --json` for the same study gives the numbers; the default scales are
+    // 0 s → 9 … 30 s → 3 (added connection time) and 0 kg → 9 … 2000 kg → 3 (gross weight).
+    let out = bin().args(["concepts", "--json"]).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let concepts: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = score_json(&["--derived", "--samples", "0"]);
+    let linear = |x: f64, x0: f64, x1: f64, s0: f64, s1: f64| {
+        s0 + (s1 - s0) * ((x - x0) / (x1 - x0)).clamp(0.0, 1.0)
+    };
+    for j in 0..3 {
+        let c = &concepts["concepts"][j];
+        assert_eq!(c["name"], v["concepts"][j]);
+        let seconds = c["added_seconds_per_connection"].as_f64().unwrap();
+        let kg = c["gross_weight_kg"].as_f64().unwrap();
+        let time_score = v["criteria"][11]["scores"][j].as_f64().unwrap();
+        let weight_score = v["criteria"][13]["scores"][j].as_f64().unwrap();
+        assert!((time_score - linear(seconds, 0.0, 30.0, 9.0, 3.0)).abs() < 1e-12);
+        assert!((weight_score - linear(kg, 0.0, 2000.0, 9.0, 3.0)).abs() < 1e-12);
+        assert_eq!(v["criteria"][11]["sources"][j]["kind"], "derived");
+        assert_eq!(
+            v["criteria"][11]["sources"][j]["value"].as_f64().unwrap(),
+            seconds
+        );
+    }
+    // thesis chapter 8: 5 s and 10 + 5 s per connection → 8, 6, 6
+    assert_eq!(
+        v["criteria"][11]["scores"],
+        serde_json::json!([8.0, 6.0, 6.0])
+    );
+    // the swivel sub draws no power, so Power Supply keeps the thesis scores, with a note
+    assert_eq!(
+        v["criteria"][5]["scores"],
+        serde_json::json!([5.0, 9.0, 7.0])
+    );
+    assert!(v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|n| n.as_str().unwrap().contains("power_margin.swivel_sub")));
+    // without --derived nothing changes: Table 11
+    assert_eq!(
+        score_json(&["--samples", "0"])["totals"],
+        serde_json::json!([84.0, 90.0, 83.0])
+    );
 }

@@ -46,7 +46,9 @@ pub struct ScoreArgs {
     /// the simplex. SPREAD is a fraction from 0 to 1.
     #[arg(long, value_name = "SPREAD")]
     pub spread: Option<f64>,
-    /// Use every derived criterion whose numbers are available (see --input).
+    /// Score the derived criteria (added connection time, gross weight, power supply in the
+    /// default criteria) from the concept models of this study instead of the thesis's
+    /// subjective scores; --input numbers take precedence.
     #[arg(long)]
     pub derived: bool,
     /// A concept-model number for derived criteria, e.g.
@@ -89,6 +91,14 @@ fn parse_input_arg(arg: &str) -> Result<(String, f64), InputError> {
         )));
     }
     Ok((name.trim().to_string(), v))
+}
+
+/// The concept models' numbers for this study (mechanics core → concept models).
+fn concept_model_inputs(study: &crate::input::Study) -> Result<BTreeMap<String, f64>, String> {
+    let mech = crate::mechanics::analyse(study)?;
+    let catalogs = crate::concepts::catalog::Catalogs::embedded().map_err(|e| e.to_string())?;
+    let results = crate::concepts::evaluate(study, &mech, &catalogs).map_err(|e| e.to_string())?;
+    Ok(scoring::concept_inputs(&results))
 }
 
 /// Load everything, score, and return the result with the criteria file's origin.
@@ -134,12 +144,25 @@ pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliErr
     if weights.iter().all(|w| *w == 0.0) {
         return Err(CliError::Study("all criterion weights are zero: give at least one criterion a weight above 0 (e.g. --weight cost=1)".into()));
     }
+    // concept-model numbers, only computed when a derived criterion will use them
+    let mut notes = Vec::new();
     let mut inputs = BTreeMap::new();
+    let wants_models = args.derived
+        || settings
+            .criteria
+            .criteria
+            .iter()
+            .any(|c| c.derived.as_ref().is_some_and(|d| d.enabled));
+    if wants_models {
+        match concept_model_inputs(&study) {
+            Ok(found) => inputs = found,
+            Err(e) => notes.push(format!("the concept models could not be evaluated ({e}); derived criteria without --input numbers keep their subjective scores")),
+        }
+    }
     for a in &args.input {
         let (k, v) = parse_input_arg(a)?;
         inputs.insert(k, v);
     }
-    let mut notes = Vec::new();
     let table = ScoreTable::build(&settings.criteria, &inputs, args.derived, &mut notes)?;
     let samples = args.samples.unwrap_or(settings.samples);
     let seed = args.seed.unwrap_or(settings.seed);

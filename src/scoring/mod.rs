@@ -494,6 +494,50 @@ impl DerivedInputs for HashMap<String, f64> {
     }
 }
 
+/// The concept models' numbers (issue 4, [`crate::concepts::evaluate`]) under the names
+/// derived criteria look up, per concept slug (`pdm_tool`, `swivel_sub`, `rotating_irn`):
+///
+/// - `added_seconds_per_connection.<c>` [s], `added_hours_per_trip.<c>` [h],
+///   `added_cost_per_trip_usd.<c>` [USD], `installation_hours_per_trip.<c>` [h],
+///   `gross_weight_kg.<c>` [kg], `feasible.<c>` (1 or 0);
+/// - `margin.<check>.<c>`: every check's margin, capacity/requirement − 1 (e.g.
+///   `margin.rkb_power.rotating_irn`);
+/// - `power_margin.<c>`: the smallest margin of the checks about power (none for a concept
+///   that draws no power, such as the mechanically switched swivel sub).
+pub fn concept_inputs(results: &crate::concepts::ConceptResults) -> BTreeMap<String, f64> {
+    let mut out = BTreeMap::new();
+    for c in &results.concepts {
+        let slug = concept_slug(&c.name);
+        let mut put = |name: &str, v: f64| {
+            if v.is_finite() {
+                out.insert(format!("{name}.{slug}"), v);
+            }
+        };
+        put(
+            "added_seconds_per_connection",
+            c.added_seconds_per_connection,
+        );
+        put("added_hours_per_trip", c.added_hours_per_trip);
+        put("added_cost_per_trip_usd", c.added_cost_per_trip_usd);
+        put("installation_hours_per_trip", c.installation_hours_per_trip);
+        put("gross_weight_kg", c.gross_weight_kg);
+        put("feasible", if c.feasible { 1.0 } else { 0.0 });
+        let mut power: Option<f64> = None;
+        for check in &c.checks {
+            if let Some(m) = check.margin {
+                put(&format!("margin.{}", concept_slug(&check.name)), m);
+                if check.name.to_ascii_lowercase().contains("power") {
+                    power = Some(power.map_or(m, |p: f64| p.min(m)));
+                }
+            }
+        }
+        if let Some(p) = power {
+            put("power_margin", p);
+        }
+    }
+    out
+}
+
 /// No concept-model numbers at all.
 pub struct NoInputs;
 
