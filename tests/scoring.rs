@@ -1146,6 +1146,30 @@ fn criteria_concepts_must_match_the_study() {
         &[p.to_str().unwrap()],
         &["scoring.criteria", "nowhere.ron", "cannot read"],
     );
+    // a criteria file of other concepts needs the study to name them
+    let other = d.join("other.ron");
+    std::fs::write(&other, r#"Criteria(concepts: ["Roller centralizer", "Lubricant"], criteria: [(name: "Cost", scores: [6, 8])])"#).unwrap();
+    score_fails(
+        &["--criteria", other.to_str().unwrap()],
+        &[
+            "Roller centralizer",
+            "Rotating IRN",
+            "must name the same concepts",
+        ],
+    );
+    let p = study_with_scoring(&d, r#"(concepts: ["lubricant", "roller centralizer"])"#);
+    let v = score_json(&[
+        p.to_str().unwrap(),
+        "--criteria",
+        other.to_str().unwrap(),
+        "--samples",
+        "1000",
+    ]);
+    assert_eq!(
+        v["concepts"],
+        serde_json::json!(["Lubricant", "Roller centralizer"])
+    );
+    assert_eq!(v["ranking"][0], "Lubricant");
     let p = study_with_scoring(&d, r#"(spread: 2.0)"#);
     score_fails(&[p.to_str().unwrap()], &["scoring.spread"]);
     std::fs::remove_dir_all(&d).unwrap();

@@ -14,8 +14,8 @@ use super::output::Table;
 use super::{to_json, CliError, StudyArgs};
 use crate::input::InputError;
 use crate::scoring::{
-    self, Criteria, Method, MonteCarloSettings, ScoreResult, ScoreSettings, ScoreSource,
-    ScoreTable, WeightDistribution,
+    self, Method, MonteCarloSettings, ScoreResult, ScoreSettings, ScoreSource, ScoreTable,
+    WeightDistribution,
 };
 
 #[derive(Args, Debug)]
@@ -110,20 +110,7 @@ pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliErr
         .as_deref()
         .and_then(|p| p.parent())
         .map(|p| p.to_path_buf());
-    let mut settings = scoring::from_study(&study, base_dir.as_deref())?;
-    if let Some(p) = &args.criteria {
-        let mut criteria = Criteria::from_path(p)?;
-        if let Some(concepts) = study
-            .file
-            .scoring
-            .as_ref()
-            .and_then(|s| s.concepts.as_ref())
-        {
-            criteria.match_concepts(concepts, &study.origin)?;
-        }
-        settings.weights = criteria.criteria.iter().map(|c| c.weight).collect();
-        settings.criteria = criteria;
-    }
+    let settings = scoring::from_study(&study, base_dir.as_deref(), args.criteria.as_deref())?;
     let names = settings.criteria.criterion_names();
     let mut weights = settings.weights.clone();
     let mut ahp = None;

@@ -106,7 +106,8 @@ pub struct ScoringFile {
     /// Criteria file, relative to the study file (default: the embedded thesis criteria).
     #[serde(default)]
     pub criteria: Option<String>,
-    /// The study's concept names; the criteria file must score exactly these.
+    /// The study's concept names; the criteria file must score exactly these (default: the
+    /// three modelled concepts, PDM tool, swivel sub and rotating IRN).
     #[serde(default)]
     pub concepts: Option<Vec<String>>,
     /// Weights by criterion name (case-insensitive, unambiguous prefixes accepted).
@@ -1005,17 +1006,39 @@ pub const DEFAULT_SAMPLES: u64 = 100_000;
 /// Default seed.
 pub const DEFAULT_SEED: u64 = 1;
 
+/// The study's concepts: `scoring.concepts` when given, else the three the concept models
+/// evaluate (thesis chapter 7: PDM tool, swivel sub, rotating IRN).
+pub fn study_concepts(study: &Study) -> Vec<String> {
+    match study.file.scoring.as_ref().and_then(|s| s.concepts.clone()) {
+        Some(c) => c,
+        None => [
+            crate::concepts::PDM_TOOL,
+            crate::concepts::SWIVEL_SUB,
+            crate::concepts::ROTATING_IRN,
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect(),
+    }
+}
+
 /// Read the study's optional `scoring` section: the criteria file (relative to `base_dir`,
 /// the study file's folder; default the embedded thesis criteria), its concept check, and
 /// the study's weights, method and Monte-Carlo settings.
-pub fn from_study(study: &Study, base_dir: Option<&Path>) -> Result<StudyScoring, InputError> {
+/// `criteria_override` (e.g. `--criteria FILE`) replaces the study's criteria file.
+pub fn from_study(
+    study: &Study,
+    base_dir: Option<&Path>,
+    criteria_override: Option<&Path>,
+) -> Result<StudyScoring, InputError> {
     let section = study.file.scoring.clone().unwrap_or_default();
     let c = Checker {
         origin: &study.origin,
     };
-    let mut criteria = match &section.criteria {
-        None => Criteria::thesis()?,
-        Some(p) => {
+    let mut criteria = match (criteria_override, &section.criteria) {
+        (Some(p), _) => Criteria::from_path(p)?,
+        (None, None) => Criteria::thesis()?,
+        (None, Some(p)) => {
             let resolved: PathBuf = match base_dir {
                 Some(d) if Path::new(p).is_relative() => d.join(p),
                 _ => PathBuf::from(p),
@@ -1030,9 +1053,7 @@ pub fn from_study(study: &Study, base_dir: Option<&Path>) -> Result<StudyScoring
             Criteria::from_text(&text, &resolved.display().to_string())?
         }
     };
-    if let Some(concepts) = &section.concepts {
-        criteria.match_concepts(concepts, &study.origin)?;
-    }
+    criteria.match_concepts(&study_concepts(study), &study.origin)?;
     let names = criteria.criterion_names();
     let mut weights: Vec<f64> = criteria.criteria.iter().map(|c| c.weight).collect();
     let origin = format!("{} (scoring.weights)", study.origin);
