@@ -28,6 +28,8 @@ use super::tied;
 
 /// Samples per chunk (one RNG stream each).
 pub const CHUNK: u64 = 4096;
+/// Chunks run in parallel before their tallies are merged (bounds the memory for huge N).
+const CHUNKS_PER_BATCH: u64 = 1024;
 
 #[derive(Clone, Copy, Debug, Serialize, PartialEq)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -249,17 +251,23 @@ pub fn run(
     let chunks = settings.samples.div_ceil(CHUNK);
     let done = AtomicU64::new(0);
     // chunk tallies are merged in chunk order, so the sums are bit-for-bit the same
-    // whatever the thread count
-    let tallies: Vec<Tally> = (0..chunks)
-        .into_par_iter()
-        .map(|c| {
-            let t = run_chunk(scorer, base, settings, c);
-            let count = CHUNK.min(settings.samples - c * CHUNK);
-            progress(done.fetch_add(count, Ordering::Relaxed) + count);
-            t
-        })
-        .collect();
-    let tally = tallies.into_iter().fold(Tally::new(m, n), Tally::merge);
+    // whatever the thread count; batches of chunks bound the memory for huge N
+    let mut tally = Tally::new(m, n);
+    let mut batch_start = 0;
+    while batch_start < chunks {
+        let batch_end = (batch_start + CHUNKS_PER_BATCH).min(chunks);
+        let tallies: Vec<Tally> = (batch_start..batch_end)
+            .into_par_iter()
+            .map(|c| {
+                let t = run_chunk(scorer, base, settings, c);
+                let count = CHUNK.min(settings.samples - c * CHUNK);
+                progress(done.fetch_add(count, Ordering::Relaxed) + count);
+                t
+            })
+            .collect();
+        tally = tallies.into_iter().fold(tally, Tally::merge);
+        batch_start = batch_end;
+    }
     let total = settings.samples as f64;
     let rank_probabilities: Vec<Vec<f64>> = (0..m)
         .map(|j| {
