@@ -1258,3 +1258,65 @@ fn cli_derived_from_the_concept_models() {
         serde_json::json!([84.0, 90.0, 83.0])
     );
 }
+
+// ------------------------------------------------------------------ properties
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A random table: 2–5 concepts × 2–6 criteria, integer scores 0–10, weights 0.1–5.
+    fn problem() -> impl Strategy<Value = (usize, usize, Vec<f64>, Vec<f64>)> {
+        (2usize..=5, 2usize..=6).prop_flat_map(|(m, n)| {
+            (
+                Just(m),
+                Just(n),
+                proptest::collection::vec((0u8..=10).prop_map(f64::from), m * n),
+                proptest::collection::vec(0.1f64..5.0, n),
+            )
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+        /// The weighted sum's leader region is an interval (the upper envelope of lines), so
+        /// bracketing must find exactly the closed form's limits and successors.
+        #[test]
+        fn weighted_sum_closed_form_equals_bracketing((m, n, scores, raw) in problem()) {
+            let sum: f64 = raw.iter().sum();
+            let w: Vec<f64> = raw.iter().map(|x| x / sum).collect();
+            let scorer = Scorer::new(Method::WeightedSum, &scores, n, m);
+            let now = scorer.scores(&w);
+            let order = scoring::ranking_order(&now);
+            // skip a tie for first at the current weights (the leader is then a convention)
+            prop_assume!((now[order[0]] - now[order[1]]).abs() > 1e-9);
+            for k in 0..n {
+                let exact = stability::closed_form(&scorer, &w, k);
+                let refined = stability::bracketed(&scorer, &w, k);
+                prop_assert!((exact.0 - refined.0).abs() < 1e-9, "k {k}: {exact:?} vs {refined:?}");
+                prop_assert!((exact.1 - refined.1).abs() < 1e-9, "k {k}: {exact:?} vs {refined:?}");
+                prop_assert!(exact.0 <= w[k] + 1e-12 && w[k] <= exact.1 + 1e-12);
+                prop_assert_eq!((exact.2, exact.3), (refined.2, refined.3), "k {}", k);
+            }
+        }
+
+        /// Monte-Carlo rank probabilities are a doubly stochastic matrix for every method.
+        #[test]
+        fn rank_probabilities_are_doubly_stochastic((m, n, scores, raw) in problem(), seed in 0u64..1000, method_index in 0usize..3) {
+            let method = [Method::WeightedSum, Method::WeightedProduct, Method::Topsis][method_index];
+            let sum: f64 = raw.iter().sum();
+            let w: Vec<f64> = raw.iter().map(|x| x / sum).collect();
+            let scorer = Scorer::new(method, &scores, n, m);
+            let r = montecarlo::run(&scorer, &w, &MonteCarloSettings { samples: 3000, seed, distribution: WeightDistribution::UniformSimplex }, &no_progress).unwrap();
+            for j in 0..m {
+                prop_assert!((r.rank_probabilities[j].iter().sum::<f64>() - 1.0).abs() < 1e-12);
+                prop_assert!((0..m).all(|k| r.rank_probabilities[j][k].is_finite()));
+                prop_assert!((r.rank_probabilities.iter().map(|row| row[j]).sum::<f64>() - 1.0).abs() < 1e-12);
+            }
+            for c in r.central_weights.iter().flatten() {
+                prop_assert!((c.iter().sum::<f64>() - 1.0).abs() < 1e-9);
+            }
+        }
+    }
+}
