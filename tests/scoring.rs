@@ -1,5 +1,8 @@
 //! Trade-study scoring (issue 5): thesis section 7.4, Tables 10 and 11, Figure 35.
 
+// Hand calculations over matrices read best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::Command;
@@ -930,24 +933,34 @@ fn cli_weights_file_and_ahp() {
 
 #[test]
 fn cli_derived_inputs() {
+    // --input numbers take precedence over the concept models: 0 s → 9, 30 s → 3, 10 s → 7
     let v = score_json(&[
         "--derived",
         "--input",
-        "added_seconds_per_connection.pdm_tool=5",
+        "added_seconds_per_connection.pdm_tool=0",
         "--input",
-        "added_seconds_per_connection.swivel_sub=15",
+        "added_seconds_per_connection.swivel_sub=30",
         "--input",
-        "added_seconds_per_connection.rotating_irn=15",
+        "added_seconds_per_connection.rotating_irn=10",
         "--samples",
         "0",
     ]);
     assert_eq!(
         v["criteria"][11]["scores"],
-        serde_json::json!([8.0, 6.0, 6.0])
+        serde_json::json!([9.0, 3.0, 7.0])
     );
     assert_eq!(v["criteria"][11]["sources"][0]["kind"], "derived");
-    // 84 − 7 + 8, 90 − 4 + 6, 83 − 4 + 6
-    assert_eq!(v["totals"], serde_json::json!([85.0, 92.0, 85.0]));
+    // gross weight still from the concept models (200 kg → 8.4, 14,730 kg → 3, 1000 kg → 6):
+    // 84 − 7 + 9 − 7 + 8.4, 90 − 4 + 3 − 3 + 3, 83 − 4 + 7 − 4 + 6
+    let totals: Vec<f64> = v["totals"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t.as_f64().unwrap())
+        .collect();
+    for (t, e) in totals.iter().zip([87.4, 89.0, 88.0]) {
+        assert!((t - e).abs() < 1e-9, "{totals:?}");
+    }
 }
 
 fn study_with_scoring(dir: &std::path::Path, scoring: &str) -> PathBuf {
@@ -1133,6 +1146,30 @@ fn criteria_concepts_must_match_the_study() {
         &[p.to_str().unwrap()],
         &["scoring.criteria", "nowhere.ron", "cannot read"],
     );
+    // a criteria file of other concepts needs the study to name them
+    let other = d.join("other.ron");
+    std::fs::write(&other, r#"Criteria(concepts: ["Roller centralizer", "Lubricant"], criteria: [(name: "Cost", scores: [6, 8])])"#).unwrap();
+    score_fails(
+        &["--criteria", other.to_str().unwrap()],
+        &[
+            "Roller centralizer",
+            "Rotating IRN",
+            "must name the same concepts",
+        ],
+    );
+    let p = study_with_scoring(&d, r#"(concepts: ["lubricant", "roller centralizer"])"#);
+    let v = score_json(&[
+        p.to_str().unwrap(),
+        "--criteria",
+        other.to_str().unwrap(),
+        "--samples",
+        "1000",
+    ]);
+    assert_eq!(
+        v["concepts"],
+        serde_json::json!(["Lubricant", "Roller centralizer"])
+    );
+    assert_eq!(v["ranking"][0], "Lubricant");
     let p = study_with_scoring(&d, r#"(spread: 2.0)"#);
     score_fails(&[p.to_str().unwrap()], &["scoring.spread"]);
     std::fs::remove_dir_all(&d).unwrap();
@@ -1168,4 +1205,118 @@ fn bad_weights_files() {
     );
     case("syntax.ron", r#"Weights(weights: {"cost": }"#, &["line 1"]);
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn cli_derived_from_the_concept_models() {
+    // `stickslip concepts --json` for the same study gives the numbers; the default scales are
+    // 0 s → 9 … 30 s → 3 (added connection time) and 0 kg → 9 … 2000 kg → 3 (gross weight).
+    let out = bin().args(["concepts", "--json"]).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let concepts: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = score_json(&["--derived", "--samples", "0"]);
+    let linear = |x: f64, x0: f64, x1: f64, s0: f64, s1: f64| {
+        s0 + (s1 - s0) * ((x - x0) / (x1 - x0)).clamp(0.0, 1.0)
+    };
+    for j in 0..3 {
+        let c = &concepts["concepts"][j];
+        assert_eq!(c["name"], v["concepts"][j]);
+        let seconds = c["added_seconds_per_connection"].as_f64().unwrap();
+        let kg = c["gross_weight_kg"].as_f64().unwrap();
+        let time_score = v["criteria"][11]["scores"][j].as_f64().unwrap();
+        let weight_score = v["criteria"][13]["scores"][j].as_f64().unwrap();
+        assert!((time_score - linear(seconds, 0.0, 30.0, 9.0, 3.0)).abs() < 1e-12);
+        assert!((weight_score - linear(kg, 0.0, 2000.0, 9.0, 3.0)).abs() < 1e-12);
+        assert_eq!(v["criteria"][11]["sources"][j]["kind"], "derived");
+        assert_eq!(
+            v["criteria"][11]["sources"][j]["value"].as_f64().unwrap(),
+            seconds
+        );
+    }
+    // thesis chapter 8: 5 s and 10 + 5 s per connection → 8, 6, 6
+    assert_eq!(
+        v["criteria"][11]["scores"],
+        serde_json::json!([8.0, 6.0, 6.0])
+    );
+    // the swivel sub draws no power, so Power Supply keeps the thesis scores, with a note
+    assert_eq!(
+        v["criteria"][5]["scores"],
+        serde_json::json!([5.0, 9.0, 7.0])
+    );
+    assert!(v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|n| n.as_str().unwrap().contains("power_margin.swivel_sub")));
+    // without --derived nothing changes: Table 11
+    assert_eq!(
+        score_json(&["--samples", "0"])["totals"],
+        serde_json::json!([84.0, 90.0, 83.0])
+    );
+}
+
+// ------------------------------------------------------------------ properties
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A random table: 2–5 concepts × 2–6 criteria, integer scores 0–10, weights 0.1–5.
+    fn problem() -> impl Strategy<Value = (usize, usize, Vec<f64>, Vec<f64>)> {
+        (2usize..=5, 2usize..=6).prop_flat_map(|(m, n)| {
+            (
+                Just(m),
+                Just(n),
+                proptest::collection::vec((0u8..=10).prop_map(f64::from), m * n),
+                proptest::collection::vec(0.1f64..5.0, n),
+            )
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+        /// The weighted sum's leader region is an interval (the upper envelope of lines), so
+        /// bracketing must find exactly the closed form's limits and successors.
+        #[test]
+        fn weighted_sum_closed_form_equals_bracketing((m, n, scores, raw) in problem()) {
+            let sum: f64 = raw.iter().sum();
+            let w: Vec<f64> = raw.iter().map(|x| x / sum).collect();
+            let scorer = Scorer::new(Method::WeightedSum, &scores, n, m);
+            let now = scorer.scores(&w);
+            let order = scoring::ranking_order(&now);
+            // skip a tie for first at the current weights (the leader is then a convention)
+            prop_assume!((now[order[0]] - now[order[1]]).abs() > 1e-9);
+            for k in 0..n {
+                let exact = stability::closed_form(&scorer, &w, k);
+                let refined = stability::bracketed(&scorer, &w, k);
+                prop_assert!((exact.0 - refined.0).abs() < 1e-9, "k {k}: {exact:?} vs {refined:?}");
+                prop_assert!((exact.1 - refined.1).abs() < 1e-9, "k {k}: {exact:?} vs {refined:?}");
+                prop_assert!(exact.0 <= w[k] + 1e-12 && w[k] <= exact.1 + 1e-12);
+                prop_assert_eq!((exact.2, exact.3), (refined.2, refined.3), "k {}", k);
+            }
+        }
+
+        /// Monte-Carlo rank probabilities are a doubly stochastic matrix for every method.
+        #[test]
+        fn rank_probabilities_are_doubly_stochastic((m, n, scores, raw) in problem(), seed in 0u64..1000, method_index in 0usize..3) {
+            let method = [Method::WeightedSum, Method::WeightedProduct, Method::Topsis][method_index];
+            let sum: f64 = raw.iter().sum();
+            let w: Vec<f64> = raw.iter().map(|x| x / sum).collect();
+            let scorer = Scorer::new(method, &scores, n, m);
+            let r = montecarlo::run(&scorer, &w, &MonteCarloSettings { samples: 3000, seed, distribution: WeightDistribution::UniformSimplex }, &no_progress).unwrap();
+            for j in 0..m {
+                prop_assert!((r.rank_probabilities[j].iter().sum::<f64>() - 1.0).abs() < 1e-12);
+                prop_assert!((0..m).all(|k| r.rank_probabilities[j][k].is_finite()));
+                prop_assert!((r.rank_probabilities.iter().map(|row| row[j]).sum::<f64>() - 1.0).abs() < 1e-12);
+            }
+            for c in r.central_weights.iter().flatten() {
+                prop_assert!((c.iter().sum::<f64>() - 1.0).abs() < 1e-9);
+            }
+        }
+    }
 }

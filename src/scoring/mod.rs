@@ -106,7 +106,8 @@ pub struct ScoringFile {
     /// Criteria file, relative to the study file (default: the embedded thesis criteria).
     #[serde(default)]
     pub criteria: Option<String>,
-    /// The study's concept names; the criteria file must score exactly these.
+    /// The study's concept names; the criteria file must score exactly these (default: the
+    /// three modelled concepts, PDM tool, swivel sub and rotating IRN).
     #[serde(default)]
     pub concepts: Option<Vec<String>>,
     /// Weights by criterion name (case-insensitive, unambiguous prefixes accepted).
@@ -494,6 +495,50 @@ impl DerivedInputs for HashMap<String, f64> {
     }
 }
 
+/// The concept models' numbers (issue 4, [`crate::concepts::evaluate`]) under the names
+/// derived criteria look up, per concept slug (`pdm_tool`, `swivel_sub`, `rotating_irn`):
+///
+/// - `added_seconds_per_connection.<c>` [s], `added_hours_per_trip.<c>` [h],
+///   `added_cost_per_trip_usd.<c>` [USD], `installation_hours_per_trip.<c>` [h],
+///   `gross_weight_kg.<c>` [kg], `feasible.<c>` (1 or 0);
+/// - `margin.<check>.<c>`: every check's margin, capacity/requirement − 1 (e.g.
+///   `margin.rkb_power.rotating_irn`);
+/// - `power_margin.<c>`: the smallest margin of the checks about power (none for a concept
+///   that draws no power, such as the mechanically switched swivel sub).
+pub fn concept_inputs(results: &crate::concepts::ConceptResults) -> BTreeMap<String, f64> {
+    let mut out = BTreeMap::new();
+    for c in &results.concepts {
+        let slug = concept_slug(&c.name);
+        let mut put = |name: &str, v: f64| {
+            if v.is_finite() {
+                out.insert(format!("{name}.{slug}"), v);
+            }
+        };
+        put(
+            "added_seconds_per_connection",
+            c.added_seconds_per_connection,
+        );
+        put("added_hours_per_trip", c.added_hours_per_trip);
+        put("added_cost_per_trip_usd", c.added_cost_per_trip_usd);
+        put("installation_hours_per_trip", c.installation_hours_per_trip);
+        put("gross_weight_kg", c.gross_weight_kg);
+        put("feasible", if c.feasible { 1.0 } else { 0.0 });
+        let mut power: Option<f64> = None;
+        for check in &c.checks {
+            if let Some(m) = check.margin {
+                put(&format!("margin.{}", concept_slug(&check.name)), m);
+                if check.name.to_ascii_lowercase().contains("power") {
+                    power = Some(power.map_or(m, |p: f64| p.min(m)));
+                }
+            }
+        }
+        if let Some(p) = power {
+            put("power_margin", p);
+        }
+    }
+    out
+}
+
 /// No concept-model numbers at all.
 pub struct NoInputs;
 
@@ -850,7 +895,7 @@ pub fn score(
     notes.extend(scorer.notes(&table.criteria));
     let mut scores = vec![0.0; m];
     scorer.scores_into(&weights, &mut scores);
-    let notes_for_scores = scorer.degenerate_note(&weights);
+    let notes_for_scores = scorer.degenerate_note(&weights, &table.criteria, &table.concepts);
     notes.extend(notes_for_scores);
 
     // n·wᵢ from the raw weights directly, so equal weights give exactly 1 (Table 11's sums)
@@ -961,17 +1006,39 @@ pub const DEFAULT_SAMPLES: u64 = 100_000;
 /// Default seed.
 pub const DEFAULT_SEED: u64 = 1;
 
+/// The study's concepts: `scoring.concepts` when given, else the three the concept models
+/// evaluate (thesis chapter 7: PDM tool, swivel sub, rotating IRN).
+pub fn study_concepts(study: &Study) -> Vec<String> {
+    match study.file.scoring.as_ref().and_then(|s| s.concepts.clone()) {
+        Some(c) => c,
+        None => [
+            crate::concepts::PDM_TOOL,
+            crate::concepts::SWIVEL_SUB,
+            crate::concepts::ROTATING_IRN,
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect(),
+    }
+}
+
 /// Read the study's optional `scoring` section: the criteria file (relative to `base_dir`,
 /// the study file's folder; default the embedded thesis criteria), its concept check, and
 /// the study's weights, method and Monte-Carlo settings.
-pub fn from_study(study: &Study, base_dir: Option<&Path>) -> Result<StudyScoring, InputError> {
+/// `criteria_override` (e.g. `--criteria FILE`) replaces the study's criteria file.
+pub fn from_study(
+    study: &Study,
+    base_dir: Option<&Path>,
+    criteria_override: Option<&Path>,
+) -> Result<StudyScoring, InputError> {
     let section = study.file.scoring.clone().unwrap_or_default();
     let c = Checker {
         origin: &study.origin,
     };
-    let mut criteria = match &section.criteria {
-        None => Criteria::thesis()?,
-        Some(p) => {
+    let mut criteria = match (criteria_override, &section.criteria) {
+        (Some(p), _) => Criteria::from_path(p)?,
+        (None, None) => Criteria::thesis()?,
+        (None, Some(p)) => {
             let resolved: PathBuf = match base_dir {
                 Some(d) if Path::new(p).is_relative() => d.join(p),
                 _ => PathBuf::from(p),
@@ -986,9 +1053,7 @@ pub fn from_study(study: &Study, base_dir: Option<&Path>) -> Result<StudyScoring
             Criteria::from_text(&text, &resolved.display().to_string())?
         }
     };
-    if let Some(concepts) = &section.concepts {
-        criteria.match_concepts(concepts, &study.origin)?;
-    }
+    criteria.match_concepts(&study_concepts(study), &study.origin)?;
     let names = criteria.criterion_names();
     let mut weights: Vec<f64> = criteria.criteria.iter().map(|c| c.weight).collect();
     let origin = format!("{} (scoring.weights)", study.origin);
