@@ -7,9 +7,12 @@ use std::process::Command;
 
 use nalgebra::Complex;
 use stickslip::input::{load, load_text, Source, Study, DEFAULT_STUDY};
-use stickslip::mechanics::vibration::study::{analyse, settings, torsional_string, VibrationOptions, VibrationResult, VibrationSettings};
+use stickslip::mechanics::vibration::study::{
+    analyse, settings, torsional_string, VibrationOptions, VibrationResult, VibrationSettings,
+};
 use stickslip::mechanics::vibration::{
-    analytic_rpm_fixed_fixed, excitation_angular_frequency, rpm_of, wavenumber, BitCondition, TopCondition, TorsionalSection, TorsionalString,
+    analytic_rpm_fixed_fixed, excitation_angular_frequency, rpm_of, wavenumber, BitCondition,
+    TopCondition, TorsionalSection, TorsionalString,
 };
 use stickslip::units::{M_PER_FT, M_PER_IN, N_PER_LBF, PA_PER_PSI};
 
@@ -17,7 +20,11 @@ type C64 = Complex<f64>;
 
 /// Thesis Table 8 data: G = 11.2e6 psi, c = 10,400 ft/s, string length `length`.
 fn thesis_study(length: &str, extra: &[&str]) -> Study {
-    let mut sets = vec![format!("well.total_depth=\"{length}\""), "steel.shear_modulus=\"11.2e6 psi\"".to_string(), "vibration.shear_wave_speed=\"10400 ft/s\"".to_string()];
+    let mut sets = vec![
+        format!("well.total_depth=\"{length}\""),
+        "steel.shear_modulus=\"11.2e6 psi\"".to_string(),
+        "vibration.shear_wave_speed=\"10400 ft/s\"".to_string(),
+    ];
     sets.extend(extra.iter().map(|s| s.to_string()));
     load(Source::Default, &sets).unwrap()
 }
@@ -29,7 +36,12 @@ fn run(study: &Study, options: VibrationOptions) -> (VibrationSettings, Vibratio
 }
 
 fn mode_rpms(study: &Study) -> Vec<f64> {
-    run(study, VibrationOptions::default()).1.modes.iter().map(|m| m.rpm).collect()
+    run(study, VibrationOptions::default())
+        .1
+        .modes
+        .iter()
+        .map(|m| m.rpm)
+        .collect()
 }
 
 #[test]
@@ -38,8 +50,14 @@ fn thesis_modes_at_10000_ft() {
     let (_, r) = run(&thesis_study("10000 ft", &[]), VibrationOptions::default());
     let rpm: Vec<f64> = r.modes.iter().map(|m| m.rpm).collect();
     assert_eq!(rpm.len(), 2, "{rpm:?}");
-    assert!((rpm[0] - 128.0).abs() <= 1.0 && (rpm[1] - 256.0).abs() <= 1.0, "{rpm:?}");
-    assert!((r.modes[0].frequency_hz - 0.53).abs() < 0.005 && (r.modes[1].frequency_hz - 1.06).abs() < 0.01);
+    assert!(
+        (rpm[0] - 128.0).abs() <= 1.0 && (rpm[1] - 256.0).abs() <= 1.0,
+        "{rpm:?}"
+    );
+    assert!(
+        (r.modes[0].frequency_hz - 0.53).abs() < 0.005
+            && (r.modes[1].frequency_hz - 1.06).abs() < 0.01
+    );
     assert!(r.modes.iter().all(|m| m.dominant_section == "DP"));
     // eq. 6.62: RPM = 60 f / f_e
     assert!((r.modes[0].rpm - 60.0 * r.modes[0].frequency_hz / 0.25).abs() < 1e-9);
@@ -60,13 +78,34 @@ fn thesis_modes_at_18000_ft() {
 fn thesis_table_9() {
     // Table 9: first five modes (cps, RPM) for L2 = 22,000 and 30,000 ft. The thesis read the
     // RPM off a 1-RPM grid (±1 RPM) and its cps are those rounded RPM × f_e / 60.
-    let cases = [("22000 ft", [57.0, 115.0, 172.0, 230.0, 287.0], [0.24, 0.48, 0.72, 0.96, 1.20]), ("30000 ft", [42.0, 84.0, 126.0, 168.0, 210.0], [0.18, 0.35, 0.53, 0.70, 0.88])];
+    let cases = [
+        (
+            "22000 ft",
+            [57.0, 115.0, 172.0, 230.0, 287.0],
+            [0.24, 0.48, 0.72, 0.96, 1.20],
+        ),
+        (
+            "30000 ft",
+            [42.0, 84.0, 126.0, 168.0, 210.0],
+            [0.18, 0.35, 0.53, 0.70, 0.88],
+        ),
+    ];
     for (length, rpm_thesis, hz_thesis) in cases {
         let (_, r) = run(&thesis_study(length, &[]), VibrationOptions::default());
         for k in 0..5 {
-            assert!((r.modes[k].rpm - rpm_thesis[k]).abs() <= 1.0, "{length} mode {}: {}", k + 1, r.modes[k].rpm);
+            assert!(
+                (r.modes[k].rpm - rpm_thesis[k]).abs() <= 1.0,
+                "{length} mode {}: {}",
+                k + 1,
+                r.modes[k].rpm
+            );
             // ±1 RPM is ±0.0042 Hz at f_e = 0.25, plus the thesis's rounding to 0.01 Hz
-            assert!((r.modes[k].frequency_hz - hz_thesis[k]).abs() <= 0.0092, "{length} mode {}: {} Hz", k + 1, r.modes[k].frequency_hz);
+            assert!(
+                (r.modes[k].frequency_hz - hz_thesis[k]).abs() <= 0.0092,
+                "{length} mode {}: {} Hz",
+                k + 1,
+                r.modes[k].frequency_hz
+            );
         }
     }
     // Section 6.2.2 text: 14,000 ft has 3 modes below 300 RPM, 26,000 ft has 6, the first at 48 RPM.
@@ -80,10 +119,18 @@ fn thesis_table_9() {
 fn both_shear_wave_speeds() {
     // The thesis's c = 10,400 ft/s (Table 8) against √(G/ρ) of the study's steel
     // (79.3 GPa, 7850 kg/m³): √(79.3e9/7850) = 3178.4 m/s = 10,428 ft/s (hand calculation).
-    let default = load(Source::Default, &["well.total_depth=\"18000 ft\"".to_string()]).unwrap();
+    let default = load(
+        Source::Default,
+        &["well.total_depth=\"18000 ft\"".to_string()],
+    )
+    .unwrap();
     let (_, own) = run(&default, VibrationOptions::default());
     assert_eq!(own.shear_wave_speed_source, "sqrt(G/rho)");
-    assert!((own.shear_wave_speed_m_s - 3178.37).abs() < 0.05, "{}", own.shear_wave_speed_m_s);
+    assert!(
+        (own.shear_wave_speed_m_s - 3178.37).abs() < 0.05,
+        "{}",
+        own.shear_wave_speed_m_s
+    );
     assert!((own.shear_wave_speed_m_s / M_PER_FT - 10_428.0).abs() < 1.0);
     let thesis = thesis_study("18000 ft", &["steel.shear_modulus=\"79.3 GPa\""]);
     let (_, given) = run(&thesis, VibrationOptions::default());
@@ -93,7 +140,12 @@ fn both_shear_wave_speeds() {
     let ratio = own.shear_wave_speed_m_s / given.shear_wave_speed_m_s;
     assert_eq!(own.modes.len(), given.modes.len());
     for (a, b) in own.modes.iter().zip(&given.modes) {
-        assert!((a.rpm / b.rpm / ratio - 1.0).abs() < 1e-4, "{} {}", a.rpm, b.rpm);
+        assert!(
+            (a.rpm / b.rpm / ratio - 1.0).abs() < 1e-4,
+            "{} {}",
+            a.rpm,
+            b.rpm
+        );
     }
     // and the thesis's 18,000 ft modes still hold to ±1.5 RPM with the 0.27 % faster wave
     for (a, b) in own.modes.iter().zip([70.0, 141.0, 211.0, 281.0]) {
@@ -103,7 +155,11 @@ fn both_shear_wave_speeds() {
 
 /// The thesis's "uniform string" check (section 6.1.4, footnote 16): DP dimensions on the DC.
 fn uniform_study(length: &str, extra: &[&str]) -> Study {
-    let mut sets = vec!["string.0.od=\"5.5 in\"", "string.0.id=\"4.778 in\"", "string.0.weight=\"32.59 kg/m\""];
+    let mut sets = vec![
+        "string.0.od=\"5.5 in\"",
+        "string.0.id=\"4.778 in\"",
+        "string.0.weight=\"32.59 kg/m\"",
+    ];
     sets.extend_from_slice(extra);
     thesis_study(length, &sets)
 }
@@ -112,7 +168,10 @@ fn uniform_study(length: &str, extra: &[&str]) -> Study {
 fn eq_6_61_for_a_uniform_string() {
     for length in ["10000 ft", "18000 ft", "30000 ft"] {
         // fixed top: the numerical modes equal n c / (2 L) · 60 / f_e to 1e-6 relative
-        let (_, fixed) = run(&uniform_study(length, &["vibration.top_fixed=true"]), VibrationOptions::default());
+        let (_, fixed) = run(
+            &uniform_study(length, &["vibration.top_fixed=true"]),
+            VibrationOptions::default(),
+        );
         assert!(!fixed.modes.is_empty());
         assert_eq!(fixed.modes.len(), fixed.analytic_rpm.len());
         assert!(fixed.rig_modes.is_empty());
@@ -120,12 +179,20 @@ fn eq_6_61_for_a_uniform_string() {
             assert!((m.rpm / a - 1.0).abs() < 1e-6, "{length}: {} vs {a}", m.rpm);
         }
         let l = fixed.sections.iter().map(|s| s.length_m).sum::<f64>();
-        assert!((fixed.analytic_rpm[0] - analytic_rpm_fixed_fixed(1, 10_400.0 * M_PER_FT, l, 0.25)).abs() < 1e-12);
+        assert!(
+            (fixed.analytic_rpm[0] - analytic_rpm_fixed_fixed(1, 10_400.0 * M_PER_FT, l, 0.25))
+                .abs()
+                < 1e-12
+        );
         // with the thesis's rig inertia and stiffness: "the two graphs overlapped perfectly" — 0.5 %
         let (_, rig) = run(&uniform_study(length, &[]), VibrationOptions::default());
         assert_eq!(rig.modes.len(), rig.analytic_rpm.len());
         for (m, a) in rig.modes.iter().zip(&rig.analytic_rpm) {
-            assert!((m.rpm / a - 1.0).abs() < 0.005, "{length}: {} vs {a}", m.rpm);
+            assert!(
+                (m.rpm / a - 1.0).abs() < 0.005,
+                "{length}: {} vs {a}",
+                m.rpm
+            );
         }
     }
     // Figure 30's point: the heavy collars push the real modes above eq. 6.61
@@ -142,12 +209,21 @@ fn thesis_closed_form(x: f64, w: f64, s: &TorsionalString) -> C64 {
     let (l1, l2) = (dc.length, dc.length + dp.length);
     let eta1 = wavenumber(w, s.shear_wave_speed, dc.damping, dc.torsional_rigidity);
     let eta2 = wavenumber(w, s.shear_wave_speed, dp.damping, dp.torsional_rigidity);
-    let TopCondition::Rig { inertia, stiffness } = s.top else { panic!("rig top expected") };
+    let TopCondition::Rig { inertia, stiffness } = s.top else {
+        panic!("rig top expected")
+    };
     let b2 = (eta2 * dp.torsional_rigidity / (inertia * w * w - stiffness)).atan() - eta2 * l2;
-    let b1 = ((eta1 * dc.torsional_rigidity) / (eta2 * dp.torsional_rigidity) * (eta2 * l1 + b2).tan()).atan() - eta1 * l1;
+    let b1 = ((eta1 * dc.torsional_rigidity) / (eta2 * dp.torsional_rigidity)
+        * (eta2 * l1 + b2).tan())
+    .atan()
+        - eta1 * l1;
     let big_b2 = -i / b1.sin() * ((eta1 * l1 + b1).sin() / (eta2 * l1 + b2).sin());
     let big_b1 = -i / b1.sin();
-    let theta = if x < l1 { big_b1 * (eta1 * x + b1).sin() } else { big_b2 * (eta2 * x + b2).sin() };
+    let theta = if x < l1 {
+        big_b1 * (eta1 * x + b1).sin()
+    } else {
+        big_b2 * (eta2 * x + b2).sin()
+    };
     theta * i
 }
 
@@ -163,7 +239,11 @@ fn matches_the_two_section_closed_form() {
             for x in [0.0, 30.0, 91.0, 500.0, 1500.0, 2500.0, 3000.0] {
                 let a = r.angle(x);
                 let b = thesis_closed_form(x, w, &string);
-                assert!((a - b).norm() <= 1e-7 * b.norm().max(1.0), "{} at {rpm} RPM, x = {x}: {a} vs {b}", case.name);
+                assert!(
+                    (a - b).norm() <= 1e-7 * b.norm().max(1.0),
+                    "{} at {rpm} RPM, x = {x}: {a} vs {b}",
+                    case.name
+                );
             }
         }
     }
@@ -188,19 +268,34 @@ fn boundary_conditions_hold_to_1e_9() {
         thesis_study("10000 ft", &[]),
         thesis_study("18000 ft", &[]),
         three_section_study(&[]),
-        three_section_study(&["vibration.bit=FreeWithBhaInertia", "vibration.bha_inertia=\"40 kg*m^2\""]),
+        three_section_study(&[
+            "vibration.bit=FreeWithBhaInertia",
+            "vibration.bha_inertia=\"40 kg*m^2\"",
+        ]),
         three_section_study(&["vibration.top_fixed=true"]),
     ];
     for study in &studies {
         let s = settings(study).unwrap();
         let mut cases = s.response_cases.clone();
-        cases.push(stickslip::mechanics::vibration::study::DampingCase { name: "heavy".into(), damping_n_s: vec![500.0; s.damping.damping_n_s.len()] });
+        cases.push(stickslip::mechanics::vibration::study::DampingCase {
+            name: "heavy".into(),
+            damping_n_s: vec![500.0; s.damping.damping_n_s.len()],
+        });
         for case in &cases {
             let string = torsional_string(study, &s, &case.damping_n_s).unwrap();
             for rpm in (0..=300).map(f64::from) {
-                let r = string.forced_response(excitation_angular_frequency(rpm, 0.25)).unwrap();
+                let r = string
+                    .forced_response(excitation_angular_frequency(rpm, 0.25))
+                    .unwrap();
                 for res in r.residuals() {
-                    assert!(res.relative < 1e-9, "{} / {} at {rpm} RPM: {} = {:e}", study.name, case.name, res.condition, res.relative);
+                    assert!(
+                        res.relative < 1e-9,
+                        "{} / {} at {rpm} RPM: {} = {:e}",
+                        study.name,
+                        case.name,
+                        res.condition,
+                        res.relative
+                    );
                 }
             }
         }
@@ -209,26 +304,55 @@ fn boundary_conditions_hold_to_1e_9() {
 
 #[test]
 fn damped_never_exceeds_undamped_and_peaks_at_the_resonances() {
-    for study in [thesis_study("10000 ft", &[]), thesis_study("18000 ft", &[]), three_section_study(&[])] {
-        let (_, r) = run(&study, VibrationOptions { response: true, shape_rpm: None });
+    for study in [
+        thesis_study("10000 ft", &[]),
+        thesis_study("18000 ft", &[]),
+        three_section_study(&[]),
+    ] {
+        let (_, r) = run(
+            &study,
+            VibrationOptions {
+                response: true,
+                shape_rpm: None,
+            },
+        );
         let curves = r.response.as_ref().unwrap();
         let undamped = &curves[0];
         assert_eq!(undamped.case, "undamped");
         assert_eq!(undamped.rpm.len(), 301);
         for c in &curves[1..] {
             for k in 0..c.rpm.len() {
-                assert!(c.max_amplitude[k] <= undamped.max_amplitude[k] * (1.0 + 1e-9), "{} at {} RPM: {} > {}", c.case, c.rpm[k], c.max_amplitude[k], undamped.max_amplitude[k]);
-                assert!(c.max_amplitude[k] >= 1.0 - 1e-12, "the bit itself moves with θ₀");
+                assert!(
+                    c.max_amplitude[k] <= undamped.max_amplitude[k] * (1.0 + 1e-9),
+                    "{} at {} RPM: {} > {}",
+                    c.case,
+                    c.rpm[k],
+                    c.max_amplitude[k],
+                    undamped.max_amplitude[k]
+                );
+                assert!(
+                    c.max_amplitude[k] >= 1.0 - 1e-12,
+                    "the bit itself moves with θ₀"
+                );
             }
         }
         // the lightly damped case (Table 8 as the scripts ran it) peaks within 1 RPM of every mode
         let light = &curves[2];
         // local maxima that amplify (rounding ripples of 1e-16 around the bit's 1.0 excluded)
         let maxima: Vec<f64> = (1..light.rpm.len() - 1)
-            .filter(|&k| light.max_amplitude[k] > 1.0 + 1e-6 && light.max_amplitude[k] > light.max_amplitude[k - 1] && light.max_amplitude[k] >= light.max_amplitude[k + 1])
+            .filter(|&k| {
+                light.max_amplitude[k] > 1.0 + 1e-6
+                    && light.max_amplitude[k] > light.max_amplitude[k - 1]
+                    && light.max_amplitude[k] >= light.max_amplitude[k + 1]
+            })
             .map(|k| light.rpm[k])
             .collect();
-        assert_eq!(maxima.len(), r.modes.len(), "{maxima:?} vs {:?}", r.modes.iter().map(|m| m.rpm).collect::<Vec<_>>());
+        assert_eq!(
+            maxima.len(),
+            r.modes.len(),
+            "{maxima:?} vs {:?}",
+            r.modes.iter().map(|m| m.rpm).collect::<Vec<_>>()
+        );
         for (peak, m) in maxima.iter().zip(&r.modes) {
             assert!((peak - m.rpm).abs() <= 1.0, "peak {peak} vs mode {}", m.rpm);
         }
@@ -266,7 +390,13 @@ fn the_thesis_instant_plot_dips_at_resonance() {
 fn shape_along_the_string() {
     // Fig. 26: 10,000 ft, 125 RPM, undamped vs damped; zero at the (practically fixed) top,
     // 1 at the bit; the undamped string swings far more than the damped one.
-    let (_, r) = run(&thesis_study("10000 ft", &[]), VibrationOptions { response: false, shape_rpm: Some(125.0) });
+    let (_, r) = run(
+        &thesis_study("10000 ft", &[]),
+        VibrationOptions {
+            response: false,
+            shape_rpm: Some(125.0),
+        },
+    );
     let shape = r.shape.unwrap();
     assert_eq!(shape.len(), 3);
     for c in &shape {
@@ -287,7 +417,18 @@ fn free_bit_with_bha_inertia() {
     // J G θ'(0) + I ω² θ(0) = 0 and θ = sin(κ(L − x))).
     let jg = 1.2764e6;
     let (l, c, tip) = (3000.0, 3178.4, 500.0);
-    let string = TorsionalString::new(vec![TorsionalSection { name: "DP".into(), length: l, torsional_rigidity: jg, damping: 0.0 }], c, TopCondition::Fixed, BitCondition::FreeWithBhaInertia { inertia: tip }).unwrap();
+    let string = TorsionalString::new(
+        vec![TorsionalSection {
+            name: "DP".into(),
+            length: l,
+            torsional_rigidity: jg,
+            damping: 0.0,
+        }],
+        c,
+        TopCondition::Fixed,
+        BitCondition::FreeWithBhaInertia { inertia: tip },
+    )
+    .unwrap();
     let roots = string.natural_frequencies(10.0);
     assert!(roots.len() >= 3);
     let ratio = jg * l / (c * c) / tip;
@@ -296,25 +437,55 @@ fn free_bit_with_bha_inertia() {
         assert!((beta * beta.tan() / ratio - 1.0).abs() < 1e-8, "{w}");
     }
     // heavier BHA, lower first mode; zero BHA inertia gives the quarter wave c/(4L)
-    let light = TorsionalString::new(string.sections.clone(), c, TopCondition::Fixed, BitCondition::FreeWithBhaInertia { inertia: 0.0 }).unwrap();
+    let light = TorsionalString::new(
+        string.sections.clone(),
+        c,
+        TopCondition::Fixed,
+        BitCondition::FreeWithBhaInertia { inertia: 0.0 },
+    )
+    .unwrap();
     let w0 = light.natural_frequencies(10.0)[0];
     assert!((w0 / (std::f64::consts::PI * c / (2.0 * l)) - 1.0).abs() < 1e-10);
     assert!(roots[0] < w0);
 
     // through the study: the forced response is normalised by the static twist under the
     // bit torque, so it starts at 1 and peaks at the free-bit modes
-    let study = three_section_study(&["vibration.bit=FreeWithBhaInertia", "vibration.bha_inertia=\"40 kg*m^2\""]);
-    let (s, r) = run(&study, VibrationOptions { response: true, shape_rpm: None });
-    assert!(matches!(s.bit, BitCondition::FreeWithBhaInertia { inertia } if (inertia - 40.0).abs() < 1e-12));
+    let study = three_section_study(&[
+        "vibration.bit=FreeWithBhaInertia",
+        "vibration.bha_inertia=\"40 kg*m^2\"",
+    ]);
+    let (s, r) = run(
+        &study,
+        VibrationOptions {
+            response: true,
+            shape_rpm: None,
+        },
+    );
+    assert!(
+        matches!(s.bit, BitCondition::FreeWithBhaInertia { inertia } if (inertia - 40.0).abs() < 1e-12)
+    );
     assert!(r.analytic_formula.contains("4 L"));
     let undamped = &r.response.as_ref().unwrap()[0];
-    assert!((undamped.max_amplitude[0] - 1.0).abs() < 1e-9, "{}", undamped.max_amplitude[0]);
+    assert!(
+        (undamped.max_amplitude[0] - 1.0).abs() < 1e-9,
+        "{}",
+        undamped.max_amplitude[0]
+    );
     let string = torsional_string(&study, &s, &[0.0; 3]).unwrap();
     for m in &r.modes {
         let w = excitation_angular_frequency(m.rpm, 0.25);
-        let near = string.forced_response(w * (1.0 + 1e-6)).unwrap().max_amplitude(1000);
+        let near = string
+            .forced_response(w * (1.0 + 1e-6))
+            .unwrap()
+            .max_amplitude(1000);
         assert!(near > 1e3, "mode at {} RPM: {near}", m.rpm);
-        assert!(string.forced_response(w * (1.0 + 1e-6)).unwrap().max_residual() < 1e-9);
+        assert!(
+            string
+                .forced_response(w * (1.0 + 1e-6))
+                .unwrap()
+                .max_residual()
+                < 1e-9
+        );
     }
     // the free bit's first mode is below the prescribed bit's (a quarter wave, not a half)
     let (_, prescribed) = run(&three_section_study(&[]), VibrationOptions::default());
@@ -332,15 +503,25 @@ fn three_sections_roots_and_consistency() {
     // each mode is a root: the characteristic changes sign across ω(1 ± 1e-6)
     for m in &r.modes {
         let w = m.frequency_hz * 2.0 * std::f64::consts::PI;
-        assert!(string.characteristic(w * (1.0 - 1e-6)).signum() != string.characteristic(w * (1.0 + 1e-6)).signum());
+        assert!(
+            string.characteristic(w * (1.0 - 1e-6)).signum()
+                != string.characteristic(w * (1.0 + 1e-6)).signum()
+        );
         assert!((rpm_of(w, 0.25) - m.rpm).abs() < 1e-9);
     }
     // splitting the drill pipe into two identical sections changes nothing
     let mut split = string.sections.clone();
     let top = split.pop().unwrap();
-    split.push(TorsionalSection { length: top.length * 0.3, ..top.clone() });
-    split.push(TorsionalSection { length: top.length * 0.7, ..top.clone() });
-    let four = TorsionalString::new(split, string.shear_wave_speed, string.top, string.bit).unwrap();
+    split.push(TorsionalSection {
+        length: top.length * 0.3,
+        ..top.clone()
+    });
+    split.push(TorsionalSection {
+        length: top.length * 0.7,
+        ..top.clone()
+    });
+    let four =
+        TorsionalString::new(split, string.shear_wave_speed, string.top, string.bit).unwrap();
     let a = string.natural_frequencies(8.0);
     let b = four.natural_frequencies(8.0);
     assert_eq!(a.len(), b.len());
@@ -348,10 +529,20 @@ fn three_sections_roots_and_consistency() {
         assert!((x / y - 1.0).abs() < 1e-9);
     }
     let w = excitation_angular_frequency(137.0, 0.25);
-    let damped3 = string.with_damping(&[22.0, 4.4, 2.2]).unwrap().forced_response(w).unwrap();
-    let damped4 = four.with_damping(&[22.0, 4.4, 2.2, 2.2]).unwrap().forced_response(w).unwrap();
+    let damped3 = string
+        .with_damping(&[22.0, 4.4, 2.2])
+        .unwrap()
+        .forced_response(w)
+        .unwrap();
+    let damped4 = four
+        .with_damping(&[22.0, 4.4, 2.2, 2.2])
+        .unwrap()
+        .forced_response(w)
+        .unwrap();
     for x in [0.0, 100.0, 250.0, 1000.0, 4000.0, 5400.0] {
-        assert!((damped3.angle(x) - damped4.angle(x)).norm() < 1e-9 * damped3.angle(x).norm().max(1e-3));
+        assert!(
+            (damped3.angle(x) - damped4.angle(x)).norm() < 1e-9 * damped3.angle(x).norm().max(1e-3)
+        );
     }
     // the collars and HWDP hold little of the low modes' energy
     assert!(r.modes.iter().all(|m| m.dominant_section == "DP"));
@@ -363,23 +554,64 @@ fn collar_modes_appear_at_high_excitation() {
     // quarter wave c/(4 L₁) = 10,400/1,200 = 8.67 Hz = 260 RPM at f_e = 2 (hand check). In the
     // undamped coupled string it is a run of modes whose energy density peaks in the collars;
     // the one with the largest collar share lies within a mode spacing (16 RPM) of 260.
-    let (_, r) = run(&thesis_study("10000 ft", &["vibration.excitations_per_rotation=2", "vibration.rpm_max=400"]), VibrationOptions::default());
-    let dc: Vec<_> = r.modes.iter().filter(|m| m.dominant_section == "DC").collect();
+    let (_, r) = run(
+        &thesis_study(
+            "10000 ft",
+            &[
+                "vibration.excitations_per_rotation=2",
+                "vibration.rpm_max=400",
+            ],
+        ),
+        VibrationOptions::default(),
+    );
+    let dc: Vec<_> = r
+        .modes
+        .iter()
+        .filter(|m| m.dominant_section == "DC")
+        .collect();
     assert!(dc.len() >= 3);
-    assert!(dc.windows(2).all(|p| p[1].mode == p[0].mode + 1), "one contiguous run");
-    let strongest = dc.iter().fold(dc[0], |b, m| if m.dominant_energy_share > b.dominant_energy_share { m } else { b });
+    assert!(
+        dc.windows(2).all(|p| p[1].mode == p[0].mode + 1),
+        "one contiguous run"
+    );
+    let strongest = dc.iter().fold(dc[0], |b, m| {
+        if m.dominant_energy_share > b.dominant_energy_share {
+            m
+        } else {
+            b
+        }
+    });
     assert!((strongest.rpm - 260.0).abs() < 16.0, "{}", strongest.rpm);
-    assert!(r.modes.iter().filter(|m| m.rpm < 190.0).all(|m| m.dominant_section == "DP"));
+    assert!(r
+        .modes
+        .iter()
+        .filter(|m| m.rpm < 190.0)
+        .all(|m| m.dominant_section == "DP"));
 }
 
 #[test]
 fn mode_shapes_have_n_minus_one_nodes() {
     // Fixed–fixed uniform string: mode n is sin(nπx/L) with n − 1 interior nodes (hand check).
-    let string = TorsionalString::new(vec![TorsionalSection { name: "DP".into(), length: 3000.0, torsional_rigidity: 1.0e6, damping: 0.0 }], 3000.0, TopCondition::Fixed, BitCondition::Prescribed).unwrap();
+    let string = TorsionalString::new(
+        vec![TorsionalSection {
+            name: "DP".into(),
+            length: 3000.0,
+            torsional_rigidity: 1.0e6,
+            damping: 0.0,
+        }],
+        3000.0,
+        TopCondition::Fixed,
+        BitCondition::Prescribed,
+    )
+    .unwrap();
     for (n, w) in string.natural_frequencies(16.0).iter().enumerate() {
         // 1998 points: no node falls on a sample
         let shape = string.mode_shape(*w, 1998);
-        let crossings = shape.angle.windows(2).filter(|p| p[0].abs() > 1e-9 && p[1].abs() > 1e-9 && p[0].signum() != p[1].signum()).count();
+        let crossings = shape
+            .angle
+            .windows(2)
+            .filter(|p| p[0].abs() > 1e-9 && p[1].abs() > 1e-9 && p[0].signum() != p[1].signum())
+            .count();
         assert_eq!(crossings, n, "mode {}", n + 1);
         let peak = shape.angle.iter().fold(0.0f64, |m, a| m.max(a.abs()));
         assert!((peak - 1.0).abs() < 1e-12);
@@ -399,10 +631,20 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
     let study = load(Source::Default, &[]).unwrap();
     let (_, r) = run(&study, VibrationOptions::default());
     assert_eq!(r.rig_modes.len(), 1);
-    let k_string = 1.0 / r.sections.iter().map(|s| s.length_m / s.torsional_rigidity_n_m2).sum::<f64>();
-    let TopCondition::Rig { inertia, stiffness } = r.top else { panic!() };
+    let k_string = 1.0
+        / r.sections
+            .iter()
+            .map(|s| s.length_m / s.torsional_rigidity_n_m2)
+            .sum::<f64>();
+    let TopCondition::Rig { inertia, stiffness } = r.top else {
+        panic!()
+    };
     let rig_hz = ((stiffness + k_string) / inertia).sqrt() / (2.0 * std::f64::consts::PI);
-    assert!((r.rig_modes[0].frequency_hz / rig_hz - 1.0).abs() < 0.01, "{} vs {rig_hz}", r.rig_modes[0].frequency_hz);
+    assert!(
+        (r.rig_modes[0].frequency_hz / rig_hz - 1.0).abs() < 0.01,
+        "{} vs {rig_hz}",
+        r.rig_modes[0].frequency_hz
+    );
     assert!(r.rig_modes[0].rpm < 5.0);
     assert!(r.modes.iter().all(|m| m.rpm > 5.0));
     assert_eq!(r.modes.len(), 4);
@@ -418,12 +660,27 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
     assert!((r.resonance_bands[0].from_rpm - 0.9 * r.modes[0].rpm).abs() < 1e-9);
     assert!((r.resonance_bands[0].to_rpm - 1.1 * r.modes[0].rpm).abs() < 1e-9);
     assert_eq!(r.resonance_free_bands[0].from_rpm, 0.0);
-    let covered: f64 = r.resonance_bands.iter().chain(&r.resonance_free_bands).map(|b| b.to_rpm - b.from_rpm).sum();
+    let covered: f64 = r
+        .resonance_bands
+        .iter()
+        .chain(&r.resonance_free_bands)
+        .map(|b| b.to_rpm - b.from_rpm)
+        .sum();
     assert!((covered - 300.0).abs() < 1e-9);
     // at 10,000 ft the minimum RPM (≈ 193) is clear of the 128/256 RPM modes
-    let (_, shallow) = run(&load(Source::Default, &["well.total_depth=\"10000 ft\"".to_string()]).unwrap(), VibrationOptions::default());
+    let (_, shallow) = run(
+        &load(
+            Source::Default,
+            &["well.total_depth=\"10000 ft\"".to_string()],
+        )
+        .unwrap(),
+        VibrationOptions::default(),
+    );
     assert!(!shallow.min_rpm.in_resonance_band);
-    assert_eq!(shallow.min_rpm.lowest_resonance_free_rpm, shallow.min_rpm.min_rpm_t1);
+    assert_eq!(
+        shallow.min_rpm.lowest_resonance_free_rpm,
+        shallow.min_rpm.min_rpm_t1
+    );
 }
 
 #[test]
@@ -439,7 +696,10 @@ fn a_study_without_a_vibration_section_gets_table_8() {
     // Table 8: γ_DC = 5, γ_DP = 0.5 lbf·ft·s/ft; M_θ = 1.554e8 lbf·ft·s²; k_θ = 250,000 ft·lbf/rad
     assert!((s.damping.damping_n_s[0] - 5.0 * N_PER_LBF).abs() < 1e-12);
     assert!((s.damping.damping_n_s[1] - 0.5 * N_PER_LBF).abs() < 1e-12);
-    let (_, full) = run(&load(Source::Default, &[]).unwrap(), VibrationOptions::default());
+    let (_, full) = run(
+        &load(Source::Default, &[]).unwrap(),
+        VibrationOptions::default(),
+    );
     assert_eq!(r.modes.len(), full.modes.len());
     for (a, b) in r.modes.iter().zip(&full.modes) {
         assert!((a.rpm - b.rpm).abs() < 1e-9);
@@ -450,7 +710,10 @@ fn a_study_without_a_vibration_section_gets_table_8() {
 #[test]
 fn damping_units_are_converted_not_scaled_by_144() {
     // 5 lbf·ft·s/ft = 5 lbf·s = 22.241 N·s; in N·m·s/m the same value.
-    let study = thesis_study("10000 ft", &["vibration.damping=[(\"DC\", \"22.2411 N*m*s/m\"), (\"DP\", \"0.5 lbf*ft*s/ft\")]"]);
+    let study = thesis_study(
+        "10000 ft",
+        &["vibration.damping=[(\"DC\", \"22.2411 N*m*s/m\"), (\"DP\", \"0.5 lbf*ft*s/ft\")]"],
+    );
     let s = settings(&study).unwrap();
     assert!((s.damping.damping_n_s[0] - 22.2411).abs() < 1e-9);
     assert!((s.damping.damping_n_s[0] / (5.0 * N_PER_LBF) - 1.0).abs() < 1e-5);
@@ -461,19 +724,38 @@ fn damping_units_are_converted_not_scaled_by_144() {
     let jg_si = j2_in4 * M_PER_IN.powi(4) * 11.2e6 * PA_PER_PSI;
     let si = 0.5 * N_PER_LBF * w / jg_si; // [1/m²]
     let si_per_ft2 = si * M_PER_FT * M_PER_FT;
-    assert!((si_per_ft2 / script - 144.0).abs() < 1e-9, "{}", si_per_ft2 / script);
+    assert!(
+        (si_per_ft2 / script - 144.0).abs() < 1e-9,
+        "{}",
+        si_per_ft2 / script
+    );
 }
 
 // ---------------------------------------------------------------- CLI
 
 fn stickslip(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_stickslip")).args(args).output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).to_string(), String::from_utf8_lossy(&out.stderr).to_string())
+    let out = Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+        String::from_utf8_lossy(&out.stderr).to_string(),
+    )
 }
 
 #[test]
 fn cli_json_has_the_stable_keys() {
-    let (code, out, err) = stickslip(&["vibration", "--json", "--response", "--set", "well.total_depth=\"10000 ft\"", "--set", "vibration.shear_wave_speed=\"10400 ft/s\""]);
+    let (code, out, err) = stickslip(&[
+        "vibration",
+        "--json",
+        "--response",
+        "--set",
+        "well.total_depth=\"10000 ft\"",
+        "--set",
+        "vibration.shear_wave_speed=\"10400 ft/s\"",
+    ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let modes = v["modes"].as_array().unwrap();
@@ -500,13 +782,29 @@ fn cli_human_output_and_csv() {
     let csv = dir.join("response.csv");
     let (code, out, err) = stickslip(&["vibration", "--response", "--csv", csv.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("Natural frequencies") && out.contains("Resonance-free RPM") && out.contains("Rig mode 1"), "{out}");
+    assert!(
+        out.contains("Natural frequencies")
+            && out.contains("Resonance-free RPM")
+            && out.contains("Rig mode 1"),
+        "{out}"
+    );
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next().unwrap(), "rpm,\"undamped\",\"Table 8\",\"Table 8 as the thesis ran it (1/144)\"");
+    assert_eq!(
+        lines.next().unwrap(),
+        "rpm,\"undamped\",\"Table 8\",\"Table 8 as the thesis ran it (1/144)\""
+    );
     assert_eq!(text.lines().count(), 302);
     let shape_csv = dir.join("shape.csv");
-    let (code, out, err) = stickslip(&["vibration", "--units", "si", "--shape", "125rpm", "--csv", shape_csv.to_str().unwrap()]);
+    let (code, out, err) = stickslip(&[
+        "vibration",
+        "--units",
+        "si",
+        "--shape",
+        "125rpm",
+        "--csv",
+        shape_csv.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("at 125 RPM"), "{out}");
     let text = std::fs::read_to_string(&shape_csv).unwrap();
@@ -517,10 +815,22 @@ fn cli_human_output_and_csv() {
 
 /// A bad input: exit code 1, a message naming `needle`, and no CSV written.
 fn rejects(sets: &[&str], extra: &[&str], needles: &[&str]) {
-    let table = if extra.iter().any(|a| a.starts_with("--shape")) { "" } else { "--response" };
-    let dir = std::env::temp_dir().join(format!("stickslip-vibration-bad-{}-{}", std::process::id(), needles[0].len() + sets.len() * 7 + extra.len()));
+    let table = if extra.iter().any(|a| a.starts_with("--shape")) {
+        ""
+    } else {
+        "--response"
+    };
+    let dir = std::env::temp_dir().join(format!(
+        "stickslip-vibration-bad-{}-{}",
+        std::process::id(),
+        needles[0].len() + sets.len() * 7 + extra.len()
+    ));
     let csv = dir.join("out.csv");
-    let mut args = vec!["vibration".to_string(), "--csv".to_string(), csv.to_string_lossy().to_string()];
+    let mut args = vec![
+        "vibration".to_string(),
+        "--csv".to_string(),
+        csv.to_string_lossy().to_string(),
+    ];
     if !table.is_empty() {
         args.push(table.to_string());
     }
@@ -541,25 +851,106 @@ fn rejects(sets: &[&str], extra: &[&str], needles: &[&str]) {
 
 #[test]
 fn bad_inputs_are_clear_errors() {
-    rejects(&["vibration.excitations_per_rotation=0"], &[], &["vibration.excitations_per_rotation", "0", "greater than zero"]);
-    rejects(&["vibration.excitations_per_rotation=-0.25"], &[], &["vibration.excitations_per_rotation", "-0.25"]);
-    rejects(&["vibration.damping=[(\"DC\", \"-5 lbf*ft*s/ft\")]"], &[], &["vibration.damping.0.1", "-5 lbf*ft*s/ft", "negative"]);
-    rejects(&["vibration.damping=[(\"BHA\", \"5 lbf*ft*s/ft\")]"], &[], &["vibration.damping.0.0", "BHA", "DC, DP"]);
-    rejects(&["vibration.damping=[(\"DC\", \"5 lbf*s/ft\")]"], &[], &["vibration.damping.0.1", "torsional damping"]);
-    rejects(&["vibration.rpm_max=0"], &[], &["vibration.rpm_max", "empty or reversed"]);
-    rejects(&["vibration.rpm_min=200", "vibration.rpm_max=100"], &[], &["vibration.rpm_max", "100", "empty or reversed"]);
+    rejects(
+        &["vibration.excitations_per_rotation=0"],
+        &[],
+        &[
+            "vibration.excitations_per_rotation",
+            "0",
+            "greater than zero",
+        ],
+    );
+    rejects(
+        &["vibration.excitations_per_rotation=-0.25"],
+        &[],
+        &["vibration.excitations_per_rotation", "-0.25"],
+    );
+    rejects(
+        &["vibration.damping=[(\"DC\", \"-5 lbf*ft*s/ft\")]"],
+        &[],
+        &["vibration.damping.0.1", "-5 lbf*ft*s/ft", "negative"],
+    );
+    rejects(
+        &["vibration.damping=[(\"BHA\", \"5 lbf*ft*s/ft\")]"],
+        &[],
+        &["vibration.damping.0.0", "BHA", "DC, DP"],
+    );
+    rejects(
+        &["vibration.damping=[(\"DC\", \"5 lbf*s/ft\")]"],
+        &[],
+        &["vibration.damping.0.1", "torsional damping"],
+    );
+    rejects(
+        &["vibration.rpm_max=0"],
+        &[],
+        &["vibration.rpm_max", "empty or reversed"],
+    );
+    rejects(
+        &["vibration.rpm_min=200", "vibration.rpm_max=100"],
+        &[],
+        &["vibration.rpm_max", "100", "empty or reversed"],
+    );
     rejects(&["vibration.rpm_step=0"], &[], &["vibration.rpm_step"]);
-    rejects(&["string.0.length=\"0 ft\""], &[], &["string.0.length", "0 ft", "greater than zero"]);
-    rejects(&["vibration.top_inertia=\"-1.554e8 lbf*ft*s^2\""], &[], &["vibration.top_inertia", "negative"]);
-    rejects(&["vibration.top_stiffness=\"-250000 ft*lbf/rad\""], &[], &["vibration.top_stiffness", "negative"]);
-    rejects(&["vibration.top_stiffness=\"250000 ft*lbf\"", "vibration.top_inertia=\"1 kg\""], &[], &["vibration.top_inertia", "rotational inertia"]);
-    rejects(&["vibration.bit=FreeWithBhaInertia", "vibration.top_stiffness=\"0 ft*lbf/rad\""], &[], &["vibration.top_stiffness", "free bit"]);
-    rejects(&["vibration.bha_inertia=\"40 kg*m^2\""], &[], &["vibration.bha_inertia", "FreeWithBhaInertia"]);
-    rejects(&["vibration.bit=FreeWithBhaInertia", "vibration.bha_inertia=\"-40 kg*m^2\""], &[], &["vibration.bha_inertia", "negative"]);
-    rejects(&["vibration.resonance_margin=1.5"], &[], &["vibration.resonance_margin", "1.5"]);
+    rejects(
+        &["string.0.length=\"0 ft\""],
+        &[],
+        &["string.0.length", "0 ft", "greater than zero"],
+    );
+    rejects(
+        &["vibration.top_inertia=\"-1.554e8 lbf*ft*s^2\""],
+        &[],
+        &["vibration.top_inertia", "negative"],
+    );
+    rejects(
+        &["vibration.top_stiffness=\"-250000 ft*lbf/rad\""],
+        &[],
+        &["vibration.top_stiffness", "negative"],
+    );
+    rejects(
+        &[
+            "vibration.top_stiffness=\"250000 ft*lbf\"",
+            "vibration.top_inertia=\"1 kg\"",
+        ],
+        &[],
+        &["vibration.top_inertia", "rotational inertia"],
+    );
+    rejects(
+        &[
+            "vibration.bit=FreeWithBhaInertia",
+            "vibration.top_stiffness=\"0 ft*lbf/rad\"",
+        ],
+        &[],
+        &["vibration.top_stiffness", "free bit"],
+    );
+    rejects(
+        &["vibration.bha_inertia=\"40 kg*m^2\""],
+        &[],
+        &["vibration.bha_inertia", "FreeWithBhaInertia"],
+    );
+    rejects(
+        &[
+            "vibration.bit=FreeWithBhaInertia",
+            "vibration.bha_inertia=\"-40 kg*m^2\"",
+        ],
+        &[],
+        &["vibration.bha_inertia", "negative"],
+    );
+    rejects(
+        &["vibration.resonance_margin=1.5"],
+        &[],
+        &["vibration.resonance_margin", "1.5"],
+    );
     rejects(&["vibration.points=1"], &[], &["vibration.points"]);
-    rejects(&["vibration.shear_wave_speed=\"0 ft/s\""], &[], &["vibration.shear_wave_speed", "greater than zero"]);
-    rejects(&["vibration.response_cases=[]"], &[], &["vibration.response_cases"]);
+    rejects(
+        &["vibration.shear_wave_speed=\"0 ft/s\""],
+        &[],
+        &["vibration.shear_wave_speed", "greater than zero"],
+    );
+    rejects(
+        &["vibration.response_cases=[]"],
+        &[],
+        &["vibration.response_cases"],
+    );
     rejects(&["vibration.wobble=3"], &[], &["wobble"]);
     rejects(&[], &["--shape=-5rpm"], &["--shape", "zero or more"]);
     rejects(&[], &["--shape", "fast"], &["--shape"]);
@@ -572,15 +963,74 @@ fn bad_inputs_are_clear_errors() {
 
 #[test]
 fn the_model_rejects_bad_strings() {
-    let section = |length: f64, damping: f64| TorsionalSection { name: "DP".into(), length, torsional_rigidity: 1.0e6, damping };
-    let rig = TopCondition::Rig { inertia: 1.0, stiffness: 1.0 };
-    assert!(TorsionalString::new(vec![], 3000.0, rig, BitCondition::Prescribed).unwrap_err().contains("no sections"));
-    assert!(TorsionalString::new(vec![section(0.0, 0.0)], 3000.0, rig, BitCondition::Prescribed).unwrap_err().contains("length 0 m"));
-    assert!(TorsionalString::new(vec![section(100.0, -1.0)], 3000.0, rig, BitCondition::Prescribed).unwrap_err().contains("damping -1"));
-    assert!(TorsionalString::new(vec![section(100.0, 0.0)], 0.0, rig, BitCondition::Prescribed).unwrap_err().contains("shear-wave speed"));
-    assert!(TorsionalString::new(vec![section(100.0, 0.0)], 3000.0, TopCondition::Rig { inertia: -1.0, stiffness: 1.0 }, BitCondition::Prescribed).unwrap_err().contains("top inertia"));
-    assert!(TorsionalString::new(vec![section(100.0, 0.0)], 3000.0, TopCondition::Rig { inertia: 1.0, stiffness: -1.0 }, BitCondition::Prescribed).unwrap_err().contains("top stiffness"));
-    let ok = TorsionalString::new(vec![section(100.0, 0.0)], 3000.0, rig, BitCondition::Prescribed).unwrap();
+    let section = |length: f64, damping: f64| TorsionalSection {
+        name: "DP".into(),
+        length,
+        torsional_rigidity: 1.0e6,
+        damping,
+    };
+    let rig = TopCondition::Rig {
+        inertia: 1.0,
+        stiffness: 1.0,
+    };
+    assert!(
+        TorsionalString::new(vec![], 3000.0, rig, BitCondition::Prescribed)
+            .unwrap_err()
+            .contains("no sections")
+    );
+    assert!(TorsionalString::new(
+        vec![section(0.0, 0.0)],
+        3000.0,
+        rig,
+        BitCondition::Prescribed
+    )
+    .unwrap_err()
+    .contains("length 0 m"));
+    assert!(TorsionalString::new(
+        vec![section(100.0, -1.0)],
+        3000.0,
+        rig,
+        BitCondition::Prescribed
+    )
+    .unwrap_err()
+    .contains("damping -1"));
+    assert!(TorsionalString::new(
+        vec![section(100.0, 0.0)],
+        0.0,
+        rig,
+        BitCondition::Prescribed
+    )
+    .unwrap_err()
+    .contains("shear-wave speed"));
+    assert!(TorsionalString::new(
+        vec![section(100.0, 0.0)],
+        3000.0,
+        TopCondition::Rig {
+            inertia: -1.0,
+            stiffness: 1.0
+        },
+        BitCondition::Prescribed
+    )
+    .unwrap_err()
+    .contains("top inertia"));
+    assert!(TorsionalString::new(
+        vec![section(100.0, 0.0)],
+        3000.0,
+        TopCondition::Rig {
+            inertia: 1.0,
+            stiffness: -1.0
+        },
+        BitCondition::Prescribed
+    )
+    .unwrap_err()
+    .contains("top stiffness"));
+    let ok = TorsionalString::new(
+        vec![section(100.0, 0.0)],
+        3000.0,
+        rig,
+        BitCondition::Prescribed,
+    )
+    .unwrap();
     assert!(ok.forced_response(-1.0).is_err());
     assert!(ok.with_damping(&[1.0, 2.0]).is_err());
 }

@@ -10,9 +10,11 @@ use clap::Args;
 use super::output::{write_atomic, Table};
 use super::{to_json, CliError, StudyArgs, UnitSystem};
 use crate::input::Study;
-use crate::mechanics::vibration::study::{analyse, settings, VibrationOptions, VibrationResult, VibrationSettings};
+use crate::mechanics::vibration::study::{
+    analyse, settings, VibrationOptions, VibrationResult, VibrationSettings,
+};
 use crate::mechanics::vibration::{BitCondition, TopCondition};
-use crate::units::{display, parse_quantity, Kind, NM_PER_FTLBF, N_PER_LBF, M_PER_FT};
+use crate::units::{display, parse_quantity, Kind, M_PER_FT, NM_PER_FTLBF, N_PER_LBF};
 
 #[derive(Args, Debug)]
 pub struct VibrationArgs {
@@ -38,25 +40,44 @@ pub struct VibrationArgs {
 fn parse_rpm(text: &str) -> Result<f64, CliError> {
     let bad = |m: String| CliError::Study(format!("--shape {text}: {m}"));
     let trimmed = text.trim();
-    let number = trimmed.strip_suffix("rpm").or_else(|| trimmed.strip_suffix("RPM")).unwrap_or(trimmed).trim();
+    let number = trimmed
+        .strip_suffix("rpm")
+        .or_else(|| trimmed.strip_suffix("RPM"))
+        .unwrap_or(trimmed)
+        .trim();
     let rpm = match number.parse::<f64>() {
         Ok(v) => v,
-        Err(_) => parse_quantity(text, Kind::RotationalSpeed).map_err(|e| bad(e.to_string()))? * 60.0 / (2.0 * std::f64::consts::PI),
+        Err(_) => {
+            parse_quantity(text, Kind::RotationalSpeed).map_err(|e| bad(e.to_string()))? * 60.0
+                / (2.0 * std::f64::consts::PI)
+        }
     };
     if !(rpm.is_finite() && rpm >= 0.0) {
-        return Err(bad("expected a rotational speed of zero or more, e.g. 125rpm".into()));
+        return Err(bad(
+            "expected a rotational speed of zero or more, e.g. 125rpm".into(),
+        ));
     }
     Ok(rpm)
 }
 
 pub fn run_vibration(args: &VibrationArgs, units: UnitSystem) -> Result<(), CliError> {
     if args.csv.is_some() && args.response == args.shape.is_some() {
-        return Err(CliError::Study("--csv writes one table: give it with either --response or --shape".into()));
+        return Err(CliError::Study(
+            "--csv writes one table: give it with either --response or --shape".into(),
+        ));
     }
     let shape_rpm = args.shape.as_deref().map(parse_rpm).transpose()?;
     let study = args.study.load()?;
     let settings = settings(&study)?;
-    let result = analyse(&study, &settings, VibrationOptions { response: args.response, shape_rpm }).map_err(CliError::Study)?;
+    let result = analyse(
+        &study,
+        &settings,
+        VibrationOptions {
+            response: args.response,
+            shape_rpm,
+        },
+    )
+    .map_err(CliError::Study)?;
     if let Some(path) = &args.csv {
         write_atomic(path, csv(&result).as_bytes())?;
     }
@@ -77,7 +98,10 @@ pub fn csv(r: &VibrationResult) -> String {
         let _ = writeln!(out, "rpm,{}", names.join(","));
         if let Some(first) = curves.first() {
             for (k, rpm) in first.rpm.iter().enumerate() {
-                let cells: Vec<String> = curves.iter().map(|c| format!("{}", c.max_amplitude[k])).collect();
+                let cells: Vec<String> = curves
+                    .iter()
+                    .map(|c| format!("{}", c.max_amplitude[k]))
+                    .collect();
                 let _ = writeln!(out, "{rpm},{}", cells.join(","));
             }
         }
@@ -86,7 +110,10 @@ pub fn csv(r: &VibrationResult) -> String {
         let _ = writeln!(out, "x_m,{}", names.join(","));
         if let Some(first) = curves.first() {
             for (k, x) in first.x_m.iter().enumerate() {
-                let cells: Vec<String> = curves.iter().map(|c| format!("{}", c.amplitude[k])).collect();
+                let cells: Vec<String> = curves
+                    .iter()
+                    .map(|c| format!("{}", c.amplitude[k]))
+                    .collect();
                 let _ = writeln!(out, "{x},{}", cells.join(","));
             }
         }
@@ -102,8 +129,16 @@ fn length(v: f64, units: UnitSystem) -> String {
 }
 
 /// The human summary.
-pub fn render(study: &Study, settings: &VibrationSettings, r: &VibrationResult, units: UnitSystem) -> String {
-    let mut out = format!("{} — torsional vibration (chapter 6)\n({})\n", study.name, study.origin);
+pub fn render(
+    study: &Study,
+    settings: &VibrationSettings,
+    r: &VibrationResult,
+    units: UnitSystem,
+) -> String {
+    let mut out = format!(
+        "{} — torsional vibration (chapter 6)\n({})\n",
+        study.name, study.origin
+    );
     let damping = |g: f64| match units {
         UnitSystem::Oilfield => format!("{:.4} lbf·ft·s/ft", g / N_PER_LBF),
         UnitSystem::Si => format!("{g:.3} N·s"),
@@ -114,13 +149,27 @@ pub fn render(study: &Study, settings: &VibrationSettings, r: &VibrationResult, 
             UnitSystem::Oilfield => format!("{:.1} in⁴", s.polar_moment_m4 / 0.0254f64.powi(4)),
             UnitSystem::Si => format!("{:.3e} m⁴", s.polar_moment_m4),
         };
-        t.row([s.name.clone(), length(s.length_m, units), j, format!("{:.4e} N·m²", s.torsional_rigidity_n_m2), damping(s.damping_n_s)]);
+        t.row([
+            s.name.clone(),
+            length(s.length_m, units),
+            j,
+            format!("{:.4e} N·m²", s.torsional_rigidity_n_m2),
+            damping(s.damping_n_s),
+        ]);
     }
     out.push('\n');
     out.push_str(&t.render());
     let c = match units {
-        UnitSystem::Oilfield => format!("{:.0} ft/s ({:.1} m/s)", r.shear_wave_speed_m_s / M_PER_FT, r.shear_wave_speed_m_s),
-        UnitSystem::Si => format!("{:.1} m/s ({:.0} ft/s)", r.shear_wave_speed_m_s, r.shear_wave_speed_m_s / M_PER_FT),
+        UnitSystem::Oilfield => format!(
+            "{:.0} ft/s ({:.1} m/s)",
+            r.shear_wave_speed_m_s / M_PER_FT,
+            r.shear_wave_speed_m_s
+        ),
+        UnitSystem::Si => format!(
+            "{:.1} m/s ({:.0} ft/s)",
+            r.shear_wave_speed_m_s,
+            r.shear_wave_speed_m_s / M_PER_FT
+        ),
     };
     let top = match r.top {
         TopCondition::Fixed => "fixed (θ = 0)".to_string(),
@@ -130,19 +179,44 @@ pub fn render(study: &Study, settings: &VibrationSettings, r: &VibrationResult, 
     };
     let bit = match r.bit {
         BitCondition::Prescribed => "prescribed θ₀ sin ωt (eq. 6.39)".to_string(),
-        BitCondition::FreeWithBhaInertia { inertia } => format!("free, lumped BHA inertia {inertia:.3} kg·m² (driven by a bit torque in --response)"),
+        BitCondition::FreeWithBhaInertia { inertia } => format!(
+            "free, lumped BHA inertia {inertia:.3} kg·m² (driven by a bit torque in --response)"
+        ),
     };
-    let _ = writeln!(out, "c_s = {c} [{}], f_e = {} excitations per rotation\nBit: {bit}\nTop: {top}\n", r.shear_wave_speed_source, r.excitations_per_rotation);
+    let _ = writeln!(
+        out,
+        "c_s = {c} [{}], f_e = {} excitations per rotation\nBit: {bit}\nTop: {top}\n",
+        r.shear_wave_speed_source, r.excitations_per_rotation
+    );
 
-    let _ = writeln!(out, "Natural frequencies up to {} RPM (undamped, roots to 1e-13 relative):", r.rpm_max);
-    let mut t = Table::new(["Mode", "Frequency", "RPM", "Analytic RPM", "Dominant section"]);
-    for (m, a) in r.modes.iter().zip(r.analytic_rpm.iter().map(Some).chain(std::iter::repeat(None))) {
+    let _ = writeln!(
+        out,
+        "Natural frequencies up to {} RPM (undamped, roots to 1e-13 relative):",
+        r.rpm_max
+    );
+    let mut t = Table::new([
+        "Mode",
+        "Frequency",
+        "RPM",
+        "Analytic RPM",
+        "Dominant section",
+    ]);
+    for (m, a) in r.modes.iter().zip(
+        r.analytic_rpm
+            .iter()
+            .map(Some)
+            .chain(std::iter::repeat(None)),
+    ) {
         t.row([
             m.mode.to_string(),
             format!("{:.4} Hz", m.frequency_hz),
             format!("{:.1}", m.rpm),
             a.map(|v| format!("{v:.1}")).unwrap_or_default(),
-            format!("{} ({:.1} % of the energy)", m.dominant_section, 100.0 * m.dominant_energy_share),
+            format!(
+                "{} ({:.1} % of the energy)",
+                m.dominant_section,
+                100.0 * m.dominant_energy_share
+            ),
         ]);
     }
     if r.modes.is_empty() {
@@ -154,9 +228,36 @@ pub fn render(study: &Study, settings: &VibrationSettings, r: &VibrationResult, 
     for m in &r.rig_modes {
         let _ = writeln!(out, "Rig mode {}: {:.4} Hz = {:.2} RPM — the rig's inertia on its stiffness, not a string resonance.", m.mode, m.frequency_hz, m.rpm);
     }
-    let band = |b: &crate::mechanics::vibration::study::RpmBand| format!("{:.1}–{:.1}", b.from_rpm, b.to_rpm);
-    let _ = writeln!(out, "\nResonance bands (mode ±{:.0} %): {}", 100.0 * r.resonance_margin, if r.resonance_bands.is_empty() { "none".into() } else { r.resonance_bands.iter().map(band).collect::<Vec<_>>().join(", ") });
-    let _ = writeln!(out, "Resonance-free RPM: {}", if r.resonance_free_bands.is_empty() { "none".into() } else { r.resonance_free_bands.iter().map(band).collect::<Vec<_>>().join(", ") });
+    let band = |b: &crate::mechanics::vibration::study::RpmBand| {
+        format!("{:.1}–{:.1}", b.from_rpm, b.to_rpm)
+    };
+    let _ = writeln!(
+        out,
+        "\nResonance bands (mode ±{:.0} %): {}",
+        100.0 * r.resonance_margin,
+        if r.resonance_bands.is_empty() {
+            "none".into()
+        } else {
+            r.resonance_bands
+                .iter()
+                .map(band)
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+    );
+    let _ = writeln!(
+        out,
+        "Resonance-free RPM: {}",
+        if r.resonance_free_bands.is_empty() {
+            "none".into()
+        } else {
+            r.resonance_free_bands
+                .iter()
+                .map(band)
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+    );
     match r.min_rpm.min_rpm_t1 {
         None => out.push_str("Minimum RPM against axial stick-slip (T1): no limit.\n"),
         Some(rpm) => {
@@ -169,28 +270,53 @@ pub fn render(study: &Study, settings: &VibrationSettings, r: &VibrationResult, 
             } else {
                 "outside every resonance band".to_string()
             };
-            let _ = writeln!(out, "Minimum RPM against axial stick-slip (T1, chapter 5): {rpm:.1} RPM — {verdict}.");
+            let _ = writeln!(
+                out,
+                "Minimum RPM against axial stick-slip (T1, chapter 5): {rpm:.1} RPM — {verdict}."
+            );
         }
     }
 
     if let Some(curves) = &r.response {
         let _ = writeln!(out, "\nFrequency response, {}–{} RPM every {} RPM, {} points along the string (max |θ(x)|/θ₀, the envelope):", settings.rpm_min, settings.rpm_max, settings.rpm_step, settings.points);
-        let mut t = Table::new(["Damping case", "γ per section", "Largest", "at RPM", "Local maxima (RPM: amplitude)"]);
+        let mut t = Table::new([
+            "Damping case",
+            "γ per section",
+            "Largest",
+            "at RPM",
+            "Local maxima (RPM: amplitude)",
+        ]);
         for c in curves {
-            let (k, peak) = c.max_amplitude.iter().enumerate().fold((0, f64::MIN), |b, (k, &v)| if v > b.1 { (k, v) } else { b });
+            let (k, peak) = c
+                .max_amplitude
+                .iter()
+                .enumerate()
+                .fold((0, f64::MIN), |b, (k, &v)| if v > b.1 { (k, v) } else { b });
             let mut maxima = Vec::new();
             for k in 1..c.max_amplitude.len().saturating_sub(1) {
-                let (a, b, d) = (c.max_amplitude[k - 1], c.max_amplitude[k], c.max_amplitude[k + 1]);
+                let (a, b, d) = (
+                    c.max_amplitude[k - 1],
+                    c.max_amplitude[k],
+                    c.max_amplitude[k + 1],
+                );
                 if b > a && b >= d && b > 1.0 + 1e-9 {
                     maxima.push(format!("{:.0}: {:.2}", c.rpm[k], b));
                 }
             }
             t.row([
                 c.case.clone(),
-                c.damping_n_s.iter().map(|&g| damping(g)).collect::<Vec<_>>().join(", "),
+                c.damping_n_s
+                    .iter()
+                    .map(|&g| damping(g))
+                    .collect::<Vec<_>>()
+                    .join(", "),
                 format!("{peak:.2}"),
-                format!("{:.0}", c.rpm[k]),
-                if maxima.is_empty() { "none".into() } else { maxima.join(", ") },
+                if peak > 1.0 + 1e-6 { format!("{:.0}", c.rpm[k]) } else { "— (the bit)".into() },
+                if maxima.is_empty() {
+                    "none".into()
+                } else {
+                    maxima.join(", ")
+                },
             ]);
         }
         out.push_str(&t.render());
@@ -198,7 +324,10 @@ pub fn render(study: &Study, settings: &VibrationSettings, r: &VibrationResult, 
     }
     if let Some(curves) = &r.shape {
         let rpm = curves.first().map(|c| c.rpm).unwrap_or(0.0);
-        let _ = writeln!(out, "\nAmplitude along the string at {rpm} RPM (|θ(x)|/θ₀, envelope):");
+        let _ = writeln!(
+            out,
+            "\nAmplitude along the string at {rpm} RPM (|θ(x)|/θ₀, envelope):"
+        );
         let mut header = vec!["From bit".to_string()];
         header.extend(curves.iter().map(|c| c.case.clone()));
         let mut t = Table::new(header);
@@ -212,8 +341,14 @@ pub fn render(study: &Study, settings: &VibrationSettings, r: &VibrationResult, 
             }
         }
         out.push_str(&t.render());
-        let worst = curves.iter().map(|c| c.max_boundary_residual).fold(0.0, f64::max);
-        let _ = writeln!(out, "Largest boundary-condition residual: {worst:.1e} (relative).");
+        let worst = curves
+            .iter()
+            .map(|c| c.max_boundary_residual)
+            .fold(0.0, f64::max);
+        let _ = writeln!(
+            out,
+            "Largest boundary-condition residual: {worst:.1e} (relative)."
+        );
     }
     for n in &r.notes {
         let _ = writeln!(out, "Note: {n}.");

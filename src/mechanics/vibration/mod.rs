@@ -85,19 +85,34 @@ pub fn rpm_of(angular_frequency: f64, excitations_per_rotation: f64) -> f64 {
 
 /// Eq. 6.61: RPM of the n-th standing wave of a uniform string of length `length` [m] fixed
 /// at both ends, f = n c / (2 L), at f_e excitations per rotation. `shear_wave_speed` [m/s].
-pub fn analytic_rpm_fixed_fixed(mode: usize, shear_wave_speed: f64, length: f64, excitations_per_rotation: f64) -> f64 {
+pub fn analytic_rpm_fixed_fixed(
+    mode: usize,
+    shear_wave_speed: f64,
+    length: f64,
+    excitations_per_rotation: f64,
+) -> f64 {
     mode as f64 * shear_wave_speed / (2.0 * length) * 60.0 / excitations_per_rotation
 }
 
 /// The free–fixed counterpart of eq. 6.61 (free bit, fixed top): f = (2n − 1) c / (4 L)
 /// (quarter-wave resonator). Same units as [`analytic_rpm_fixed_fixed`].
-pub fn analytic_rpm_free_fixed(mode: usize, shear_wave_speed: f64, length: f64, excitations_per_rotation: f64) -> f64 {
+pub fn analytic_rpm_free_fixed(
+    mode: usize,
+    shear_wave_speed: f64,
+    length: f64,
+    excitations_per_rotation: f64,
+) -> f64 {
     (2.0 * mode as f64 - 1.0) * shear_wave_speed / (4.0 * length) * 60.0 / excitations_per_rotation
 }
 
 /// η of eq. 6.47 for angular frequency ω [rad/s], c [m/s], γ [N·s] and J·G [N·m²]: the root
 /// of η² = ω²/c² − iγω/(JG) with Re η ≥ 0 and Im η ≤ 0, so e^{−iηs} decays with s.
-pub fn wavenumber(angular_frequency: f64, shear_wave_speed: f64, damping: f64, torsional_rigidity: f64) -> C64 {
+pub fn wavenumber(
+    angular_frequency: f64,
+    shear_wave_speed: f64,
+    damping: f64,
+    torsional_rigidity: f64,
+) -> C64 {
     let k = angular_frequency / shear_wave_speed;
     let eta2 = C64::new(k * k, -damping * angular_frequency / torsional_rigidity);
     eta2.sqrt()
@@ -132,9 +147,23 @@ struct SectionWave {
 
 impl SectionWave {
     fn new(angular_frequency: f64, c: f64, section: &TorsionalSection) -> Self {
-        let eta = wavenumber(angular_frequency, c, section.damping, section.torsional_rigidity);
-        let basis = if -eta.im * section.length > 1.0 { Basis::Travelling } else { Basis::Standing };
-        SectionWave { eta, length: section.length, rigidity: section.torsional_rigidity, basis }
+        let eta = wavenumber(
+            angular_frequency,
+            c,
+            section.damping,
+            section.torsional_rigidity,
+        );
+        let basis = if -eta.im * section.length > 1.0 {
+            Basis::Travelling
+        } else {
+            Basis::Standing
+        };
+        SectionWave {
+            eta,
+            length: section.length,
+            rigidity: section.torsional_rigidity,
+            basis,
+        }
     }
 
     /// (φ₁, φ₂, φ₁', φ₂') at local s [m]; derivatives per metre.
@@ -224,7 +253,10 @@ impl ForcedResponse {
     fn at(&self, j: usize, s: f64) -> (C64, C64) {
         let [p1, p2, d1, d2] = self.waves[j].eval(s);
         let [c1, c2] = self.coefficients[j];
-        (c1 * p1 + c2 * p2, (c1 * d1 + c2 * d2) * self.waves[j].rigidity)
+        (
+            c1 * p1 + c2 * p2,
+            (c1 * d1 + c2 * d2) * self.waves[j].rigidity,
+        )
     }
 
     /// θ̄(x) [rad] at distance x [m] from the bit (per unit excitation).
@@ -245,7 +277,10 @@ impl ForcedResponse {
         let mut out = Vec::new();
         let (theta0, torque0) = self.at(0, 0.0);
         match self.bit {
-            BitCondition::Prescribed => out.push(BoundaryResidual { condition: "bit: θ(0) = θ₀ (eq. 6.39)".into(), relative: relative(theta0, C64::new(1.0, 0.0)) }),
+            BitCondition::Prescribed => out.push(BoundaryResidual {
+                condition: "bit: θ(0) = θ₀ (eq. 6.39)".into(),
+                relative: relative(theta0, C64::new(1.0, 0.0)),
+            }),
             BitCondition::FreeWithBhaInertia { inertia } => out.push(BoundaryResidual {
                 condition: "bit: −I_b ω² θ(0) − J G θ'(0) = T_bit".into(),
                 relative: relative(-theta0 * (inertia * w * w) - torque0, C64::new(1.0, 0.0)),
@@ -254,13 +289,22 @@ impl ForcedResponse {
         for j in 0..self.waves.len() - 1 {
             let (theta_low, torque_low) = self.at(j, self.waves[j].length);
             let (theta_up, torque_up) = self.at(j + 1, 0.0);
-            out.push(BoundaryResidual { condition: format!("joint {}: angle (eq. 6.37)", j + 1), relative: relative(theta_low, theta_up) });
-            out.push(BoundaryResidual { condition: format!("joint {}: torque (eq. 6.38)", j + 1), relative: relative(torque_low, torque_up) });
+            out.push(BoundaryResidual {
+                condition: format!("joint {}: angle (eq. 6.37)", j + 1),
+                relative: relative(theta_low, theta_up),
+            });
+            out.push(BoundaryResidual {
+                condition: format!("joint {}: torque (eq. 6.38)", j + 1),
+                relative: relative(torque_low, torque_up),
+            });
         }
         let n = self.waves.len() - 1;
         let (theta_top, torque_top) = self.at(n, self.waves[n].length);
         match self.top {
-            TopCondition::Fixed => out.push(BoundaryResidual { condition: "top: θ(L) = 0".into(), relative: theta_top.norm() / (theta0.norm().max(1e-300)) }),
+            TopCondition::Fixed => out.push(BoundaryResidual {
+                condition: "top: θ(L) = 0".into(),
+                relative: theta_top.norm() / (theta0.norm().max(1e-300)),
+            }),
             TopCondition::Rig { inertia, stiffness } => out.push(BoundaryResidual {
                 condition: "top: (k − M ω²) θ(L) + J G θ'(L) = 0 (eq. 6.36)".into(),
                 relative: relative(theta_top * (stiffness - inertia * w * w), -torque_top),
@@ -271,7 +315,10 @@ impl ForcedResponse {
 
     /// The largest relative residual of [`Self::residuals`].
     pub fn max_residual(&self) -> f64 {
-        self.residuals().iter().map(|r| r.relative).fold(0.0, f64::max)
+        self.residuals()
+            .iter()
+            .map(|r| r.relative)
+            .fold(0.0, f64::max)
     }
 
     /// |θ̄(x)| / θ_ref at `points` ≥ 2 evenly spaced points from the bit (x = 0) to the top
@@ -346,7 +393,11 @@ impl ForcedResponse {
                 None => {
                     for n in 0..count {
                         let x = (first + n) as f64 * dx;
-                        visit(x, self.at(j, (x - self.bottoms[j]).clamp(0.0, self.waves[j].length)).0);
+                        visit(
+                            x,
+                            self.at(j, (x - self.bottoms[j]).clamp(0.0, self.waves[j].length))
+                                .0,
+                        );
                     }
                 }
             }
@@ -372,35 +423,54 @@ pub struct NaturalMode {
 impl TorsionalString {
     /// A checked string: at least one section; every length, rigidity and c finite and > 0;
     /// damping, inertias and stiffness finite and ≥ 0; a free bit needs a top that holds.
-    pub fn new(sections: Vec<TorsionalSection>, shear_wave_speed: f64, top: TopCondition, bit: BitCondition) -> Result<Self, String> {
+    pub fn new(
+        sections: Vec<TorsionalSection>,
+        shear_wave_speed: f64,
+        top: TopCondition,
+        bit: BitCondition,
+    ) -> Result<Self, String> {
         if sections.is_empty() {
             return Err("the string has no sections".into());
         }
         for s in &sections {
             if !(s.length.is_finite() && s.length > 0.0) {
-                return Err(format!("section `{}` has length {} m: expected a length greater than zero", s.name, s.length));
+                return Err(format!(
+                    "section `{}` has length {} m: expected a length greater than zero",
+                    s.name, s.length
+                ));
             }
             if !(s.torsional_rigidity.is_finite() && s.torsional_rigidity > 0.0) {
                 return Err(format!("section `{}` has torsional rigidity J·G = {} N·m²: expected a value greater than zero", s.name, s.torsional_rigidity));
             }
             if !(s.damping.is_finite() && s.damping >= 0.0) {
-                return Err(format!("section `{}` has damping {} N·s: expected zero or more", s.name, s.damping));
+                return Err(format!(
+                    "section `{}` has damping {} N·s: expected zero or more",
+                    s.name, s.damping
+                ));
             }
         }
         if !(shear_wave_speed.is_finite() && shear_wave_speed > 0.0) {
-            return Err(format!("shear-wave speed {shear_wave_speed} m/s: expected a speed greater than zero"));
+            return Err(format!(
+                "shear-wave speed {shear_wave_speed} m/s: expected a speed greater than zero"
+            ));
         }
         if let TopCondition::Rig { inertia, stiffness } = top {
             if !(inertia.is_finite() && inertia >= 0.0) {
-                return Err(format!("top inertia {inertia} kg·m²: expected zero or more"));
+                return Err(format!(
+                    "top inertia {inertia} kg·m²: expected zero or more"
+                ));
             }
             if !(stiffness.is_finite() && stiffness >= 0.0) {
-                return Err(format!("top stiffness {stiffness} N·m/rad: expected zero or more"));
+                return Err(format!(
+                    "top stiffness {stiffness} N·m/rad: expected zero or more"
+                ));
             }
         }
         if let BitCondition::FreeWithBhaInertia { inertia } = bit {
             if !(inertia.is_finite() && inertia >= 0.0) {
-                return Err(format!("BHA inertia {inertia} kg·m²: expected zero or more"));
+                return Err(format!(
+                    "BHA inertia {inertia} kg·m²: expected zero or more"
+                ));
             }
             if let TopCondition::Rig { stiffness, .. } = top {
                 if stiffness == 0.0 {
@@ -408,7 +478,12 @@ impl TorsionalString {
                 }
             }
         }
-        Ok(TorsionalString { sections, shear_wave_speed, top, bit })
+        Ok(TorsionalString {
+            sections,
+            shear_wave_speed,
+            top,
+            bit,
+        })
     }
 
     /// Total length L [m].
@@ -419,7 +494,11 @@ impl TorsionalString {
     /// The same string with other damping factors γ [N·s], one per section.
     pub fn with_damping(&self, damping: &[f64]) -> Result<Self, String> {
         if damping.len() != self.sections.len() {
-            return Err(format!("{} damping factors for {} sections", damping.len(), self.sections.len()));
+            return Err(format!(
+                "{} damping factors for {} sections",
+                damping.len(),
+                self.sections.len()
+            ));
         }
         let mut sections = self.sections.clone();
         for (s, &g) in sections.iter_mut().zip(damping) {
@@ -442,7 +521,11 @@ impl TorsionalString {
 
     /// Static twist [rad] under a unit torque at the bit: Σ l/(JG) + 1/k.
     fn static_compliance(&self) -> f64 {
-        let string: f64 = self.sections.iter().map(|s| s.length / s.torsional_rigidity).sum();
+        let string: f64 = self
+            .sections
+            .iter()
+            .map(|s| s.length / s.torsional_rigidity)
+            .sum();
         match self.top {
             TopCondition::Fixed => string,
             TopCondition::Rig { stiffness, .. } if stiffness > 0.0 => string + 1.0 / stiffness,
@@ -455,11 +538,17 @@ impl TorsionalString {
     /// bit condition, eqs. 6.37–6.38 at every joint and eq. 6.36 at the top.
     pub fn forced_response(&self, angular_frequency: f64) -> Result<ForcedResponse, String> {
         if !(angular_frequency.is_finite() && angular_frequency >= 0.0) {
-            return Err(format!("angular frequency {angular_frequency} rad/s: expected zero or more"));
+            return Err(format!(
+                "angular frequency {angular_frequency} rad/s: expected zero or more"
+            ));
         }
         let w = angular_frequency;
         let n = self.sections.len();
-        let waves: Vec<SectionWave> = self.sections.iter().map(|s| SectionWave::new(w, self.shear_wave_speed, s)).collect();
+        let waves: Vec<SectionWave> = self
+            .sections
+            .iter()
+            .map(|s| SectionWave::new(w, self.shear_wave_speed, s))
+            .collect();
         let size = 2 * n;
         let mut a = DMatrix::<C64>::zeros(size, size);
         let mut b = DVector::<C64>::zeros(size);
@@ -520,20 +609,39 @@ impl TorsionalString {
             }
         }
         let x = a.lu().solve(&b).ok_or_else(|| format!("the boundary conditions are singular at ω = {w} rad/s (an undamped resonance hit exactly, or a rigid-body mode)"))?;
-        if x.iter().any(|v| !v.re.is_finite() || !v.im.is_finite()) || x.iter().all(|v| *v == zero) {
-            return Err(format!("the boundary conditions are singular at ω = {w} rad/s"));
+        if x.iter().any(|v| !v.re.is_finite() || !v.im.is_finite()) || x.iter().all(|v| *v == zero)
+        {
+            return Err(format!(
+                "the boundary conditions are singular at ω = {w} rad/s"
+            ));
         }
         let coefficients = (0..n).map(|j| [x[2 * j], x[2 * j + 1]]).collect();
         let reference_amplitude = match self.bit {
             BitCondition::Prescribed => 1.0,
             BitCondition::FreeWithBhaInertia { .. } => self.static_compliance(),
         };
-        Ok(ForcedResponse { angular_frequency: w, waves, coefficients, bottoms: self.bottoms(), total_length: self.length(), reference_amplitude, top: self.top, bit: self.bit })
+        Ok(ForcedResponse {
+            angular_frequency: w,
+            waves,
+            coefficients,
+            bottoms: self.bottoms(),
+            total_length: self.length(),
+            reference_amplitude,
+            top: self.top,
+            bit: self.bit,
+        })
     }
 
     /// max over the string of |θ(x)|/θ_ref at each ω [rad/s], `points` along the string.
-    pub fn frequency_response(&self, angular_frequencies: &[f64], points: usize) -> Result<Vec<f64>, String> {
-        angular_frequencies.iter().map(|&w| Ok(self.forced_response(w)?.max_amplitude(points))).collect()
+    pub fn frequency_response(
+        &self,
+        angular_frequencies: &[f64],
+        points: usize,
+    ) -> Result<Vec<f64>, String> {
+        angular_frequencies
+            .iter()
+            .map(|&w| Ok(self.forced_response(w)?.max_amplitude(points)))
+            .collect()
     }
 
     /// Undamped state (θ, T) [rad, N·m] at each section's lower end and at the top, for the
@@ -552,9 +660,16 @@ impl TorsionalString {
             let kappa = w / self.shear_wave_speed;
             let z = kappa * s.length;
             let (sin, cos) = z.sin_cos();
-            let sin_over_kappa = if z.abs() < 1e-8 { s.length } else { sin / kappa };
+            let sin_over_kappa = if z.abs() < 1e-8 {
+                s.length
+            } else {
+                sin / kappa
+            };
             let (theta, torque) = state;
-            state = (theta * cos + torque * sin_over_kappa / s.torsional_rigidity, -s.torsional_rigidity * kappa * theta * sin + torque * cos);
+            state = (
+                theta * cos + torque * sin_over_kappa / s.torsional_rigidity,
+                -s.torsional_rigidity * kappa * theta * sin + torque * cos,
+            );
             out.push(state);
         }
         out
@@ -568,7 +683,9 @@ impl TorsionalString {
         let (theta, torque) = *self.undamped_states(w).last().unwrap_or(&(0.0, 0.0));
         match self.top {
             TopCondition::Fixed => theta,
-            TopCondition::Rig { inertia, stiffness } => (stiffness - inertia * w * w) * theta + torque,
+            TopCondition::Rig { inertia, stiffness } => {
+                (stiffness - inertia * w * w) * theta + torque
+            }
         }
     }
 
@@ -645,23 +762,44 @@ impl TorsionalString {
             .zip(&states)
             .map(|(s, &(theta, torque))| {
                 let g = s.torsional_rigidity;
-                let slope = if kappa > 0.0 { torque / (g * kappa) } else { 0.0 };
+                let slope = if kappa > 0.0 {
+                    torque / (g * kappa)
+                } else {
+                    0.0
+                };
                 0.5 * g * kappa * kappa * (theta * theta + slope * slope) * s.length
             })
             .collect();
         let total_energy: f64 = energies.iter().sum();
-        let energy_share = energies.iter().map(|e| if total_energy > 0.0 { e / total_energy } else { 0.0 }).collect();
+        let energy_share = energies
+            .iter()
+            .map(|e| {
+                if total_energy > 0.0 {
+                    e / total_energy
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         let peak = angle.iter().fold(0.0f64, |m, a| m.max(a.abs()));
         let top_share = match self.top {
             TopCondition::Fixed => 0.0,
-            TopCondition::Rig { .. } => states.last().map(|s| s.0.abs()).unwrap_or(0.0) / peak.max(f64::MIN_POSITIVE),
+            TopCondition::Rig { .. } => {
+                states.last().map(|s| s.0.abs()).unwrap_or(0.0) / peak.max(f64::MIN_POSITIVE)
+            }
         };
         if peak > 0.0 {
             for a in &mut angle {
                 *a /= peak;
             }
         }
-        NaturalMode { angular_frequency: w, x_m, angle, energy_share, top_share: top_share.min(1.0) }
+        NaturalMode {
+            angular_frequency: w,
+            x_m,
+            angle,
+            energy_share,
+            top_share: top_share.min(1.0),
+        }
     }
 }
 
@@ -734,7 +872,18 @@ mod tests {
     use super::*;
 
     fn uniform(length: f64, top: TopCondition, bit: BitCondition) -> TorsionalString {
-        TorsionalString::new(vec![TorsionalSection { name: "DP".into(), length, torsional_rigidity: 1.0e6, damping: 0.0 }], 3200.0, top, bit).unwrap()
+        TorsionalString::new(
+            vec![TorsionalSection {
+                name: "DP".into(),
+                length,
+                torsional_rigidity: 1.0e6,
+                damping: 0.0,
+            }],
+            3200.0,
+            top,
+            bit,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -749,7 +898,10 @@ mod tests {
         // hand check: sin(ωL/c) = 0 ⇒ ω_n = nπc/L
         let s = uniform(1000.0, TopCondition::Fixed, BitCondition::Prescribed);
         let roots = s.natural_frequencies(40.0);
-        let expected: Vec<f64> = (1..).map(|n| n as f64 * std::f64::consts::PI * 3.2).take_while(|w| *w <= 40.0).collect();
+        let expected: Vec<f64> = (1..)
+            .map(|n| n as f64 * std::f64::consts::PI * 3.2)
+            .take_while(|w| *w <= 40.0)
+            .collect();
         assert_eq!(roots.len(), expected.len());
         for (r, e) in roots.iter().zip(&expected) {
             assert!((r / e - 1.0).abs() < 1e-12, "{r} vs {e}");
@@ -759,7 +911,11 @@ mod tests {
     #[test]
     fn free_fixed_uniform_string_is_a_quarter_wave() {
         // hand check: cos(ωL/c) = 0 ⇒ ω_n = (2n−1)πc/(2L)
-        let s = uniform(1000.0, TopCondition::Fixed, BitCondition::FreeWithBhaInertia { inertia: 0.0 });
+        let s = uniform(
+            1000.0,
+            TopCondition::Fixed,
+            BitCondition::FreeWithBhaInertia { inertia: 0.0 },
+        );
         let roots = s.natural_frequencies(20.0);
         assert!((roots[0] / (std::f64::consts::PI * 3.2 / 2.0) - 1.0).abs() < 1e-12);
         assert!((roots[1] / (3.0 * std::f64::consts::PI * 3.2 / 2.0) - 1.0).abs() < 1e-12);
@@ -769,7 +925,14 @@ mod tests {
     fn static_response_is_linear_twist() {
         // ω = 0, prescribed bit under a spring: θ falls linearly from 1 at the bit to
         // (l/JG)^-1 / ((l/JG)^-1 + k) at the top — hand check.
-        let s = uniform(1000.0, TopCondition::Rig { inertia: 1.0, stiffness: 1000.0 }, BitCondition::Prescribed);
+        let s = uniform(
+            1000.0,
+            TopCondition::Rig {
+                inertia: 1.0,
+                stiffness: 1000.0,
+            },
+            BitCondition::Prescribed,
+        );
         let r = s.forced_response(0.0).unwrap();
         let string_stiffness = 1.0e6 / 1000.0;
         let top = string_stiffness / (string_stiffness + 1000.0);
@@ -782,11 +945,24 @@ mod tests {
     fn recurrence_matches_direct_evaluation() {
         let s = TorsionalString::new(
             vec![
-                TorsionalSection { name: "DC".into(), length: 91.44, torsional_rigidity: 7.5e6, damping: 22.0 },
-                TorsionalSection { name: "DP".into(), length: 2956.56, torsional_rigidity: 1.25e6, damping: 2.2 },
+                TorsionalSection {
+                    name: "DC".into(),
+                    length: 91.44,
+                    torsional_rigidity: 7.5e6,
+                    damping: 22.0,
+                },
+                TorsionalSection {
+                    name: "DP".into(),
+                    length: 2956.56,
+                    torsional_rigidity: 1.25e6,
+                    damping: 2.2,
+                },
             ],
             3170.0,
-            TopCondition::Rig { inertia: 2.1e8, stiffness: 3.4e5 },
+            TopCondition::Rig {
+                inertia: 2.1e8,
+                stiffness: 3.4e5,
+            },
             BitCondition::Prescribed,
         )
         .unwrap();

@@ -5,12 +5,12 @@
 use serde::{Deserialize, Serialize};
 
 use super::{
-    analytic_rpm_fixed_fixed, analytic_rpm_free_fixed, excitation_angular_frequency, rpm_of, BitCondition, TopCondition, TorsionalSection,
-    TorsionalString,
+    analytic_rpm_fixed_fixed, analytic_rpm_free_fixed, excitation_angular_frequency, rpm_of,
+    BitCondition, TopCondition, TorsionalSection, TorsionalString,
 };
 use crate::input::{Checker, InputError, Study};
 use crate::mechanics::string::Section;
-use crate::units::{Kind, NM_PER_FTLBF, N_PER_LBF, M_PER_FT};
+use crate::units::{Kind, M_PER_FT, NM_PER_FTLBF, N_PER_LBF};
 
 /// `vibration: (...)` as written in the study file.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -112,7 +112,12 @@ pub const THESIS_COLLAR_DAMPING: f64 = 5.0 * N_PER_LBF;
 /// Table 8 damping of the pipe, 0.5 lbf·ft·s/ft, in N·s.
 pub const THESIS_PIPE_DAMPING: f64 = 0.5 * N_PER_LBF;
 
-fn damping_per_section(c: &Checker, field: &str, entries: &[(String, String)], sections: &[Section]) -> Result<Vec<f64>, InputError> {
+fn damping_per_section(
+    c: &Checker,
+    field: &str,
+    entries: &[(String, String)],
+    sections: &[Section],
+) -> Result<Vec<f64>, InputError> {
     let mut out = vec![0.0; sections.len()];
     for (i, (name, value)) in entries.iter().enumerate() {
         let gamma = c.non_negative(&format!("{field}.{i}.1"), value, Kind::TorsionalDamping)?;
@@ -125,7 +130,14 @@ fn damping_per_section(c: &Checker, field: &str, entries: &[(String, String)], s
         }
         if !found {
             let names: Vec<&str> = sections.iter().map(|s| s.name.as_str()).collect();
-            return Err(c.field_error(&format!("{field}.{i}.0"), format!("\"{name}\""), format!("is not a string section; the sections are {}", names.join(", "))));
+            return Err(c.field_error(
+                &format!("{field}.{i}.0"),
+                format!("\"{name}\""),
+                format!(
+                    "is not a string section; the sections are {}",
+                    names.join(", ")
+                ),
+            ));
         }
     }
     Ok(out)
@@ -135,16 +147,38 @@ fn damping_per_section(c: &Checker, field: &str, entries: &[(String, String)], s
 /// has none: f_e = 0.25, M_θ, k_θ, prescribed bit, 0–300 RPM, γ = 5 lbf·ft·s/ft on the
 /// lowest section and 0.5 on the others, c = √(G/ρ)).
 pub fn settings(study: &Study) -> Result<VibrationSettings, InputError> {
-    let c = Checker { origin: &study.origin };
+    let c = Checker {
+        origin: &study.origin,
+    };
     let sections = study.sections().map_err(|m| c.invalid(m))?;
     let Some(file) = &study.file.vibration else {
-        let damping: Vec<f64> = (0..sections.len()).map(|k| if k == 0 && sections.len() > 1 { THESIS_COLLAR_DAMPING } else { THESIS_PIPE_DAMPING }).collect();
-        let damping = DampingCase { name: "Table 8".into(), damping_n_s: damping };
+        let damping: Vec<f64> = (0..sections.len())
+            .map(|k| {
+                if k == 0 && sections.len() > 1 {
+                    THESIS_COLLAR_DAMPING
+                } else {
+                    THESIS_PIPE_DAMPING
+                }
+            })
+            .collect();
+        let damping = DampingCase {
+            name: "Table 8".into(),
+            damping_n_s: damping,
+        };
         return Ok(VibrationSettings {
             excitations_per_rotation: 0.25,
-            response_cases: vec![DampingCase { name: "undamped".into(), damping_n_s: vec![0.0; sections.len()] }, damping.clone()],
+            response_cases: vec![
+                DampingCase {
+                    name: "undamped".into(),
+                    damping_n_s: vec![0.0; sections.len()],
+                },
+                damping.clone(),
+            ],
             damping,
-            top: TopCondition::Rig { inertia: THESIS_TOP_INERTIA, stiffness: THESIS_TOP_STIFFNESS },
+            top: TopCondition::Rig {
+                inertia: THESIS_TOP_INERTIA,
+                stiffness: THESIS_TOP_STIFFNESS,
+            },
             bit: BitCondition::Prescribed,
             rpm_min: 0.0,
             rpm_max: 300.0,
@@ -158,18 +192,43 @@ pub fn settings(study: &Study) -> Result<VibrationSettings, InputError> {
     };
     let fe = file.excitations_per_rotation;
     if !(fe.is_finite() && fe > 0.0) {
-        return Err(c.field_error("vibration.excitations_per_rotation", fe, "expected a number greater than zero (f_e, excitations per bit rotation, e.g. 0.25)"));
+        return Err(c.field_error(
+            "vibration.excitations_per_rotation",
+            fe,
+            "expected a number greater than zero (f_e, excitations per bit rotation, e.g. 0.25)",
+        ));
     }
-    let damping = DampingCase { name: "study damping".into(), damping_n_s: damping_per_section(&c, "vibration.damping", &file.damping, &sections)? };
+    let damping = DampingCase {
+        name: "study damping".into(),
+        damping_n_s: damping_per_section(&c, "vibration.damping", &file.damping, &sections)?,
+    };
     let response_cases = match &file.response_cases {
-        None => vec![DampingCase { name: "undamped".into(), damping_n_s: vec![0.0; sections.len()] }, damping.clone()],
+        None => vec![
+            DampingCase {
+                name: "undamped".into(),
+                damping_n_s: vec![0.0; sections.len()],
+            },
+            damping.clone(),
+        ],
         Some(cases) => {
             if cases.is_empty() {
-                return Err(c.field_error("vibration.response_cases", "[]", "expected at least one damping case, e.g. [(name: \"undamped\", damping: [])]"));
+                return Err(c.field_error(
+                    "vibration.response_cases",
+                    "[]",
+                    "expected at least one damping case, e.g. [(name: \"undamped\", damping: [])]",
+                ));
             }
             let mut out = Vec::new();
             for (i, case) in cases.iter().enumerate() {
-                out.push(DampingCase { name: case.name.clone(), damping_n_s: damping_per_section(&c, &format!("vibration.response_cases.{i}.damping"), &case.damping, &sections)? });
+                out.push(DampingCase {
+                    name: case.name.clone(),
+                    damping_n_s: damping_per_section(
+                        &c,
+                        &format!("vibration.response_cases.{i}.damping"),
+                        &case.damping,
+                        &sections,
+                    )?,
+                });
             }
             out
         }
@@ -179,7 +238,11 @@ pub fn settings(study: &Study) -> Result<VibrationSettings, InputError> {
     } else {
         TopCondition::Rig {
             inertia: c.non_negative("vibration.top_inertia", &file.top_inertia, Kind::Inertia)?,
-            stiffness: c.non_negative("vibration.top_stiffness", &file.top_stiffness, Kind::TorsionalStiffness)?,
+            stiffness: c.non_negative(
+                "vibration.top_stiffness",
+                &file.top_stiffness,
+                Kind::TorsionalStiffness,
+            )?,
         }
     };
     let bha_inertia = match &file.bha_inertia {
@@ -199,7 +262,9 @@ pub fn settings(study: &Study) -> Result<VibrationSettings, InputError> {
                     return Err(c.field_error("vibration.top_stiffness", format!("\"{}\"", file.top_stiffness), "must be greater than zero with a free bit, or set `top_fixed: true`: otherwise the whole string turns freely"));
                 }
             }
-            BitCondition::FreeWithBhaInertia { inertia: bha_inertia }
+            BitCondition::FreeWithBhaInertia {
+                inertia: bha_inertia,
+            }
         }
     };
     let rpm_min = file.rpm_min;
@@ -208,26 +273,52 @@ pub fn settings(study: &Study) -> Result<VibrationSettings, InputError> {
     }
     let rpm_max = file.rpm_max;
     if !(rpm_max.is_finite() && rpm_max > rpm_min) {
-        return Err(c.field_error("vibration.rpm_max", rpm_max, format!("the RPM range is empty or reversed: expected more than rpm_min ({rpm_min})")));
+        return Err(c.field_error(
+            "vibration.rpm_max",
+            rpm_max,
+            format!("the RPM range is empty or reversed: expected more than rpm_min ({rpm_min})"),
+        ));
     }
     let rpm_step = file.rpm_step.unwrap_or(1.0);
     if !(rpm_step.is_finite() && rpm_step > 0.0) {
-        return Err(c.field_error("vibration.rpm_step", rpm_step, "expected a step greater than zero RPM"));
+        return Err(c.field_error(
+            "vibration.rpm_step",
+            rpm_step,
+            "expected a step greater than zero RPM",
+        ));
     }
     if (rpm_max - rpm_min) / rpm_step > 1.0e6 {
-        return Err(c.field_error("vibration.rpm_step", rpm_step, "gives more than a million response points: use a larger step"));
+        return Err(c.field_error(
+            "vibration.rpm_step",
+            rpm_step,
+            "gives more than a million response points: use a larger step",
+        ));
     }
     let points = file.points.unwrap_or(1000);
     if !(2..=1_000_000).contains(&points) {
-        return Err(c.field_error("vibration.points", points, "expected 2 to 1,000,000 points along the string"));
+        return Err(c.field_error(
+            "vibration.points",
+            points,
+            "expected 2 to 1,000,000 points along the string",
+        ));
     }
     let resonance_margin = file.resonance_margin.unwrap_or(0.1);
     if !(resonance_margin.is_finite() && (0.0..1.0).contains(&resonance_margin)) {
-        return Err(c.field_error("vibration.resonance_margin", resonance_margin, "expected a fraction of the mode's RPM in [0, 1), e.g. 0.1 for ±10 %"));
+        return Err(c.field_error(
+            "vibration.resonance_margin",
+            resonance_margin,
+            "expected a fraction of the mode's RPM in [0, 1), e.g. 0.1 for ±10 %",
+        ));
     }
     let (shear_wave_speed, source) = match &file.shear_wave_speed {
-        Some(t) => (c.positive("vibration.shear_wave_speed", t, Kind::Velocity)?, "study"),
-        None => ((study.steel.shear_modulus / study.steel.density).sqrt(), "sqrt(G/rho)"),
+        Some(t) => (
+            c.positive("vibration.shear_wave_speed", t, Kind::Velocity)?,
+            "study",
+        ),
+        None => (
+            (study.steel.shear_modulus / study.steel.density).sqrt(),
+            "sqrt(G/rho)",
+        ),
     };
     Ok(VibrationSettings {
         excitations_per_rotation: fe,
@@ -247,13 +338,22 @@ pub fn settings(study: &Study) -> Result<VibrationSettings, InputError> {
 }
 
 /// The torsional model of a study's string with damping γ [N·s] per section.
-pub fn torsional_string(study: &Study, settings: &VibrationSettings, damping: &[f64]) -> Result<TorsionalString, String> {
+pub fn torsional_string(
+    study: &Study,
+    settings: &VibrationSettings,
+    damping: &[f64],
+) -> Result<TorsionalString, String> {
     let sections = study.sections()?;
     let g = study.steel.shear_modulus;
     let list = sections
         .iter()
         .zip(damping)
-        .map(|(s, &gamma)| TorsionalSection { name: s.name.clone(), length: s.length, torsional_rigidity: s.polar_moment() * g, damping: gamma })
+        .map(|(s, &gamma)| TorsionalSection {
+            name: s.name.clone(),
+            length: s.length,
+            torsional_rigidity: s.polar_moment() * g,
+            damping: gamma,
+        })
         .collect();
     TorsionalString::new(list, settings.shear_wave_speed, settings.top, settings.bit)
 }
@@ -375,20 +475,41 @@ pub const RIG_MODE_RPM: f64 = 5.0;
 pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mode>, Vec<Mode>) {
     let fe = settings.excitations_per_rotation;
     // search a little past rpm_max so a band reaching into the range is not missed
-    let w_max = excitation_angular_frequency(settings.rpm_max / (1.0 - settings.resonance_margin), fe);
+    let w_max =
+        excitation_angular_frequency(settings.rpm_max / (1.0 - settings.resonance_margin), fe);
     let mut string_modes = Vec::new();
     let mut rig_modes = Vec::new();
     for w in string.natural_frequencies(w_max) {
         let shape = string.mode_shape(w, 400);
         // dominant: the section with the highest energy per unit length (where the mode lives)
-        let k = (0..string.sections.len()).fold(0, |best, k| if shape.energy_share[k] / string.sections[k].length > shape.energy_share[best] / string.sections[best].length { k } else { best });
+        let k = (0..string.sections.len()).fold(0, |best, k| {
+            if shape.energy_share[k] / string.sections[k].length
+                > shape.energy_share[best] / string.sections[best].length
+            {
+                k
+            } else {
+                best
+            }
+        });
         let share = shape.energy_share[k];
         let rpm = rpm_of(w, fe);
-        let m = Mode { mode: 0, frequency_hz: w / (2.0 * std::f64::consts::PI), rpm, dominant_section: string.sections[k].name.clone(), dominant_energy_share: share };
+        let m = Mode {
+            mode: 0,
+            frequency_hz: w / (2.0 * std::f64::consts::PI),
+            rpm,
+            dominant_section: string.sections[k].name.clone(),
+            dominant_energy_share: share,
+        };
         if rpm < RIG_MODE_RPM && shape.top_share >= 0.5 {
-            rig_modes.push(Mode { mode: rig_modes.len() + 1, ..m });
+            rig_modes.push(Mode {
+                mode: rig_modes.len() + 1,
+                ..m
+            });
         } else {
-            string_modes.push(Mode { mode: string_modes.len() + 1, ..m });
+            string_modes.push(Mode {
+                mode: string_modes.len() + 1,
+                ..m
+            });
         }
     }
     (string_modes, rig_modes)
@@ -396,7 +517,12 @@ pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mod
 
 /// Resonance bands (mode RPM × (1 ± margin), clipped to the range, overlaps merged) and the
 /// resonance-free bands between them.
-pub fn bands(modes: &[Mode], rpm_min: f64, rpm_max: f64, margin: f64) -> (Vec<RpmBand>, Vec<RpmBand>) {
+pub fn bands(
+    modes: &[Mode],
+    rpm_min: f64,
+    rpm_max: f64,
+    margin: f64,
+) -> (Vec<RpmBand>, Vec<RpmBand>) {
     let mut resonant: Vec<RpmBand> = Vec::new();
     for m in modes {
         let lo = (m.rpm * (1.0 - margin)).max(rpm_min);
@@ -406,58 +532,126 @@ pub fn bands(modes: &[Mode], rpm_min: f64, rpm_max: f64, margin: f64) -> (Vec<Rp
         }
         match resonant.last_mut() {
             Some(last) if lo <= last.to_rpm => last.to_rpm = last.to_rpm.max(hi),
-            _ => resonant.push(RpmBand { from_rpm: lo, to_rpm: hi, mode: Some(m.mode) }),
+            _ => resonant.push(RpmBand {
+                from_rpm: lo,
+                to_rpm: hi,
+                mode: Some(m.mode),
+            }),
         }
     }
     let mut free = Vec::new();
     let mut start = rpm_min;
     for b in &resonant {
         if b.from_rpm > start {
-            free.push(RpmBand { from_rpm: start, to_rpm: b.from_rpm, mode: None });
+            free.push(RpmBand {
+                from_rpm: start,
+                to_rpm: b.from_rpm,
+                mode: None,
+            });
         }
         start = start.max(b.to_rpm);
     }
     if start < rpm_max {
-        free.push(RpmBand { from_rpm: start, to_rpm: rpm_max, mode: None });
+        free.push(RpmBand {
+            from_rpm: start,
+            to_rpm: rpm_max,
+            mode: None,
+        });
     }
     (resonant, free)
 }
 
 /// Where `rpm` sits relative to the bands.
-pub fn check_rpm(rpm: Option<f64>, modes: &[Mode], resonant: &[RpmBand], free: &[RpmBand], margin: f64) -> MinRpmCheck {
+pub fn check_rpm(
+    rpm: Option<f64>,
+    modes: &[Mode],
+    resonant: &[RpmBand],
+    free: &[RpmBand],
+    margin: f64,
+) -> MinRpmCheck {
     let Some(r) = rpm else {
-        return MinRpmCheck { min_rpm_t1: None, in_resonance_band: false, band_mode: None, lowest_resonance_free_rpm: free.first().map(|b| b.from_rpm) };
+        return MinRpmCheck {
+            min_rpm_t1: None,
+            in_resonance_band: false,
+            band_mode: None,
+            lowest_resonance_free_rpm: free.first().map(|b| b.from_rpm),
+        };
     };
     // the mode whose own band holds r (bands may be merged, so test each mode)
-    let band_mode = modes.iter().find(|m| r >= m.rpm * (1.0 - margin) && r <= m.rpm * (1.0 + margin)).map(|m| m.mode);
+    let band_mode = modes
+        .iter()
+        .find(|m| r >= m.rpm * (1.0 - margin) && r <= m.rpm * (1.0 + margin))
+        .map(|m| m.mode);
     let in_band = band_mode.is_some() || resonant.iter().any(|b| r >= b.from_rpm && r <= b.to_rpm);
-    let lowest = if in_band { free.iter().find(|b| b.to_rpm > r).map(|b| b.from_rpm.max(r)) } else { Some(r) };
-    MinRpmCheck { min_rpm_t1: Some(r), in_resonance_band: in_band, band_mode, lowest_resonance_free_rpm: lowest }
+    let lowest = if in_band {
+        free.iter()
+            .find(|b| b.to_rpm > r)
+            .map(|b| b.from_rpm.max(r))
+    } else {
+        Some(r)
+    };
+    MinRpmCheck {
+        min_rpm_t1: Some(r),
+        in_resonance_band: in_band,
+        band_mode,
+        lowest_resonance_free_rpm: lowest,
+    }
 }
 
 /// The RPM grid of the response: rpm_min, rpm_min + step, …, ≤ rpm_max.
 pub fn rpm_grid(settings: &VibrationSettings) -> Vec<f64> {
     let n = ((settings.rpm_max - settings.rpm_min) / settings.rpm_step + 1e-9).floor() as usize;
-    (0..=n).map(|k| settings.rpm_min + k as f64 * settings.rpm_step).collect()
+    (0..=n)
+        .map(|k| settings.rpm_min + k as f64 * settings.rpm_step)
+        .collect()
 }
 
 /// Everything `stickslip vibration` reports.
-pub fn analyse(study: &Study, settings: &VibrationSettings, options: VibrationOptions) -> Result<VibrationResult, String> {
+pub fn analyse(
+    study: &Study,
+    settings: &VibrationSettings,
+    options: VibrationOptions,
+) -> Result<VibrationResult, String> {
     let sections = study.sections()?;
     let string = torsional_string(study, settings, &settings.damping.damping_n_s)?;
     let (modes, rig_modes) = modes(&string, settings);
     let fe = settings.excitations_per_rotation;
     let total = string.length();
     let (analytic_rpm, analytic_formula): (Vec<f64>, &str) = match settings.bit {
-        BitCondition::Prescribed => ((1..=modes.len()).map(|n| analytic_rpm_fixed_fixed(n, settings.shear_wave_speed, total, fe)).collect(), "eq. 6.61: n c / (2 L) · 60 / f_e"),
-        BitCondition::FreeWithBhaInertia { .. } => ((1..=modes.len()).map(|n| analytic_rpm_free_fixed(n, settings.shear_wave_speed, total, fe)).collect(), "(2n − 1) c / (4 L) · 60 / f_e (free bit, fixed top)"),
+        BitCondition::Prescribed => (
+            (1..=modes.len())
+                .map(|n| analytic_rpm_fixed_fixed(n, settings.shear_wave_speed, total, fe))
+                .collect(),
+            "eq. 6.61: n c / (2 L) · 60 / f_e",
+        ),
+        BitCondition::FreeWithBhaInertia { .. } => (
+            (1..=modes.len())
+                .map(|n| analytic_rpm_free_fixed(n, settings.shear_wave_speed, total, fe))
+                .collect(),
+            "(2n − 1) c / (4 L) · 60 / f_e (free bit, fixed top)",
+        ),
     };
     // bands from every mode found (up to rpm_max / (1 − margin)); report those ≤ rpm_max
-    let (resonance_bands, resonance_free_bands) = bands(&modes, settings.rpm_min, settings.rpm_max, settings.resonance_margin);
-    let in_range: Vec<Mode> = modes.iter().filter(|m| m.rpm <= settings.rpm_max).cloned().collect();
+    let (resonance_bands, resonance_free_bands) = bands(
+        &modes,
+        settings.rpm_min,
+        settings.rpm_max,
+        settings.resonance_margin,
+    );
+    let in_range: Vec<Mode> = modes
+        .iter()
+        .filter(|m| m.rpm <= settings.rpm_max)
+        .cloned()
+        .collect();
     let reported = in_range.len();
     let mechanics = crate::mechanics::analyse(study)?;
-    let min_rpm = check_rpm(mechanics.min_rpm_t1, &modes, &resonance_bands, &resonance_free_bands, settings.resonance_margin);
+    let min_rpm = check_rpm(
+        mechanics.min_rpm_t1,
+        &modes,
+        &resonance_bands,
+        &resonance_free_bands,
+        settings.resonance_margin,
+    );
     let mut notes = Vec::new();
     if !settings.from_study {
         notes.push("the study has no `vibration` section: thesis Table 8 defaults (f_e = 0.25, rig M_θ and k_θ, prescribed bit, 0–300 RPM, γ = 5 lbf·ft·s/ft on the lowest section and 0.5 on the others, c = √(G/ρ))".to_string());
@@ -465,12 +659,22 @@ pub fn analyse(study: &Study, settings: &VibrationSettings, options: VibrationOp
     notes.push("frequency response = envelope max over the string of |θ(x)|/θ₀; the thesis's Figs. 26–29 plot Re[θ(x)e^{iωt*}] at one instant instead, which collapses at damped resonances (its 'dip', section 6.3.1)".to_string());
     let response = if options.response {
         let rpms = rpm_grid(settings);
-        let omegas: Vec<f64> = rpms.iter().map(|&r| excitation_angular_frequency(r, fe)).collect();
+        let omegas: Vec<f64> = rpms
+            .iter()
+            .map(|&r| excitation_angular_frequency(r, fe))
+            .collect();
         let mut curves = Vec::new();
         for case in &settings.response_cases {
             let s = string.with_damping(&case.damping_n_s)?;
-            let amps = s.frequency_response(&omegas, settings.points).map_err(|e| format!("damping case `{}`: {e}", case.name))?;
-            curves.push(ResponseCurve { case: case.name.clone(), damping_n_s: case.damping_n_s.clone(), rpm: rpms.clone(), max_amplitude: amps });
+            let amps = s
+                .frequency_response(&omegas, settings.points)
+                .map_err(|e| format!("damping case `{}`: {e}", case.name))?;
+            curves.push(ResponseCurve {
+                case: case.name.clone(),
+                damping_n_s: case.damping_n_s.clone(),
+                rpm: rpms.clone(),
+                max_amplitude: amps,
+            });
         }
         Some(curves)
     } else {
@@ -482,9 +686,17 @@ pub fn analyse(study: &Study, settings: &VibrationSettings, options: VibrationOp
             let mut curves = Vec::new();
             for case in &settings.response_cases {
                 let s = string.with_damping(&case.damping_n_s)?;
-                let r = s.forced_response(w).map_err(|e| format!("damping case `{}` at {rpm} RPM: {e}", case.name))?;
+                let r = s
+                    .forced_response(w)
+                    .map_err(|e| format!("damping case `{}` at {rpm} RPM: {e}", case.name))?;
                 let (x_m, amplitude) = r.envelope(settings.points);
-                curves.push(ShapeCurve { case: case.name.clone(), rpm, x_m, amplitude, max_boundary_residual: r.max_residual() });
+                curves.push(ShapeCurve {
+                    case: case.name.clone(),
+                    rpm,
+                    x_m,
+                    amplitude,
+                    max_boundary_residual: r.max_residual(),
+                });
             }
             Some(curves)
         }
@@ -502,7 +714,13 @@ pub fn analyse(study: &Study, settings: &VibrationSettings, options: VibrationOp
         sections: sections
             .iter()
             .zip(&settings.damping.damping_n_s)
-            .map(|(s, &d)| SectionRow { name: s.name.clone(), length_m: s.length, polar_moment_m4: s.polar_moment(), torsional_rigidity_n_m2: s.polar_moment() * g, damping_n_s: d })
+            .map(|(s, &d)| SectionRow {
+                name: s.name.clone(),
+                length_m: s.length,
+                polar_moment_m4: s.polar_moment(),
+                torsional_rigidity_n_m2: s.polar_moment() * g,
+                damping_n_s: d,
+            })
             .collect(),
         rpm_min: settings.rpm_min,
         rpm_max: settings.rpm_max,
