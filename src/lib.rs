@@ -5,6 +5,8 @@
 //! and the other layers compute serialisable results, renderers only read them.
 
 pub mod cli;
+pub mod concepts;
 pub mod input;
 pub mod mechanics;
+pub mod scoring;
 pub mod units;

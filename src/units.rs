@@ -53,6 +53,8 @@ pub enum Kind {
     RotationalSpeed,
     /// mass [kg]
     Mass,
+    /// motor speed per unit flow [rad/m³] (a PDM's "speed to flow ratio", e.g. 0.27 rev/gal)
+    SpeedPerFlow,
 }
 
 impl Kind {
@@ -77,6 +79,7 @@ impl Kind {
             Kind::Volume => Dim(3, 0, 0),
             Kind::RotationalSpeed => Dim(0, 0, -1),
             Kind::Mass => Dim(0, 1, 0),
+            Kind::SpeedPerFlow => Dim(-3, 0, 0),
         }
     }
 
@@ -112,6 +115,9 @@ impl Kind {
             Kind::Volume => "a volume such as \"5.57 gal\" or \"0.021 m3\"",
             Kind::RotationalSpeed => "a rotational speed such as \"140 rpm\" or \"14.7 rad/s\"",
             Kind::Mass => "a mass such as \"3500 kg\" or \"7700 lb\"",
+            Kind::SpeedPerFlow => {
+                "a speed-to-flow ratio such as \"0.27 rev/gal\" or \"0.07 rev/L\""
+            }
         }
     }
 }
@@ -138,6 +144,7 @@ impl fmt::Display for Kind {
             Kind::Volume => "volume",
             Kind::RotationalSpeed => "rotational speed",
             Kind::Mass => "mass",
+            Kind::SpeedPerFlow => "speed-to-flow ratio (revolutions per volume)",
         };
         f.write_str(s)
     }
@@ -596,7 +603,7 @@ mod tests {
         assert_eq!(q("300 ft", Kind::Length), 300.0 * 0.3048);
         assert!((q("2 1/4 in", Kind::Length) - 2.25 * 0.0254).abs() < 1e-15);
         assert!((q("4.778in", Kind::Length) - 4.778 * 0.0254).abs() < 1e-15);
-        assert_eq!(q("18000 ft", Kind::Length), 5486.4);
+        assert!((q("18000 ft", Kind::Length) - 5486.4).abs() < 1e-9);
         assert_eq!(q("1 km", Kind::Length), 1000.0);
     }
 
@@ -612,7 +619,7 @@ mod tests {
         assert!((q("1 lbf*ft*s^2", Kind::Inertia) - 1.355_817_948).abs() < 1e-8);
         assert!((q("1 ft-lbf", Kind::Torque) - 1.355_817_948).abs() < 1e-8);
         assert!((q("250000 ft*lbf/rad", Kind::TorsionalStiffness) - 338_954.487).abs() < 1e-2);
-        assert!((q("1 psi", Kind::Pressure) - 6894.757_293).abs() < 1e-5);
+        assert!((q("1 psi", Kind::Pressure) - 6_894.757_293).abs() < 1e-5);
         assert!((q("1 ppg", Kind::Density) - 119.826_427).abs() < 1e-5);
         assert_eq!(q("1.4 sg", Kind::Density), 1400.0);
         assert_eq!(q("1400 kg/m3", Kind::Density), 1400.0);

@@ -311,7 +311,11 @@ pub fn render(
                     .collect::<Vec<_>>()
                     .join(", "),
                 format!("{peak:.2}"),
-                if peak > 1.0 + 1e-6 { format!("{:.0}", c.rpm[k]) } else { "— (the bit)".into() },
+                if peak > 1.0 + 1e-6 {
+                    format!("{:.0}", c.rpm[k])
+                } else {
+                    "— (the bit)".into()
+                },
                 if maxima.is_empty() {
                     "none".into()
                 } else {
