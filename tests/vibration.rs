@@ -686,7 +686,7 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
 #[test]
 fn a_study_without_a_vibration_section_gets_table_8() {
     let start = DEFAULT_STUDY.find("    // Torsional vibration").unwrap();
-    let end = DEFAULT_STUDY.rfind(")").unwrap();
+    let end = start + DEFAULT_STUDY[start..].find("\n    ),\n").unwrap() + "\n    ),\n".len();
     let text = format!("{}{}", &DEFAULT_STUDY[..start], &DEFAULT_STUDY[end..]);
     let bare = load_text(&text, "no vibration section", None, &[]).unwrap();
     assert!(bare.file.vibration.is_none());
