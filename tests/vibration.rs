@@ -646,6 +646,7 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
         r.rig_modes[0].frequency_hz
     );
     assert!(r.rig_modes[0].rpm < 5.0);
+    assert_eq!(r.rig_modes[0].dominant_section, "rig");
     assert!(r.modes.iter().all(|m| m.rpm > 5.0));
     assert_eq!(r.modes.len(), 4);
     let mechanics = stickslip::mechanics::analyse(&study).unwrap();

@@ -367,6 +367,7 @@ pub struct Mode {
     /// at the study's f_e (eq. 6.62)
     pub rpm: f64,
     /// the section with the highest energy per unit length: where the mode lives
+    /// ("rig" for a rig mode)
     pub dominant_section: String,
     /// that section's share of the mode's total energy [-]
     pub dominant_energy_share: f64,
@@ -503,6 +504,7 @@ pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mod
         if rpm < RIG_MODE_RPM && shape.top_share >= 0.5 {
             rig_modes.push(Mode {
                 mode: rig_modes.len() + 1,
+                dominant_section: "rig".into(),
                 ..m
             });
         } else {
