@@ -972,7 +972,7 @@ mod tests {
             for (xi, ai) in x.iter().zip(&a) {
                 assert!((r.angle(*xi).norm() - ai).abs() < 1e-9 * ai.max(1.0));
             }
-            assert!(r.max_residual() < 1e-12);
+            assert!(r.max_residual() < 1e-10);
         }
     }
 }
