@@ -283,10 +283,17 @@ fn boundary_conditions_hold_to_1e_9() {
         });
         for case in &cases {
             let string = torsional_string(study, &s, &case.damping_n_s).unwrap();
-            for rpm in (0..=300).map(f64::from) {
-                let r = string
-                    .forced_response(excitation_angular_frequency(rpm, 0.25))
-                    .unwrap();
+            // 0–300 RPM at the thesis's f_e = 0.25, and up to 400 RPM at f_e = 2 (Fig. 29)
+            let omegas = (0..=300)
+                .map(|rpm| excitation_angular_frequency(f64::from(rpm), 0.25))
+                .chain(
+                    (0..=400)
+                        .step_by(5)
+                        .map(|rpm| excitation_angular_frequency(f64::from(rpm), 2.0)),
+                );
+            for w in omegas {
+                let rpm = rpm_of(w, 0.25);
+                let r = string.forced_response(w).unwrap();
                 for res in r.residuals() {
                     assert!(
                         res.relative < 1e-9,

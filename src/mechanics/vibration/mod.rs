@@ -127,14 +127,30 @@ fn sinc(z: C64) -> C64 {
     }
 }
 
-/// The two basis functions a section's amplitude is written in, chosen for conditioning:
+/// The basis functions a section's amplitude is written in, chosen for conditioning:
 /// standing waves {cos ηs, sin(ηs)/(ηl)} (regular at ω = 0) while the damping grows a wave
 /// by less than e over the section, else travelling waves {e^{−iηs}, e^{iη(s−l)}}, each
 /// bounded by 1 on the section however strong the damping.
+///
+/// The top section carries the top condition (eq. 6.36) in its basis: one function ψ that
+/// satisfies (k − Mω²) ψ(l) + J G ψ'(l) = 0 exactly (an impedance), so the rig's tiny angle
+/// under its huge inertia is never the difference of two large numbers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Basis {
     Standing,
     Travelling,
+    /// ψ = a cos(η(s − l)) + b sin(η(s − l))/(ηl), with (k − Mω²) a + J G b / l = 0
+    StandingTop {
+        a: f64,
+        b: f64,
+    },
+    /// ψ = e^{−iηs} + R e^{−iηl} e^{iη(s − l)}: the upgoing wave and its reflection R, with
+    /// 1 + R and 1 − R in closed form for the values at the top
+    TravellingTop {
+        r: C64,
+        one_plus_r: C64,
+        one_minus_r: C64,
+    },
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -146,41 +162,99 @@ struct SectionWave {
 }
 
 impl SectionWave {
-    fn new(angular_frequency: f64, c: f64, section: &TorsionalSection) -> Self {
-        let eta = wavenumber(
-            angular_frequency,
-            c,
-            section.damping,
-            section.torsional_rigidity,
-        );
-        let basis = if -eta.im * section.length > 1.0 {
-            Basis::Travelling
-        } else {
-            Basis::Standing
+    /// `top`: the top condition when this is the top section.
+    fn new(
+        angular_frequency: f64,
+        c: f64,
+        section: &TorsionalSection,
+        top: Option<TopCondition>,
+    ) -> Self {
+        let w = angular_frequency;
+        let eta = wavenumber(w, c, section.damping, section.torsional_rigidity);
+        let travelling = -eta.im * section.length > 1.0;
+        let g = section.torsional_rigidity;
+        let l = section.length;
+        let basis = match (top, travelling) {
+            (None, false) => Basis::Standing,
+            (None, true) => Basis::Travelling,
+            (Some(TopCondition::Fixed), false) => Basis::StandingTop { a: 0.0, b: 1.0 },
+            (Some(TopCondition::Fixed), true) => Basis::TravellingTop {
+                r: C64::new(-1.0, 0.0),
+                one_plus_r: C64::new(0.0, 0.0),
+                one_minus_r: C64::new(2.0, 0.0),
+            },
+            (Some(TopCondition::Rig { inertia, stiffness }), false) => {
+                let spring = stiffness - inertia * w * w;
+                let (a, b) = (g / l, -spring);
+                let m = a.abs().max(b.abs());
+                Basis::StandingTop { a: a / m, b: b / m }
+            }
+            (Some(TopCondition::Rig { inertia, stiffness }), true) => {
+                let spring = C64::new(stiffness - inertia * w * w, 0.0);
+                let impedance = C64::new(0.0, 1.0) * eta * g;
+                let denominator = spring + impedance;
+                Basis::TravellingTop {
+                    r: (impedance - spring) / denominator,
+                    one_plus_r: impedance * 2.0 / denominator,
+                    one_minus_r: spring * 2.0 / denominator,
+                }
+            }
         };
         SectionWave {
             eta,
-            length: section.length,
-            rigidity: section.torsional_rigidity,
+            length: l,
+            rigidity: g,
             basis,
         }
     }
 
-    /// (φ₁, φ₂, φ₁', φ₂') at local s [m]; derivatives per metre.
+    /// (φ₁, φ₂, φ₁', φ₂') at local s [m]; derivatives per metre (φ₂ = 0 on the top section).
     fn eval(&self, s: f64) -> [C64; 4] {
         let i = C64::new(0.0, 1.0);
+        let zero = C64::new(0.0, 0.0);
         let eta = self.eta;
+        let l = self.length;
         match self.basis {
             Basis::Standing => {
                 let z = eta * s;
                 let cos = z.cos();
-                let phi2 = sinc(z) * (s / self.length);
-                [cos, phi2, -eta * z.sin(), cos / self.length]
+                let phi2 = sinc(z) * (s / l);
+                [cos, phi2, -eta * z.sin(), cos / l]
             }
             Basis::Travelling => {
                 let down = (-i * eta * s).exp();
-                let up = (i * eta * (s - self.length)).exp();
+                let up = (i * eta * (s - l)).exp();
                 [down, up, -i * eta * down, i * eta * up]
+            }
+            Basis::StandingTop { a, b } => {
+                let z = eta * (s - l);
+                let cos = z.cos();
+                let value = cos * a + sinc(z) * ((s - l) / l) * b;
+                let slope = -eta * z.sin() * a + cos * (b / l);
+                [value, zero, slope, zero]
+            }
+            Basis::TravellingTop {
+                r,
+                one_plus_r,
+                one_minus_r,
+            } => {
+                let arrival = (-i * eta * l).exp();
+                if s >= l {
+                    return [
+                        arrival * one_plus_r,
+                        zero,
+                        -i * eta * arrival * one_minus_r,
+                        zero,
+                    ];
+                }
+                let down = (-i * eta * s).exp();
+                let reflected = r * arrival * (i * eta * (s - l)).exp();
+                [
+                    down + reflected,
+                    zero,
+                    -i * eta * down + i * eta * reflected,
+                    zero,
+                ]
             }
         }
     }
@@ -189,9 +263,9 @@ impl SectionWave {
     /// basis is too close to ω = 0 for that split to be accurate.
     fn exponential_split(&self, c: [C64; 2]) -> Option<(C64, C64)> {
         let i = C64::new(0.0, 1.0);
+        let el = self.eta * self.length;
         match self.basis {
             Basis::Standing => {
-                let el = self.eta * self.length;
                 if el.norm() < 1e-4 {
                     return None;
                 }
@@ -200,7 +274,19 @@ impl SectionWave {
                 let s = c[1] / (i * el * 2.0);
                 Some((half + s, half - s))
             }
-            Basis::Travelling => Some(((-i * self.eta * self.length).exp() * c[1], c[0])),
+            Basis::Travelling => Some(((-i * el).exp() * c[1], c[0])),
+            Basis::StandingTop { a, b } => {
+                if el.norm() < 1e-4 {
+                    return None;
+                }
+                let half = C64::new(a * 0.5, 0.0);
+                let s = C64::new(b, 0.0) / (i * el * 2.0);
+                Some((
+                    c[0] * (half + s) * (-i * el).exp(),
+                    c[0] * (half - s) * (i * el).exp(),
+                ))
+            }
+            Basis::TravellingTop { r, .. } => Some((c[0] * r * (-i * el * 2.0).exp(), c[0])),
         }
     }
 }
@@ -534,8 +620,9 @@ impl TorsionalString {
     }
 
     /// The damped forced response at ω [rad/s] ≥ 0: a unit bit angle (prescribed bit,
-    /// eq. 6.39) or a unit bit torque of 1 N·m (free bit). Solves the 2N×2N system of the
-    /// bit condition, eqs. 6.37–6.38 at every joint and eq. 6.36 at the top.
+    /// eq. 6.39) or a unit bit torque of 1 N·m (free bit). Solves the (2N − 1)-square system
+    /// of the bit condition and eqs. 6.37–6.38 at every joint; eq. 6.36 at the top is built
+    /// into the top section's basis (and checked by [`ForcedResponse::residuals`]).
     pub fn forced_response(&self, angular_frequency: f64) -> Result<ForcedResponse, String> {
         if !(angular_frequency.is_finite() && angular_frequency >= 0.0) {
             return Err(format!(
@@ -547,56 +634,61 @@ impl TorsionalString {
         let waves: Vec<SectionWave> = self
             .sections
             .iter()
-            .map(|s| SectionWave::new(w, self.shear_wave_speed, s))
+            .enumerate()
+            .map(|(j, s)| {
+                SectionWave::new(
+                    w,
+                    self.shear_wave_speed,
+                    s,
+                    (j + 1 == n).then_some(self.top),
+                )
+            })
             .collect();
-        let size = 2 * n;
+        // unknowns: two per section, one for the top section (its basis meets eq. 6.36)
+        let size = 2 * n - 1;
+        let column = |j: usize, k: usize| -> Option<usize> {
+            if j + 1 == n && k == 1 {
+                None
+            } else {
+                Some(2 * j + k)
+            }
+        };
         let mut a = DMatrix::<C64>::zeros(size, size);
         let mut b = DVector::<C64>::zeros(size);
         let zero = C64::new(0.0, 0.0);
+        let put = |a: &mut DMatrix<C64>, row: usize, j: usize, k: usize, v: C64| {
+            if let Some(c) = column(j, k) {
+                a[(row, c)] = v;
+            }
+        };
         // row 0: the bit
         let [p1, p2, d1, d2] = waves[0].eval(0.0);
         match self.bit {
             BitCondition::Prescribed => {
-                a[(0, 0)] = p1;
-                a[(0, 1)] = p2;
+                put(&mut a, 0, 0, 0, p1);
+                put(&mut a, 0, 0, 1, p2);
             }
             BitCondition::FreeWithBhaInertia { inertia } => {
                 let g = waves[0].rigidity;
-                a[(0, 0)] = -p1 * (inertia * w * w) - d1 * g;
-                a[(0, 1)] = -p2 * (inertia * w * w) - d2 * g;
+                put(&mut a, 0, 0, 0, -p1 * (inertia * w * w) - d1 * g);
+                put(&mut a, 0, 0, 1, -p2 * (inertia * w * w) - d2 * g);
             }
         }
         b[0] = C64::new(1.0, 0.0);
-        // joints
+        // joints: angle (eq. 6.37) and torque (eq. 6.38)
         for j in 0..n - 1 {
             let [l1, l2, ld1, ld2] = waves[j].eval(waves[j].length);
             let [u1, u2, ud1, ud2] = waves[j + 1].eval(0.0);
             let (gl, gu) = (waves[j].rigidity, waves[j + 1].rigidity);
             let r = 1 + 2 * j;
-            a[(r, 2 * j)] = l1;
-            a[(r, 2 * j + 1)] = l2;
-            a[(r, 2 * j + 2)] = -u1;
-            a[(r, 2 * j + 3)] = -u2;
-            a[(r + 1, 2 * j)] = ld1 * gl;
-            a[(r + 1, 2 * j + 1)] = ld2 * gl;
-            a[(r + 1, 2 * j + 2)] = -ud1 * gu;
-            a[(r + 1, 2 * j + 3)] = -ud2 * gu;
-        }
-        // the top
-        let last = n - 1;
-        let [t1, t2, td1, td2] = waves[last].eval(waves[last].length);
-        let g = waves[last].rigidity;
-        let r = size - 1;
-        match self.top {
-            TopCondition::Fixed => {
-                a[(r, 2 * last)] = t1;
-                a[(r, 2 * last + 1)] = t2;
-            }
-            TopCondition::Rig { inertia, stiffness } => {
-                let spring = stiffness - inertia * w * w;
-                a[(r, 2 * last)] = t1 * spring + td1 * g;
-                a[(r, 2 * last + 1)] = t2 * spring + td2 * g;
-            }
+            put(&mut a, r, j, 0, l1);
+            put(&mut a, r, j, 1, l2);
+            put(&mut a, r, j + 1, 0, -u1);
+            put(&mut a, r, j + 1, 1, -u2);
+            put(&mut a, r + 1, j, 0, ld1 * gl);
+            put(&mut a, r + 1, j, 1, ld2 * gl);
+            put(&mut a, r + 1, j + 1, 0, -ud1 * gu);
+            put(&mut a, r + 1, j + 1, 1, -ud2 * gu);
         }
         // equilibrate rows so that pivoting compares like with like (angles vs torques)
         for row in 0..size {
@@ -615,7 +707,14 @@ impl TorsionalString {
                 "the boundary conditions are singular at ω = {w} rad/s"
             ));
         }
-        let coefficients = (0..n).map(|j| [x[2 * j], x[2 * j + 1]]).collect();
+        let coefficients = (0..n)
+            .map(|j| {
+                [
+                    column(j, 0).map_or(zero, |c| x[c]),
+                    column(j, 1).map_or(zero, |c| x[c]),
+                ]
+            })
+            .collect();
         let reference_amplitude = match self.bit {
             BitCondition::Prescribed => 1.0,
             BitCondition::FreeWithBhaInertia { .. } => self.static_compliance(),
@@ -972,7 +1071,7 @@ mod tests {
             for (xi, ai) in x.iter().zip(&a) {
                 assert!((r.angle(*xi).norm() - ai).abs() < 1e-9 * ai.max(1.0));
             }
-            assert!(r.max_residual() < 1e-10);
+            assert!(r.max_residual() < 1e-12, "{w}: {:?}", r.residuals());
         }
     }
 }
