@@ -1042,3 +1042,77 @@ fn the_model_rejects_bad_strings() {
     assert!(ok.forced_response(-1.0).is_err());
     assert!(ok.with_damping(&[1.0, 2.0]).is_err());
 }
+
+// ---------------------------------------------------------------- properties
+
+use proptest::prelude::*;
+
+fn arbitrary_string() -> impl Strategy<Value = TorsionalString> {
+    let section = (
+        10.0f64..3000.0,
+        1.0e5f64..1.0e8,
+        prop_oneof![Just(0.0), 0.0f64..200.0],
+    );
+    (
+        proptest::collection::vec(section, 1..5),
+        3000.0f64..3300.0,
+        prop_oneof![
+            Just(TopCondition::Fixed),
+            (0.0f64..3.0e8, 0.0f64..1.0e6).prop_map(|(inertia, stiffness)| TopCondition::Rig {
+                inertia,
+                stiffness: stiffness + 1.0
+            })
+        ],
+        prop_oneof![
+            Just(BitCondition::Prescribed),
+            (0.0f64..500.0).prop_map(|inertia| BitCondition::FreeWithBhaInertia { inertia })
+        ],
+    )
+        .prop_map(|(sections, c, top, bit)| {
+            let sections = sections
+                .into_iter()
+                .enumerate()
+                .map(
+                    |(k, (length, torsional_rigidity, damping))| TorsionalSection {
+                        name: format!("S{k}"),
+                        length,
+                        torsional_rigidity,
+                        damping,
+                    },
+                )
+                .collect();
+            TorsionalString::new(sections, c, top, bit).unwrap()
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// Any string of 1–4 sections, any end conditions, any damping: the forced response meets
+    /// every boundary and joint condition to 1e-9 and its envelope is finite and ≥ 0.
+    #[test]
+    fn any_string_meets_its_boundary_conditions(string in arbitrary_string(), w in 0.0f64..60.0) {
+        if let Ok(r) = string.forced_response(w) {
+            for res in r.residuals() {
+                prop_assert!(res.relative < 1e-9, "{} = {:e} at ω = {w}", res.condition, res.relative);
+            }
+            let a = r.max_amplitude(200);
+            prop_assert!(a.is_finite() && a >= 0.0);
+        }
+    }
+
+    /// Every natural frequency found is a sign change of the undamped characteristic and is
+    /// ascending.
+    #[test]
+    fn natural_frequencies_are_roots(string in arbitrary_string()) {
+        let undamped = string.with_damping(&vec![0.0; string.sections.len()]).unwrap();
+        let roots = undamped.natural_frequencies(20.0);
+        for pair in roots.windows(2) {
+            prop_assert!(pair[1] > pair[0]);
+        }
+        for &w in &roots {
+            let (lo, hi) = (undamped.characteristic(w * (1.0 - 1e-7)), undamped.characteristic(w * (1.0 + 1e-7)));
+            prop_assert!(lo.signum() != hi.signum() || lo == 0.0 || hi == 0.0, "ω = {w}: {lo} {hi}");
+        }
+    }
+}
