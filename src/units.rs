@@ -138,7 +138,7 @@ impl fmt::Display for Kind {
             Kind::Velocity => "velocity",
             Kind::Inertia => "rotational inertia",
             Kind::TorsionalStiffness => "torsional stiffness",
-            Kind::TorsionalDamping => "torsional damping per length",
+            Kind::TorsionalDamping => "torsional damping",
             Kind::Flow => "flow rate",
             Kind::Power => "power",
             Kind::Volume => "volume",

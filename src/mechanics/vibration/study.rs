@@ -10,7 +10,7 @@ use super::{
 };
 use crate::input::{Checker, InputError, Study};
 use crate::mechanics::string::Section;
-use crate::units::{Kind, M_PER_FT, NM_PER_FTLBF, N_PER_LBF};
+use crate::units::{parse_quantity, Kind, M_PER_FT, NM_PER_FTLBF, N_PER_LBF};
 
 /// `vibration: (...)` as written in the study file.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -120,7 +120,18 @@ fn damping_per_section(
 ) -> Result<Vec<f64>, InputError> {
     let mut out = vec![0.0; sections.len()];
     for (i, (name, value)) in entries.iter().enumerate() {
-        let gamma = c.non_negative(&format!("{field}.{i}.1"), value, Kind::TorsionalDamping)?;
+        let at = format!("{field}.{i}.1");
+        let gamma = match parse_quantity(value, Kind::TorsionalDamping) {
+            Ok(g) if g < 0.0 => return Err(c.field_error(&at, format!("\"{value}\""), "must not be negative")),
+            Ok(g) => g,
+            Err(e) => {
+                return Err(c.field_error(
+                    &at,
+                    format!("\"{value}\""),
+                    format!("{e} (eq. 6.35's γ multiplies the angular velocity θ_t, so it is a torque per length per rad/s; `lbf*ft*s/ft^2` would be per linear velocity)"),
+                ))
+            }
+        };
         let mut found = false;
         for (k, s) in sections.iter().enumerate() {
             if &s.name == name {
