@@ -1,5 +1,7 @@
 //! Trade-study scoring (issue 5): thesis section 7.4, Tables 10 and 11, Figure 35.
 
+#![allow(clippy::needless_range_loop)] // the textbook steps index matrices by (i, j)
+
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::Command;

@@ -37,6 +37,7 @@ pub struct AhpResult {
 
 /// Priorities and consistency of a pairwise comparison matrix (rows of equal length n ≤ 15,
 /// entries > 0, unit diagonal, reciprocal within 1 %).
+#[allow(clippy::needless_range_loop)] // symmetric index pairs (i, j) read clearer as indices
 pub fn priorities(matrix: &[Vec<f64>]) -> Result<AhpResult, String> {
     let n = matrix.len();
     if n == 0 {

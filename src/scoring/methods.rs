@@ -192,6 +192,7 @@ impl Scorer {
 
     /// Notes about a weight vector: TOPSIS with all distances zero, weighted product zeroed
     /// by a 0 score.
+    #[allow(clippy::needless_range_loop)] // criterion × concept indices into a flat matrix
     pub fn degenerate_note(&self, weights: &[f64]) -> Vec<String> {
         let m = self.concepts;
         let mut notes = Vec::new();
