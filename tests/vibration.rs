@@ -785,6 +785,41 @@ fn cli_json_has_the_stable_keys() {
 }
 
 #[test]
+fn cli_json_mode_shapes() {
+    // The 18,000 ft base case: 4 modes; mode n of the (practically) fixed–fixed string has
+    // n − 1 interior nodes, starts at 0 at the (fixed) bit and peaks at 1.
+    let (code, out, err) = stickslip(&["vibration", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let shapes = v["mode_shapes"].as_array().unwrap();
+    assert_eq!(shapes.len(), v["modes"].as_array().unwrap().len());
+    for (n, shape) in shapes.iter().enumerate() {
+        assert_eq!(shape["mode"], n + 1);
+        let angle: Vec<f64> = shape["angle"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_f64().unwrap())
+            .collect();
+        assert_eq!(angle.len(), 101);
+        assert!(angle[0].abs() < 1e-12);
+        assert!((angle.iter().fold(0.0f64, |m, a| m.max(a.abs())) - 1.0).abs() < 1e-12);
+        let nodes = angle[1..100]
+            .windows(2)
+            .filter(|p| p[0].signum() != p[1].signum())
+            .count();
+        assert_eq!(nodes, n, "mode {}", n + 1);
+        let share: f64 = shape["energy_share"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_f64().unwrap())
+            .sum();
+        assert!((share - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
 fn cli_human_output_and_csv() {
     let dir = std::env::temp_dir().join(format!("stickslip-vibration-{}", std::process::id()));
     let csv = dir.join("response.csv");

@@ -469,7 +469,21 @@ pub struct VibrationResult {
     /// with `--shape`
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shape: Option<Vec<ShapeCurve>>,
+    /// undamped mode shape of each entry of `modes`, 101 points from the bit to the top
+    pub mode_shapes: Vec<ModeShape>,
     pub notes: Vec<String>,
+}
+
+/// An undamped mode shape, scaled to max |θ| = 1.
+#[derive(Clone, Debug, Serialize)]
+pub struct ModeShape {
+    pub mode: usize,
+    /// distance from the bit [m]
+    pub x_m: Vec<f64>,
+    /// θ(x) / max |θ| [-]
+    pub angle: Vec<f64>,
+    /// share of the mode's energy per section, bit upward [-]
+    pub energy_share: Vec<f64>,
 }
 
 /// What to compute beyond the modes.
@@ -657,6 +671,18 @@ pub fn analyse(
         .cloned()
         .collect();
     let reported = in_range.len();
+    let mode_shapes = in_range
+        .iter()
+        .map(|m| {
+            let shape = string.mode_shape(2.0 * std::f64::consts::PI * m.frequency_hz, 101);
+            ModeShape {
+                mode: m.mode,
+                x_m: shape.x_m,
+                angle: shape.angle,
+                energy_share: shape.energy_share,
+            }
+        })
+        .collect();
     let mechanics = crate::mechanics::analyse(study)?;
     let min_rpm = check_rpm(
         mechanics.min_rpm_t1,
@@ -747,6 +773,7 @@ pub fn analyse(
         min_rpm,
         response,
         shape,
+        mode_shapes,
         notes,
     })
 }
