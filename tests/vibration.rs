@@ -692,6 +692,23 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
 }
 
 #[test]
+fn a_minimum_rpm_outside_the_range_is_not_judged() {
+    // base case: min RPM 141.0; with rpm_max = 120 it lies outside the analysed range
+    let study = load(Source::Default, &["vibration.rpm_max=120".to_string()]).unwrap();
+    let (_, r) = run(&study, VibrationOptions::default());
+    assert!(!r.min_rpm.within_rpm_range);
+    assert!(!r.min_rpm.in_resonance_band);
+    assert_eq!(r.min_rpm.lowest_resonance_free_rpm, None);
+    assert!(r.modes.iter().all(|m| m.rpm <= 120.0));
+    // and inside the range it is judged
+    let (_, full) = run(
+        &load(Source::Default, &[]).unwrap(),
+        VibrationOptions::default(),
+    );
+    assert!(full.min_rpm.within_rpm_range);
+}
+
+#[test]
 fn a_study_without_a_vibration_section_gets_table_8() {
     let start = DEFAULT_STUDY.find("    // Torsional vibration").unwrap();
     let end = start + DEFAULT_STUDY[start..].find("\n    ),\n").unwrap() + "\n    ),\n".len();

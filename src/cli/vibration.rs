@@ -260,6 +260,9 @@ pub fn render(
     );
     match r.min_rpm.min_rpm_t1 {
         None => out.push_str("Minimum RPM against axial stick-slip (T1): no limit.\n"),
+        Some(rpm) if !r.min_rpm.within_rpm_range => {
+            let _ = writeln!(out, "Minimum RPM against axial stick-slip (T1, chapter 5): {rpm:.1} RPM — outside the analysed {}–{} RPM: widen rpm_min/rpm_max to check it.", r.rpm_min, r.rpm_max);
+        }
         Some(rpm) => {
             let verdict = if r.min_rpm.in_resonance_band {
                 format!(

@@ -403,6 +403,8 @@ pub struct MinRpmCheck {
     pub band_mode: Option<usize>,
     /// the lowest RPM ≥ min_rpm_t1 outside every resonance band, within the RPM range
     pub lowest_resonance_free_rpm: Option<f64>,
+    /// false when min_rpm_t1 lies outside [rpm_min, rpm_max], so it was not checked
+    pub within_rpm_range: bool,
 }
 
 /// One damping case's frequency response: max over the string of |θ(x)|/θ₀.
@@ -589,12 +591,15 @@ pub fn bands(
 }
 
 /// Where `rpm` sits relative to the bands.
+#[allow(clippy::too_many_arguments)]
 pub fn check_rpm(
     rpm: Option<f64>,
     modes: &[Mode],
     resonant: &[RpmBand],
     free: &[RpmBand],
     margin: f64,
+    rpm_min: f64,
+    rpm_max: f64,
 ) -> MinRpmCheck {
     let Some(r) = rpm else {
         return MinRpmCheck {
@@ -602,8 +607,22 @@ pub fn check_rpm(
             in_resonance_band: false,
             band_mode: None,
             lowest_resonance_free_rpm: free.first().map(|b| b.from_rpm),
+            within_rpm_range: true,
         };
     };
+    if r < rpm_min || r > rpm_max {
+        return MinRpmCheck {
+            min_rpm_t1: Some(r),
+            in_resonance_band: false,
+            band_mode: None,
+            lowest_resonance_free_rpm: if r < rpm_min {
+                free.first().map(|b| b.from_rpm)
+            } else {
+                None
+            },
+            within_rpm_range: false,
+        };
+    }
     // the mode whose own band holds r (bands may be merged, so test each mode)
     let band_mode = modes
         .iter()
@@ -622,6 +641,7 @@ pub fn check_rpm(
         in_resonance_band: in_band,
         band_mode,
         lowest_resonance_free_rpm: lowest,
+        within_rpm_range: true,
     }
 }
 
@@ -690,6 +710,8 @@ pub fn analyse(
         &resonance_bands,
         &resonance_free_bands,
         settings.resonance_margin,
+        settings.rpm_min,
+        settings.rpm_max,
     );
     let mut notes = Vec::new();
     if !settings.from_study {
