@@ -348,7 +348,9 @@ pub fn settings(study: &Study) -> Result<VibrationSettings, InputError> {
     })
 }
 
-/// The torsional model of a study's string with damping γ [N·s] per section.
+/// The torsional model of a study's string: each resolved section (bit upward) with
+/// J G = polar moment [m⁴] × the steel's G [Pa], `damping` γ [N·s] per section, the
+/// settings' c [m/s] and end conditions.
 pub fn torsional_string(
     study: &Study,
     settings: &VibrationSettings,
@@ -499,7 +501,9 @@ pub struct VibrationOptions {
 /// A mode below this RPM in which the rig turns is the rig's own (issue 3).
 pub const RIG_MODE_RPM: f64 = 5.0;
 
-/// Natural modes (undamped), their classification and analytic counterparts.
+/// The undamped natural modes up to rpm_max / (1 − margin) [RPM at f_e], split into string
+/// modes and rig modes (below [`RIG_MODE_RPM`] with the top turning ≥ half the largest
+/// amplitude). Dominant section: the highest energy per unit length.
 pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mode>, Vec<Mode>) {
     let fe = settings.excitations_per_rotation;
     // search a little past rpm_max so a band reaching into the range is not missed
@@ -544,8 +548,8 @@ pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mod
     (string_modes, rig_modes)
 }
 
-/// Resonance bands (mode RPM × (1 ± margin), clipped to the range, overlaps merged) and the
-/// resonance-free bands between them.
+/// Resonance bands (mode RPM × (1 ± `margin`), clipped to [`rpm_min`, `rpm_max`] [RPM],
+/// overlaps merged) and the resonance-free bands between them.
 pub fn bands(
     modes: &[Mode],
     rpm_min: f64,
@@ -590,7 +594,8 @@ pub fn bands(
     (resonant, free)
 }
 
-/// Where `rpm` sits relative to the bands.
+/// Where `rpm` [RPM] (the chapter-5 minimum) sits relative to the bands: inside a mode's
+/// ±`margin` band, and the lowest resonance-free RPM at or above it within [rpm_min, rpm_max].
 #[allow(clippy::too_many_arguments)]
 pub fn check_rpm(
     rpm: Option<f64>,
@@ -653,7 +658,9 @@ pub fn rpm_grid(settings: &VibrationSettings) -> Vec<f64> {
         .collect()
 }
 
-/// Everything `stickslip vibration` reports.
+/// Everything `stickslip vibration` reports: modes, eq. 6.61 beside them, rig modes, bands,
+/// the chapter-5 minimum-RPM check (`mechanics::analyse(study).min_rpm_t1`) and, on request,
+/// the frequency response and the amplitude along the string for each damping case.
 pub fn analyse(
     study: &Study,
     settings: &VibrationSettings,
