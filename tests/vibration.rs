@@ -116,6 +116,24 @@ fn thesis_table_9() {
 }
 
 #[test]
+fn figure_30_and_its_frequencies() {
+    // Section 6.3.1: "the first six natural frequencies are found at 37, 74, 111, 148, 185
+    // and 222 RPM" — the longest string of Fig. 30, 34,000 ft.
+    let rpm = mode_rpms(&thesis_study("34000 ft", &[]));
+    for (a, b) in rpm.iter().zip([37.0, 74.0, 111.0, 148.0, 185.0, 222.0]) {
+        assert!((a - b).abs() <= 1.0, "{rpm:?}");
+    }
+    // Section 6.2.2: at 14,000 ft "the 1st mode ... 22.75 Hz which corresponds to 91 RPM",
+    // at 26,000 ft "12 Hz ... 48 RPM". The RPM are right; the Hz are f_e·RPM without the
+    // /60 of eq. 6.62 (91 × 0.25 = 22.75): the frequencies are 0.38 and 0.20 Hz.
+    let (_, r14) = run(&thesis_study("14000 ft", &[]), VibrationOptions::default());
+    assert!((r14.modes[0].rpm - 91.0).abs() <= 1.0);
+    assert!((r14.modes[0].frequency_hz - 91.0 * 0.25 / 60.0).abs() < 0.005);
+    let (_, r26) = run(&thesis_study("26000 ft", &[]), VibrationOptions::default());
+    assert!((r26.modes[0].frequency_hz - 48.0 * 0.25 / 60.0).abs() < 0.005);
+}
+
+#[test]
 fn both_shear_wave_speeds() {
     // The thesis's c = 10,400 ft/s (Table 8) against √(G/ρ) of the study's steel
     // (79.3 GPa, 7850 kg/m³): √(79.3e9/7850) = 3178.4 m/s = 10,428 ft/s (hand calculation).
