@@ -8,6 +8,9 @@
 //!   Saaty's random index RI; CR above 0.1 means the comparisons contradict each other too
 //!   much to trust the weights.
 
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use serde::Serialize;
 
 /// Saaty's random consistency index RI(n) for n = 1 … 15 (Saaty 1980, extended in Saaty 1990,
@@ -37,7 +40,6 @@ pub struct AhpResult {
 
 /// Priorities and consistency of a pairwise comparison matrix (rows of equal length n ≤ 15,
 /// entries > 0, unit diagonal, reciprocal within 1 %).
-#[allow(clippy::needless_range_loop)] // symmetric index pairs (i, j) read clearer as indices
 pub fn priorities(matrix: &[Vec<f64>]) -> Result<AhpResult, String> {
     let n = matrix.len();
     if n == 0 {
