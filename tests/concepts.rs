@@ -94,10 +94,7 @@ fn thesis_example_sized_end_to_end_against_47000_nm() {
         gear_efficiency: 1.0,
         motor_flow: 285.0 * GPM,
     };
-    let req = Requirement {
-        torque: 47_000.0,
-        speed: 0.0,
-    };
+    let req = Requirement::new(47_000.0, 0.0);
     let limits = ToolLimits {
         circulating_loss: 2000.0 * PA_PER_PSI,
         make_up_torque: 59_090.0,
@@ -179,10 +176,7 @@ fn breakout_check_with_the_thesis_make_up_torque() {
         spm: None,
         spm_step: 1.0,
     };
-    let req = Requirement {
-        torque: 40_000.0,
-        speed: 0.0,
-    };
+    let req = Requirement::new(40_000.0, 0.0);
     let size = |n: u32| {
         let stack = Stack {
             motor: m,
@@ -320,6 +314,21 @@ fn base_case_concepts_swivel_count_and_costs() {
         1e-12
     ));
     assert!(r.concept("Rotating IRN").unwrap().feasible);
+    // what the scoring layer reads, by name
+    let power = r.concept("pdm tool").unwrap().margin("power").unwrap();
+    assert!(close(
+        power,
+        235.0 / (mech.surface_torque_nm * mech.min_rpm_t1.unwrap() * RPM / 1e3) - 1.0,
+        1e-9
+    ));
+    assert!(
+        r.concept("Swivel sub")
+            .unwrap()
+            .check("locked torque")
+            .unwrap()
+            .pass
+    );
+    assert_eq!(r.concept("Rotating IRN").unwrap().gross_weight_kg, 1000.0);
 }
 
 #[test]
@@ -327,10 +336,7 @@ fn search_that_finds_nothing_says_power_is_the_limit() {
     // Issue: ~22.4 kN·m at ~140 rpm is over 300 kW, against 47 kW per DuraMax motor; at most 6
     // motors give 282 kW. No gear ratio changes power, so power is reported first.
     let c = cat();
-    let req = Requirement {
-        torque: 22_440.0,
-        speed: 141.0 * RPM,
-    };
+    let req = Requirement::new(22_440.0, 141.0 * RPM);
     assert!(req.power() > 300e3);
     let space = DesignSpace {
         motors: c.motors.iter().collect(),
@@ -376,10 +382,7 @@ fn search_that_finds_nothing_says_power_is_the_limit() {
 fn search_ranks_feasible_configurations_by_margin() {
     // An easy requirement (15 kN·m at 15 rpm = 23.6 kW) has many feasible stacks.
     let c = cat();
-    let req = Requirement {
-        torque: 15_000.0,
-        speed: 15.0 * RPM,
-    };
+    let req = Requirement::new(15_000.0, 15.0 * RPM);
     let space = DesignSpace {
         motors: c.motors.iter().collect(),
         pumps: c.pumps.iter().collect(),
@@ -845,4 +848,98 @@ fn negative_rig_rate_and_other_bad_settings_are_errors() {
         &["concepts.breakout_fraction"],
     );
     fails_with(&["concepts", "--set", "concepts.bogus=1"], &["bogus"]);
+}
+
+#[test]
+fn speed_envelope_over_the_slip_interval() {
+    // Section 5.3.2 / Table 5: the minimum RPM falls as the string gets longer, so the
+    // shallowest connections of the interval need the most speed. The envelope samples the bit
+    // depths from the end of the build (2,200 m) to TD; its maximum is at the shallow end.
+    let study = input::load(Source::Default, &[]).unwrap();
+    let mech = stickslip::mechanics::analyse(&study).unwrap();
+    let r = concepts::evaluate(&study, &mech, &cat()).unwrap();
+    let e = &r.speed_envelope;
+    assert_eq!(e.samples.len(), concepts::ENVELOPE_SAMPLES);
+    assert!(
+        close(e.samples[0].0, 2200.0, 1e-6) && close(e.samples.last().unwrap().0, 5486.4, 1e-9)
+    );
+    let at_eob = stickslip::mechanics::analyse(&study.with_total_depth(2200.0).unwrap())
+        .unwrap()
+        .min_rpm_t1
+        .unwrap();
+    assert!(close(e.max_rpm.unwrap(), at_eob, 1e-12));
+    assert!(close(e.at_md_m.unwrap(), 2200.0, 1e-6));
+    assert!(at_eob > 1.3 * mech.min_rpm_t1.unwrap(), "{at_eob}");
+    // the default basis is the study's TD (the thesis's), and the note says what it misses
+    assert!(close(
+        r.requirements.required_rpm,
+        mech.min_rpm_t1.unwrap(),
+        1e-12
+    ));
+    assert!(r
+        .concept("Swivel sub")
+        .unwrap()
+        .notes
+        .iter()
+        .any(|n| n.contains("requirement_basis: interval")));
+    // with the interval basis every concept is sized for the envelope
+    let study_i = input::load(
+        Source::Default,
+        &["concepts.requirement_basis=interval".into()],
+    )
+    .unwrap();
+    let ri = concepts::evaluate(&study_i, &mech, &cat()).unwrap();
+    assert!(close(ri.requirements.required_rpm, at_eob, 1e-12));
+    assert!(close(ri.rotating_irn.operating_rpm, at_eob, 1e-12));
+    // power pairs each depth's torque with its own speed: the largest of T(L)·n(L) over the
+    // samples, below the envelope product T(TD)·n(EOB)
+    let by_hand = e
+        .samples
+        .iter()
+        .filter_map(|&(_, rpm, t)| rpm.map(|n| t * n * RPM / 1e3))
+        .fold(0.0, f64::max);
+    assert!(close(ri.requirements.power_kw, by_hand, 1e-12));
+    assert!(close(e.max_power_kw.unwrap(), by_hand, 1e-12));
+    assert!(ri.requirements.power_kw < mech.surface_torque_nm * at_eob * RPM / 1e3);
+    let (code, out, err) = run(&[
+        "pump-size",
+        "--set",
+        "concepts.requirement_basis=interval",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(close(v["required_rpm"].as_f64().unwrap(), at_eob, 1e-9));
+}
+
+#[test]
+fn survey_wells_work_a_slant_well_has_contact_from_the_surface() {
+    // A straight 60° slant from the surface (survey) touches the wall everywhere: the slip
+    // interval starts at 0 m; 2,000 m of 9.144 m stands is 219 subs (2000/9.144 = 218.7).
+    let dir = std::env::temp_dir().join(format!("stickslip-concepts-slant-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("slant.csv"), "md,inc,azi\n0,60,45\n2000,60,45\n").unwrap();
+    let study = input::load_text(
+        input::DEFAULT_STUDY,
+        "slant",
+        Some(&dir),
+        &["well=Survey(file: \"slant.csv\")".to_string()],
+    )
+    .unwrap();
+    let mech = stickslip::mechanics::analyse(&study).unwrap();
+    let r = concepts::evaluate(&study, &mech, &cat()).unwrap();
+    assert_eq!(r.interval.top_md_m, 0.0);
+    // x_crit by hand (eq. 5.17): μ·sin 60°·Σ w_b·L / (E·A_DP/L) with the base string (91.44 m
+    // of DC at 174.11 kg/m, 1908.56 m of DP at 32.59 kg/m, buoyancy 0.82):
+    // 0.18 × 0.866 × (128.1 + 500.3) kN / (200 GPa × 0.0037607 m² / 2000 m) = 97.9 kN / 376.1 kN/m
+    // = 0.260 m < 2A = 3 m, so the interval runs to TD
+    assert_eq!(r.interval.bottom_from, "total depth");
+    assert!(
+        close(mech.critical_displacement_m, 0.2604, 0.002),
+        "{}",
+        mech.critical_displacement_m
+    );
+    assert_eq!(r.swivel_sub.subs, 219);
+    assert!(!r.speed_envelope.samples.is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -14,6 +14,9 @@
 //! and each change of leader is refined by bisection to 1e-12 (a lead change and change back
 //! within one grid step would be missed).
 
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use serde::Serialize;
 
 use super::methods::{Method, Scorer};
