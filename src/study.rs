@@ -211,15 +211,15 @@ pub fn run_with(
         json_of("vibration", &r)?
     };
     progress(STAGES[6]);
-    let concepts = {
+    let concept_results = {
         let settings = crate::concepts::settings(study).map_err(|e| e.to_string())?;
         let catalogs = crate::concepts::catalog::Catalogs::embedded().map_err(|e| e.to_string())?;
-        let r = crate::concepts::evaluate_with(study, &mechanics, &catalogs, &settings)
-            .map_err(|e| e.to_string())?;
-        json_of("concepts", &r)?
+        crate::concepts::evaluate_with(study, &mechanics, &catalogs, &settings)
+            .map_err(|e| e.to_string())?
     };
+    let concepts = json_of("concepts", &concept_results)?;
     progress(STAGES[7]);
-    let scoring = json_of("scoring", &score(study, options)?)?;
+    let scoring = json_of("scoring", &score(study, options, &concept_results)?)?;
 
     let profile = decimate(full_profile, 600);
     let heave = heave_trace(study, &mechanics);
@@ -245,10 +245,14 @@ pub fn run_with(
 
 /// The scoring as `stickslip score` computes it: the study's criteria, weights, method and
 /// Monte-Carlo settings, then `--weight` overrides.
-fn score(study: &Study, options: &RunOptions) -> Result<crate::scoring::ScoreResult, String> {
+fn score(
+    study: &Study,
+    options: &RunOptions,
+    concepts: &crate::concepts::ConceptResults,
+) -> Result<crate::scoring::ScoreResult, String> {
     use crate::scoring::{self, MonteCarloSettings, ScoreSettings, ScoreTable, WeightDistribution};
     let settings =
-        scoring::from_study(study, options.base_dir.as_deref()).map_err(|e| e.to_string())?;
+        scoring::from_study(study, options.base_dir.as_deref(), None).map_err(|e| e.to_string())?;
     let names = settings.criteria.criterion_names();
     let mut weights = settings.weights.clone();
     let pairs = options
@@ -267,14 +271,20 @@ fn score(study: &Study, options: &RunOptions) -> Result<crate::scoring::ScoreRes
     if weights.iter().all(|w| *w == 0.0) {
         return Err("all criterion weights are zero: give at least one criterion a weight above 0 (e.g. --weight cost=1)".into());
     }
+    // derived criteria read the concept models' numbers, as `stickslip score` does
     let mut notes = Vec::new();
-    let table = ScoreTable::build(
-        &settings.criteria,
-        &std::collections::BTreeMap::<String, f64>::new(),
-        false,
-        &mut notes,
-    )
-    .map_err(|e| e.to_string())?;
+    let wants_models = settings
+        .criteria
+        .criteria
+        .iter()
+        .any(|c| c.derived.as_ref().is_some_and(|d| d.enabled));
+    let inputs = if wants_models {
+        scoring::concept_inputs(concepts)
+    } else {
+        std::collections::BTreeMap::new()
+    };
+    let table = ScoreTable::build(&settings.criteria, &inputs, false, &mut notes)
+        .map_err(|e| e.to_string())?;
     let distribution = match settings.spread {
         Some(spread) => WeightDistribution::AroundWeights { spread },
         None => WeightDistribution::UniformSimplex,
