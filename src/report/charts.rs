@@ -81,6 +81,8 @@ pub struct Plot {
     /// horizontal reference lines (y, label)
     pub hlines: Vec<(f64, String)>,
     pub y_from_zero: bool,
+    /// clip the y axis (and the curves) at this value
+    pub y_max: Option<f64>,
 }
 
 fn finite_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
@@ -138,6 +140,10 @@ impl Plot {
         let ((x0, x1), (y0, y1)) = match (xs, ys) {
             (Some(x), Some(y)) => (x, y),
             _ => ((0.0, 1.0), (0.0, 1.0)),
+        };
+        let (y0, y1) = match self.y_max {
+            Some(cap) => (y0.min(cap), y1.min(cap)),
+            None => (y0, y1),
         };
         let (x0, x1) = padded(x0, x1, 0.02);
         let (mut y0, y1) = padded(if self.y_from_zero { y0.min(0.0) } else { y0 }, y1, 0.06);
@@ -209,6 +215,7 @@ impl Plot {
                     .iter()
                     .copied()
                     .filter(|p| p.0.is_finite() && p.1.is_finite())
+                    .map(|p| (p.0, self.y_max.map_or(p.1, |cap| p.1.min(cap))))
                     .collect();
                 if line.width == 0 {
                     // points only
@@ -314,6 +321,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: markers.clone(),
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
     charts.push(chart(
@@ -327,6 +335,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: markers.clone(),
             hlines: vec![],
             y_from_zero: false,
+            y_max: None,
         },
     )?);
     charts.push(chart(
@@ -343,6 +352,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: markers,
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
 
@@ -392,6 +402,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![],
             hlines: vec![(h.amplitude_m, "A".into()), (-h.amplitude_m, "-A".into()), (h.amplitude_m - h.critical_displacement_m, "A - x_crit".into())],
             y_from_zero: false,
+            y_max: None,
         },
     )?);
 
@@ -413,6 +424,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![],
             hlines: vec![(amp, "amplitude A".into()), (2.0 * amp, "height 2A".into())],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
     charts.push(chart(
@@ -431,6 +443,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![],
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
     charts.push(chart(
@@ -448,6 +461,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![],
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
     charts.push(chart(
@@ -461,6 +475,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![],
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
     let wave_name =
@@ -476,6 +491,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![],
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
     charts.push(chart(
@@ -494,6 +510,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![],
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
     charts.push(chart(
@@ -507,6 +524,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![(100.0, "100 rpm".into())],
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
 
@@ -537,6 +555,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             vlines: vec![],
             hlines: vec![],
             y_from_zero: true,
+            y_max: None,
         },
     )?);
     Ok(charts)
@@ -565,6 +584,24 @@ fn vibration_response(v: &serde_json::Value, min_rpm: Option<f64>) -> Result<Cha
                 .collect()
         })
         .unwrap_or_default();
+    // the undamped resonances are unbounded: clip the axis at 1.5 x the damped maximum
+    let damped_max = v["response"]
+        .as_array()
+        .map(|curves| {
+            curves
+                .iter()
+                .filter(|c| {
+                    !c["case"]
+                        .as_str()
+                        .unwrap_or("")
+                        .to_lowercase()
+                        .starts_with("undamped")
+                })
+                .flat_map(|c| nums(&c["max_amplitude"]))
+                .fold(0.0, f64::max)
+        })
+        .unwrap_or(0.0);
+    let cap = (damped_max > 0.0).then_some(1.5 * damped_max);
     let mut vlines = Vec::new();
     if let Some(rpm) = min_rpm {
         vlines.push((rpm, "RPM1".to_string()));
@@ -572,8 +609,8 @@ fn vibration_response(v: &serde_json::Value, min_rpm: Option<f64>) -> Result<Cha
     chart(
         "vibration_response",
         "Torsional frequency response",
-        "Largest amplitude along the string over the bit amplitude vs top-drive speed for each damping case, with the minimum speed for T1 (Figs. 28, 29).",
-        Plot { x_label: "Top-drive speed [rpm]".into(), y_label: "max |theta(x)| / theta0 [-]".into(), lines, vlines, hlines: vec![], y_from_zero: true },
+        "Largest amplitude along the string over the bit amplitude vs top-drive speed for each damping case, with the minimum speed for T1; undamped peaks clipped at 1.5x the damped maximum (Figs. 28, 29).",
+        Plot { x_label: "Top-drive speed [rpm]".into(), y_label: "max |theta(x)| / theta0 [-]".into(), lines, vlines, hlines: vec![], y_from_zero: true, y_max: cap },
     )
 }
 
