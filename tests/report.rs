@@ -694,3 +694,89 @@ fn cli_weight_reaches_the_scoring_section() {
     );
     assert!(!root.join("bad").exists());
 }
+
+/// The page's text for a small study with every number replaced by `#`: a snapshot of the
+/// template's structure (sections, headings, table headers, captions, notes) that numbers
+/// from the layers cannot break. `UPDATE_SNAPSHOTS=1 cargo test --test report` rewrites it.
+#[test]
+fn snapshot_of_the_template_text() {
+    let r = result_with(&[
+        "name=\"Snapshot study\"",
+        "well.total_depth=\"13000 ft\"",
+        "sweeps.lengths=[\"10000 ft\", \"13000 ft\"]",
+        "sweeps.waves=[(\"3 m\", \"12 s\")]",
+    ]);
+    let html = html_of(&r);
+    // drop the inline CSS, SVG and script bodies, keep everything else's text
+    let mut page = html;
+    for (open, close) in [
+        ("<style>", "</style>"),
+        ("<svg", "</svg>"),
+        ("<script", "</script>"),
+    ] {
+        page = strip_between(&page, open, close);
+    }
+    let mut plain = String::new();
+    let mut in_tag = false;
+    for c in page.chars() {
+        match c {
+            '<' => {
+                in_tag = true;
+                plain.push(' ');
+            }
+            '>' => in_tag = false,
+            _ if !in_tag => plain.push(c),
+            _ => {}
+        }
+    }
+    let mut lines: Vec<String> = Vec::new();
+    for line in plain.lines() {
+        let mut l = String::new();
+        let mut last_num = false;
+        for c in line
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+            .chars()
+        {
+            let num = c.is_ascii_digit() || (last_num && (c == '.' || c == ','));
+            if num {
+                if !last_num {
+                    l.push('#');
+                }
+            } else {
+                l.push(c);
+            }
+            last_num = num;
+        }
+        if !l.trim().is_empty() {
+            lines.push(l);
+        }
+    }
+    let got = lines.join("\n") + "\n";
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots/report_template_text.txt");
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() || !path.exists() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, &got).unwrap();
+    }
+    let want = std::fs::read_to_string(&path).unwrap();
+    assert!(got == want, "the template text changed; review and rerun with UPDATE_SNAPSHOTS=1\n--- first difference at line {}", got.lines().zip(want.lines()).position(|(a, b)| a != b).map(|i| i + 1).unwrap_or(0));
+}
+
+/// `text` without every `open` … `close` span.
+fn strip_between(text: &str, open: &str, close: &str) -> String {
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find(open) {
+        out.push_str(&rest[..i]);
+        rest = &rest[i..];
+        let j = rest
+            .find(close)
+            .map(|j| j + close.len())
+            .unwrap_or(rest.len());
+        rest = &rest[j..];
+    }
+    out.push_str(rest);
+    out
+}
