@@ -531,6 +531,11 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
     if let Some(v) = &r.vibration {
         charts.push(vibration_response(v, r.mechanics.min_rpm_t1)?);
     }
+    if let Some(sizing) = r.concepts.as_ref().map(|c| &c["pdm_tool"]["sizing"]) {
+        if let Some(c) = pdm_operating_point(sizing)? {
+            charts.push(c);
+        }
+    }
 
     // Validation: Table 5 x_crit, thesis points beside ours.
     let v = &r.validation.rows;
@@ -559,6 +564,67 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
         },
     )?);
     Ok(charts)
+}
+
+/// The PDM stack's output envelope (its torque at stall-free flow, its speed, its power
+/// capacity T = P/omega) with the operating point the mechanics requires, from the concept
+/// layer's `pdm_tool.sizing`.
+fn pdm_operating_point(sizing: &serde_json::Value) -> Result<Option<Chart>, String> {
+    let num = |k: &str| sizing[k].as_f64();
+    let (Some(torque), Some(speed), Some(power_kw), Some(req_rpm), Some(req_torque)) = (
+        num("output_torque_nm"),
+        num("output_rpm"),
+        num("power_capacity_kw"),
+        num("required_rpm"),
+        num("required_torque_nm"),
+    ) else {
+        return Ok(None);
+    };
+    let top = (req_rpm.max(speed) * 1.3).max(1.0);
+    let to_knm = 1e-3;
+    // power capacity: T = P / omega, from where it meets the torque limit
+    let omega = |rpm: f64| rpm * 2.0 * std::f64::consts::PI / 60.0;
+    let power_curve: Vec<(f64, f64)> = (1..=60)
+        .map(|k| top * k as f64 / 60.0)
+        .map(|rpm| (rpm, (power_kw * 1e3 / omega(rpm)).min(torque) * to_knm))
+        .filter(|p| p.0 <= speed)
+        .collect();
+    let name = format!(
+        "{} x {} ({}, {:.2}:1)",
+        sizing["motors"].as_u64().unwrap_or(0),
+        sizing["motor"].as_str().unwrap_or("motor"),
+        sizing["arrangement"].as_str().unwrap_or(""),
+        sizing["gear_ratio"].as_f64().unwrap_or(1.0)
+    );
+    let mut envelope = power_curve;
+    envelope.push((speed, envelope.last().map_or(torque * to_knm, |p| p.1)));
+    envelope.push((speed, 0.0));
+    envelope.insert(0, (0.0, torque * to_knm));
+    let plot = Plot {
+        x_label: "Output speed [rpm]".into(),
+        y_label: "Output torque [kN·m]".into(),
+        lines: vec![
+            Line::new(name, envelope, 0),
+            Line::new(
+                "required (mechanics)",
+                vec![(req_rpm, req_torque * to_knm)],
+                1,
+            )
+            .markers()
+            .width(0),
+        ],
+        vlines: vec![],
+        hlines: vec![],
+        y_from_zero: true,
+        y_max: None,
+    };
+    chart(
+        "pdm_operating_point",
+        "PDM tool: operating point",
+        "The sized stack's output envelope (torque limit, power capacity T = P/omega, speed at full flow) and the torque and speed the string needs (section 7.1).",
+        plot,
+    )
+    .map(Some)
 }
 
 /// Frequency response of the vibration layer's JSON (`response`: case, rpm, max_amplitude).
