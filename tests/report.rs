@@ -781,3 +781,57 @@ fn strip_between(text: &str, open: &str, close: &str) -> String {
     out.push_str(rest);
     out
 }
+
+#[test]
+fn derived_scores_say_where_they_come_from() {
+    let root = scratch("derived");
+    // the embedded criteria with "Added Connection-Time" derived from the concept models
+    let criteria = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("concepts/criteria.ron"),
+    )
+    .unwrap();
+    let enabled = criteria.replace(
+        "derived: (input: \"added_seconds_per_connection\", scale: (input: (0.0, 30.0), score: (9.0, 3.0)), enabled: false)",
+        "derived: (input: \"added_seconds_per_connection\", scale: (input: (0.0, 30.0), score: (9.0, 3.0)), enabled: true)",
+    );
+    assert_ne!(
+        enabled, criteria,
+        "the criteria file still has the derived connection-time criterion"
+    );
+    std::fs::write(root.join("criteria.ron"), enabled).unwrap();
+    let out = stickslip(
+        &[
+            "report",
+            "--quiet",
+            "--out",
+            "d",
+            "--set",
+            "scoring=(criteria: \"criteria.ron\")",
+        ],
+        &root,
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let html = std::fs::read_to_string(root.join("d/report.html")).unwrap();
+    // the concept models give the swivel sub 15 s per connection: 9 - 6 * 15/30 = 6.0
+    assert!(html.contains("<li>Added Connection-Time, Swivel sub: 6.0 from added_seconds_per_connection.swivel_sub = 15.0 (thesis score 4.0)</li>"), "derived source listed");
+    assert!(html.contains("<td>6.0*</td>"), "derived score marked");
+    // and it is what `stickslip score` computes from the same study
+    let score = stickslip(
+        &[
+            "score",
+            "--json",
+            "--set",
+            "scoring=(criteria: \"criteria.ron\")",
+        ],
+        &root,
+    );
+    let score: serde_json::Value = serde_json::from_slice(&score.stdout).unwrap();
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(root.join("d/study.json")).unwrap()).unwrap();
+    assert_eq!(report["scoring"]["scores"], score["scores"]);
+}
