@@ -224,7 +224,7 @@ pub fn run_with(
     let profile = decimate(full_profile, 600);
     let heave = heave_trace(study, &mechanics);
     let inputs = inputs(study, &mechanics, &profile);
-    let summary = summary(&mechanics, &length_sweep, &scoring);
+    let summary = summary(&mechanics, &length_sweep, &scoring, &concepts);
     Ok(StudyResult {
         format_version: FORMAT_VERSION,
         generator: format!("stickslip {}", env!("CARGO_PKG_VERSION")),
@@ -411,7 +411,12 @@ fn inputs(study: &Study, m: &MechanicsResult, profile: &Profile) -> Inputs {
     }
 }
 
-fn summary(m: &MechanicsResult, sweep: &[LengthRow], scoring: &serde_json::Value) -> Summary {
+fn summary(
+    m: &MechanicsResult,
+    sweep: &[LengthRow],
+    scoring: &serde_json::Value,
+    concepts: &serde_json::Value,
+) -> Summary {
     let rpm1 = m.min_rpm_t1;
     let mechanics_answer = match (m.window_regime, rpm1) {
         (WindowRegime::NoWallContact, _) => "No wall contact: nothing to stick on, no minimum top-drive speed.".to_string(),
@@ -427,10 +432,44 @@ fn summary(m: &MechanicsResult, sweep: &[LengthRow], scoring: &serde_json::Value
         ),
         (_, None) => "No finite window: no minimum top-drive speed.".to_string(),
     };
+    // the trade study scores preferences; the concept models say what the tools can do
+    let list = concepts["concepts"].as_array().cloned().unwrap_or_default();
+    let feasible: Vec<&str> = list
+        .iter()
+        .filter(|c| c["feasible"].as_bool() == Some(true))
+        .filter_map(|c| c["name"].as_str())
+        .collect();
+    let failed_checks = |name: &str| -> Vec<String> {
+        list.iter()
+            .find(|c| c["name"].as_str() == Some(name))
+            .and_then(|c| c["checks"].as_array())
+            .map(|checks| {
+                checks
+                    .iter()
+                    .filter(|k| k["pass"].as_bool() == Some(false))
+                    .filter_map(|k| k["name"].as_str().map(str::to_string))
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
     let recommendation = match scoring["recommendation"].as_str() {
-        Some(best) => format!(
-            "Recommended concept: {best} (ranked first by the trade study). {mechanics_answer}"
-        ),
+        Some(best) => {
+            let failed = failed_checks(best);
+            if failed.is_empty() || list.is_empty() {
+                format!("Recommended concept: {best} (ranked first by the trade study, and it passes every check). {mechanics_answer}")
+            } else {
+                let alternative = match feasible.as_slice() {
+                    [] => "no concept passes every check as sized".to_string(),
+                    [one] => format!("the only concept that passes every check is {one}"),
+                    many => format!("the concepts that pass every check are {}", many.join(", ")),
+                };
+                format!(
+                    "The trade study ranks {best} first, but as sized it fails {} ({}); {alternative}. {mechanics_answer}",
+                    if failed.len() == 1 { "one check".to_string() } else { format!("{} checks", failed.len()) },
+                    failed.join(", ")
+                )
+            }
+        }
         None => mechanics_answer,
     };
     let mut findings = Vec::new();

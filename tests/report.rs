@@ -107,11 +107,12 @@ fn the_default_report_has_every_section_chart_and_table() {
         "{}",
         r.summary.recommendation
     );
-    // Table 11 with equal weights ranks the swivel sub first (thesis chapter 9)
+    // Table 11 with equal weights ranks the swivel sub first (thesis chapter 9), but the
+    // concept models find it short of its activation-time budget; only the IRN passes all
     assert!(
-        r.summary
-            .recommendation
-            .starts_with("Recommended concept: Swivel sub"),
+        r.summary.recommendation.starts_with(
+            "The trade study ranks Swivel sub first, but as sized it fails one check (activation time budget); the only concept that passes every check is Rotating IRN."
+        ),
         "{}",
         r.summary.recommendation
     );
@@ -532,7 +533,7 @@ fn pdf_has_a4_pages_and_the_numbers_of_the_report() {
         .unwrap();
     let extracted = String::from_utf8_lossy(&extracted.stdout);
     assert!(
-        extracted.contains("Recommended concept: Swivel sub"),
+        extracted.contains("The trade study ranks Swivel sub first"),
         "the recommendation"
     );
     // Table 2: 904.1 kN at the surface (ours 904.2)
