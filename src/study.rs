@@ -205,7 +205,7 @@ pub fn run_with(
             &settings,
             vib::VibrationOptions {
                 response: true,
-                shape_rpm: None,
+                shape_rpm: mechanics.min_rpm_t1,
             },
         )?;
         json_of("vibration", &r)?

@@ -67,6 +67,7 @@ const CHARTS: &[&str] = &[
     "t1_waves",
     "drag_reduction",
     "vibration_response",
+    "vibration_shape",
     "pdm_operating_point",
     "validation_xcrit",
 ];

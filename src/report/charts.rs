@@ -530,6 +530,10 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
 
     if let Some(v) = &r.vibration {
         charts.push(vibration_response(v, r.mechanics.min_rpm_t1)?);
+        if let Some(c) = vibration_shape(v, r.mechanics.top_of_bha_md_m, r.mechanics.total_depth_m)?
+        {
+            charts.push(c);
+        }
     }
     if let Some(sizing) = r.concepts.as_ref().map(|c| &c["pdm_tool"]["sizing"]) {
         if let Some(c) = pdm_operating_point(sizing)? {
@@ -623,6 +627,66 @@ fn pdm_operating_point(sizing: &serde_json::Value) -> Result<Option<Chart>, Stri
         "PDM tool: operating point",
         "The sized stack's output envelope (torque limit, power capacity T = P/omega, speed at full flow) and the torque and speed the string needs (section 7.1).",
         plot,
+    )
+    .map(Some)
+}
+
+/// Amplitude along the string at the required speed (the vibration layer's `shape`).
+fn vibration_shape(
+    v: &serde_json::Value,
+    top_of_bha_md: f64,
+    total_depth: f64,
+) -> Result<Option<Chart>, String> {
+    let Some(curves) = v["shape"].as_array() else {
+        return Ok(None);
+    };
+    let nums = |x: &serde_json::Value| -> Vec<f64> {
+        x.as_array()
+            .map(|a| a.iter().filter_map(|n| n.as_f64()).collect())
+            .unwrap_or_default()
+    };
+    let rpm = curves
+        .first()
+        .and_then(|c| c["rpm"].as_f64())
+        .unwrap_or(0.0);
+    let damped_max = curves
+        .iter()
+        .filter(|c| {
+            !c["case"]
+                .as_str()
+                .unwrap_or("")
+                .to_lowercase()
+                .starts_with("undamped")
+        })
+        .flat_map(|c| nums(&c["amplitude"]))
+        .fold(0.0, f64::max);
+    let cap = (damped_max > 0.0).then_some(1.5 * damped_max);
+    let lines = curves
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            // x is measured from the bit; show it as measured depth
+            let pts = nums(&c["x_m"])
+                .into_iter()
+                .zip(nums(&c["amplitude"]))
+                .map(|(x, a)| (total_depth - x, a))
+                .collect();
+            Line::new(c["case"].as_str().unwrap_or("shape"), pts, k)
+        })
+        .collect();
+    chart(
+        "vibration_shape",
+        "Amplitude along the string",
+        &format!("Envelope |theta(x)|/theta0 along the string at {rpm:.0} rpm (the minimum speed for T1) for each damping case; undamped clipped at 1.5x the damped maximum (Figs. 26, 27)."),
+        Plot {
+            x_label: "Measured depth [m]".into(),
+            y_label: "|theta(x)| / theta0 [-]".into(),
+            lines,
+            vlines: vec![(top_of_bha_md, "Top of BHA".into())],
+            hlines: vec![],
+            y_from_zero: true,
+            y_max: cap,
+        },
     )
     .map(Some)
 }
