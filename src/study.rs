@@ -46,6 +46,10 @@ pub struct StudyResult {
     /// `stickslip vibration --json --response` (issue 3), stored as its JSON contract
     #[serde(default)]
     pub vibration: Option<serde_json::Value>,
+    /// natural frequencies over the length sweep: `{length_m, length_ft, modes_rpm, analytic_rpm}`
+    /// per length (Fig. 30, Table 9)
+    #[serde(default)]
+    pub vibration_vs_length: Option<serde_json::Value>,
     /// `stickslip concepts --json` (issue 4)
     #[serde(default)]
     pub concepts: Option<serde_json::Value>,
@@ -197,18 +201,32 @@ pub fn run_with(
     progress(STAGES[4]);
     let validation = validation::against_thesis()?;
     progress(STAGES[5]);
-    let vibration = {
+    let (vibration, vibration_vs_length) = {
         use crate::mechanics::vibration::study as vib;
         let settings = vib::settings(study).map_err(|e| e.to_string())?;
-        let r = vib::analyse(
-            study,
-            &settings,
-            vib::VibrationOptions {
-                response: true,
-                shape_rpm: mechanics.min_rpm_t1,
-            },
-        )?;
-        json_of("vibration", &r)?
+        let options = vib::VibrationOptions {
+            response: true,
+            shape_rpm: mechanics.min_rpm_t1,
+        };
+        let r = vib::analyse(study, &settings, options)?;
+        let mut by_length = Vec::new();
+        for row in &length_sweep {
+            let at = vib::analyse(
+                &study.with_total_depth(row.length_m)?,
+                &settings,
+                vib::VibrationOptions::default(),
+            )?;
+            by_length.push(serde_json::json!({
+                "length_m": row.length_m,
+                "length_ft": row.length_ft,
+                "modes_rpm": at.modes.iter().map(|m| m.rpm).collect::<Vec<f64>>(),
+                "analytic_rpm": at.analytic_rpm,
+            }));
+        }
+        (
+            json_of("vibration", &r)?,
+            serde_json::Value::Array(by_length),
+        )
     };
     progress(STAGES[6]);
     let concept_results = {
@@ -238,6 +256,7 @@ pub fn run_with(
         wave_sweeps,
         validation,
         vibration: Some(vibration),
+        vibration_vs_length: Some(vibration_vs_length),
         concepts: Some(concepts),
         scoring: Some(scoring),
     })

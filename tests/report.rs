@@ -68,6 +68,7 @@ const CHARTS: &[&str] = &[
     "drag_reduction",
     "vibration_response",
     "vibration_shape",
+    "modes_length",
     "pdm_operating_point",
     "validation_xcrit",
 ];

@@ -535,6 +535,9 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             charts.push(c);
         }
     }
+    if let Some(rows) = r.vibration_vs_length.as_ref().and_then(|v| v.as_array()) {
+        charts.push(modes_vs_length(rows, &r.length_sweep)?);
+    }
     if let Some(sizing) = r.concepts.as_ref().map(|c| &c["pdm_tool"]["sizing"]) {
         if let Some(c) = pdm_operating_point(sizing)? {
             charts.push(c);
@@ -629,6 +632,47 @@ fn pdm_operating_point(sizing: &serde_json::Value) -> Result<Option<Chart>, Stri
         plot,
     )
     .map(Some)
+}
+
+/// Natural frequencies (as top-drive RPM) vs string length with the analytic line, and the
+/// minimum speed for T1 over the same lengths: where RPM1 crosses a mode (Fig. 30, Table 9).
+fn modes_vs_length(rows: &[serde_json::Value], sweep: &[LengthRow]) -> Result<Chart, String> {
+    let nums = |x: &serde_json::Value| -> Vec<f64> {
+        x.as_array()
+            .map(|a| a.iter().filter_map(|n| n.as_f64()).collect())
+            .unwrap_or_default()
+    };
+    let count = rows
+        .iter()
+        .map(|r| nums(&r["modes_rpm"]).len())
+        .max()
+        .unwrap_or(0)
+        .min(6);
+    let mut lines = Vec::new();
+    for k in 0..count {
+        let pick = |key: &str| -> Vec<(f64, f64)> {
+            rows.iter()
+                .filter_map(|r| Some((r["length_ft"].as_f64()?, *nums(&r[key]).get(k)?)))
+                .collect()
+        };
+        lines.push(Line::new(format!("mode {}", k + 1), pick("modes_rpm"), 1 + k).markers());
+        lines.push(
+            Line::new(
+                if k == 0 { "analytic (eq. 6.61)" } else { "" },
+                pick("analytic_rpm"),
+                6,
+            )
+            .dashed()
+            .width(1),
+        );
+    }
+    lines.push(Line::new("RPM1 (T1)", ft_series(sweep, |r| r.min_rpm_t1), 0).width(3));
+    chart(
+        "modes_length",
+        "Natural frequencies vs string length",
+        "Torsional modes as top-drive speed vs string length, the analytic approximation dashed, and the minimum speed for T1: where RPM1 crosses a mode the required speed is resonant (Fig. 30, Table 9).",
+        Plot { x_label: "String length [ft]".into(), y_label: "Speed [rpm]".into(), lines, vlines: vec![], hlines: vec![], y_from_zero: true, y_max: None },
+    )
 }
 
 /// Amplitude along the string at the required speed (the vibration layer's `shape`).
