@@ -6,4 +6,5 @@
 
 pub mod input;
 pub mod mechanics;
+pub mod simulation;
 pub mod units;

@@ -35,6 +35,9 @@ pub struct StudyFile {
     pub windows: WindowMethod,
     #[serde(default)]
     pub sweeps: SweepsFile,
+    /// Dynamic connection simulator settings (`stickslip simulate`); all optional.
+    #[serde(default)]
+    pub simulation: Option<crate::simulation::SimulationFile>,
 }
 
 fn default_gravity() -> String {

@@ -1,0 +1,207 @@
+//! Wall friction at one contact node: a Stribeck curve with a viscous term (thesis section
+//! 2.6.1, Fig. 2; its further work, chapter 10) acting against the contact point's velocity
+//! *vector* (axial velocity and ω·r together, section 2.6.2, eq. 2.2), with true sticking.
+//!
+//! ```text
+//! μ(s) = μ_k + (μ_s − μ_k)·exp(−(s/v_s)^δ) + μ_v·s,   s = √(v² + (ω·r)²)
+//! ```
+//!
+//! Sticking is decided as in Karnopp's model (Karnopp 1985, ASME J. Dyn. Syst. 107:100–103),
+//! here in its time-stepping form: after the elastic and damping forces of the step, the
+//! friction force that would bring the contact point to rest within the step is
+//! f_stick = −(m_a·v*, m_t·w*)/Δt, with m_a the node mass and m_t = I/r² the polar inertia
+//! seen at the contact radius. If |f_stick| ≤ μ_s·N the node sticks (v = ω = 0 exactly);
+//! otherwise it slides under a friction force of magnitude μ(s)·N opposed to the velocity at
+//! the *end* of the step (implicit in direction, so rotation "rotates out" the axial drag
+//! without the axial velocity chattering through zero). With the anisotropic masses the
+//! end velocity solves wₖ = wₖ*·mₖ·s/(mₖ·s + a), a = Δt·μ·N, for the scalar s = |w|:
+//! g(s) = Σ (mₖ·wₖ*/(mₖ·s + a))² − 1 = 0 is convex and decreasing, so Newton's method from
+//! the lower bound s₀ = |w*| − a/min(mₖ) climbs monotonically to the root.
+
+use serde::Serialize;
+
+/// Stribeck friction law (SI, see module docs).
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct FrictionLaw {
+    /// μ_s [-]
+    pub static_friction: f64,
+    /// μ_k [-]
+    pub kinetic_friction: f64,
+    /// v_s [m/s]
+    pub stribeck_velocity: f64,
+    /// δ [-]
+    pub stribeck_exponent: f64,
+    /// μ_v [s/m]
+    pub viscous: f64,
+}
+
+impl FrictionLaw {
+    /// Coulomb friction with one factor `mu` [-] (the thesis's model, eq. 2.1).
+    pub fn coulomb(mu: f64) -> Self {
+        FrictionLaw { static_friction: mu, kinetic_friction: mu, stribeck_velocity: 1.0, stribeck_exponent: 2.0, viscous: 0.0 }
+    }
+
+    /// True when μ does not depend on the sliding speed (μ_s = μ_k, no viscous term).
+    #[inline]
+    pub fn is_coulomb(&self) -> bool {
+        self.static_friction == self.kinetic_friction && self.viscous == 0.0
+    }
+
+    /// Sliding friction factor μ(s) [-] at sliding speed `speed` s [m/s].
+    #[inline]
+    pub fn sliding(&self, speed: f64) -> f64 {
+        if self.is_coulomb() {
+            return self.kinetic_friction;
+        }
+        let stribeck = if self.static_friction > self.kinetic_friction {
+            (self.static_friction - self.kinetic_friction) * (-(speed / self.stribeck_velocity).powf(self.stribeck_exponent)).exp()
+        } else {
+            0.0
+        };
+        self.kinetic_friction + stribeck + self.viscous * speed
+    }
+}
+
+/// Result of the contact update of one node.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactUpdate {
+    /// axial velocity at the end of the step [m/s]
+    pub axial_velocity: f64,
+    /// tangential velocity ω·r at the end of the step [m/s]
+    pub tangential_velocity: f64,
+    /// true when the node sticks this step
+    pub stuck: bool,
+}
+
+/// Masses of one contact node: axial m_a and tangential m_t = I/r² [kg], with inverses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NodeMasses {
+    pub axial: f64,
+    pub tangential: f64,
+    pub inverse_axial: f64,
+    pub inverse_tangential: f64,
+}
+
+impl NodeMasses {
+    /// From the axial mass `axial` [kg] and the tangential mass `tangential` [kg] (0: no
+    /// rotation at the contact).
+    pub fn new(axial: f64, tangential: f64) -> Self {
+        NodeMasses { axial, tangential, inverse_axial: 1.0 / axial, inverse_tangential: if tangential > 0.0 { 1.0 / tangential } else { 0.0 } }
+    }
+}
+
+/// Apply wall friction to one node (module docs). `axial_trial` v* and `tangential_trial`
+/// w* [m/s] are the velocities after the step's other forces; `masses` m_a and m_t;
+/// `normal_force` N [N]; `previous_speed` [m/s] is the sliding speed at the start of the
+/// step, at which μ(s) is evaluated; `dt` [s].
+///
+/// While the friction impulse is small against the momentum (ε = a/m ≪ |w*|) the root is
+/// taken from its expansion s = |w*| − ε̄ + 3/(2|w*|)·Σ pₖ(εₖ − ε̄)², pₖ = wₖ*²/|w*|²,
+/// ε̄ = Σ pₖεₖ (error O(ε³/|w*|²)); otherwise by Newton's method.
+#[inline]
+pub fn contact_update(law: &FrictionLaw, axial_trial: f64, tangential_trial: f64, masses: &NodeMasses, normal_force: f64, previous_speed: f64, dt: f64) -> ContactUpdate {
+    let stop_a = masses.axial * axial_trial;
+    let stop_t = masses.tangential * tangential_trial;
+    // |f_stick| ≤ μ_s·N, compared as momenta squared (no root, no division)
+    let stop2 = stop_a * stop_a + stop_t * stop_t;
+    let static_impulse = law.static_friction * normal_force * dt;
+    if stop2 <= static_impulse * static_impulse {
+        return ContactUpdate { axial_velocity: 0.0, tangential_velocity: 0.0, stuck: true };
+    }
+    let mu = law.sliding(previous_speed);
+    let limit = mu * normal_force;
+    if mu > law.static_friction && stop2 <= (dt * limit).powi(2) {
+        // the viscous term can exceed μ_s: it still cannot reverse the motion
+        return ContactUpdate { axial_velocity: 0.0, tangential_velocity: 0.0, stuck: true };
+    }
+    let a = dt * limit;
+    let eps_a = a * masses.inverse_axial;
+    if tangential_trial == 0.0 || masses.tangential == 0.0 {
+        let s = axial_trial.abs() - eps_a;
+        return ContactUpdate { axial_velocity: axial_trial.signum() * s, tangential_velocity: 0.0, stuck: false };
+    }
+    let eps_t = a * masses.inverse_tangential;
+    if axial_trial == 0.0 {
+        let s = tangential_trial.abs() - eps_t;
+        return ContactUpdate { axial_velocity: 0.0, tangential_velocity: tangential_trial.signum() * s, stuck: false };
+    }
+    let w2 = axial_trial * axial_trial + tangential_trial * tangential_trial;
+    let w = w2.sqrt();
+    let inverse_w2 = 1.0 / w2;
+    let (pa, pt) = (axial_trial * axial_trial * inverse_w2, tangential_trial * tangential_trial * inverse_w2);
+    let mean = pa * eps_a + pt * eps_t;
+    let mut s = w - mean + 1.5 * w * inverse_w2 * (pa * (eps_a - mean).powi(2) + pt * (eps_t - mean).powi(2));
+    if eps_a.max(eps_t) > 1e-3 * w {
+        s = s.max((w - eps_a.max(eps_t)).max(0.0));
+        for _ in 0..50 {
+            let da = masses.axial * s + a;
+            let dtn = masses.tangential * s + a;
+            let ga = stop_a / da;
+            let gt = stop_t / dtn;
+            let g = ga * ga + gt * gt - 1.0;
+            let slope = -2.0 * (masses.axial * ga * ga / da + masses.tangential * gt * gt / dtn);
+            let step = g / slope;
+            s -= step;
+            if step.abs() <= 1e-12 * w {
+                break;
+            }
+        }
+    }
+    // wₖ = wₖ*·s/(s + εₖ), one division for both
+    let (da, dtn) = (s + eps_a, s + eps_t);
+    let inverse = s / (da * dtn);
+    ContactUpdate { axial_velocity: axial_trial * dtn * inverse, tangential_velocity: tangential_trial * da * inverse, stuck: false }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sticks_below_the_static_limit_and_slides_above() {
+        let law = FrictionLaw::coulomb(0.3);
+        // m v/dt = 100·0.001/0.001 = 100 N < 0.3·1000 N: sticks
+        let u = contact_update(&law, 0.001, 0.0, &NodeMasses::new(100.0, 50.0), 1000.0, 0.0, 0.001);
+        assert!(u.stuck && u.axial_velocity == 0.0);
+        // 100·1/0.001 = 1e5 N > 300 N: slides, losing Δv = 300·0.001/100 = 0.003 m/s
+        let u = contact_update(&law, 1.0, 0.0, &NodeMasses::new(100.0, 50.0), 1000.0, 1.0, 0.001);
+        assert!(!u.stuck && (u.axial_velocity - 0.997).abs() < 1e-12);
+    }
+
+    #[test]
+    fn friction_opposes_the_final_velocity_vector() {
+        // equal masses: the direction is kept and the speed drops by a/m (hand calculation)
+        let law = FrictionLaw::coulomb(0.2);
+        let u = contact_update(&law, 0.6, 0.8, &NodeMasses::new(10.0, 10.0), 500.0, 1.0, 0.01);
+        let drop = 0.01 * 0.2 * 500.0 / 10.0;
+        assert!((u.axial_velocity - 0.6 * (1.0 - drop)).abs() < 1e-9, "{u:?}");
+        assert!((u.tangential_velocity - 0.8 * (1.0 - drop)).abs() < 1e-9);
+        // unequal masses: the friction impulse a must point against the end velocity
+        let u = contact_update(&law, 0.6, 0.8, &NodeMasses::new(10.0, 3.0), 500.0, 1.0, 0.01);
+        let (fa, ft) = (10.0 * (u.axial_velocity - 0.6), 3.0 * (u.tangential_velocity - 0.8));
+        let cross = fa * u.tangential_velocity - ft * u.axial_velocity;
+        assert!(cross.abs() < 1e-9 && fa < 0.0 && ft < 0.0);
+        assert!((fa.hypot(ft) - 0.01 * 0.2 * 500.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn expansion_and_newton_agree() {
+        // small impulse (expansion) against the exact root g(s) = 0
+        let law = FrictionLaw::coulomb(0.2);
+        let m = NodeMasses::new(300.0, 150.0);
+        let u = contact_update(&law, 0.5, 1.3, &m, 2500.0, 1.0, 0.0016);
+        let a = 0.0016 * 0.2 * 2500.0;
+        let s = u.axial_velocity.hypot(u.tangential_velocity);
+        let g = (300.0 * 0.5 / (300.0 * s + a)).powi(2) + (150.0 * 1.3 / (150.0 * s + a)).powi(2) - 1.0;
+        assert!(g.abs() < 1e-9, "{g}");
+    }
+
+    #[test]
+    fn stribeck_curve_limits() {
+        let law = FrictionLaw { static_friction: 0.3, kinetic_friction: 0.2, stribeck_velocity: 0.1, stribeck_exponent: 2.0, viscous: 0.01 };
+        assert!((law.sliding(0.0) - 0.3).abs() < 1e-15);
+        // at s = v_s: 0.2 + 0.1·e^−1 + 0.001
+        assert!((law.sliding(0.1) - (0.2 + 0.1 * (-1.0f64).exp() + 0.001)).abs() < 1e-15);
+        assert!((law.sliding(10.0) - 0.3).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,193 @@
+//! Rig heave: the study's regular wave (thesis eq. 5.22) or an irregular sea synthesised from
+//! a JONSWAP spectrum with seeded random phases, through an optional heave RAO.
+//!
+//! JONSWAP (Hasselmann et al. 1973; DNV-RP-C205 section 3.5.5):
+//!
+//! ```text
+//! S(ω) = α·g²·ω⁻⁵·exp(−5/4·(ω_p/ω)⁴)·γ^r,   r = exp(−(ω − ω_p)² / (2σ²ω_p²)),
+//! σ = 0.07 for ω ≤ ω_p, 0.09 above,         ω_p = 2π/T_p
+//! ```
+//!
+//! scaled numerically so that 4·√m₀ = H_s. The elevation is the sum of `components`
+//! harmonics at equal spacing Δω between 0.5·ω_p and 5·ω_p, each of amplitude √(2·S(ωᵢ)·Δω)
+//! times the RAO at its period, at a uniformly random phase (PCG-64 generator seeded with
+//! `seed`, so the same seed gives the same sea on every platform).
+
+use rand_core::{RngCore, SeedableRng};
+use serde::Serialize;
+
+use super::settings::{Jonswap, Sea};
+use crate::input::Wave;
+
+/// One harmonic of the synthesised heave.
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct Harmonic {
+    /// [m]
+    pub amplitude: f64,
+    /// [rad/s]
+    pub angular_frequency: f64,
+    /// [rad]
+    pub phase: f64,
+}
+
+/// JONSWAP spectral shape S(ω)/(α·g²) [m²·s] at `omega` [rad/s] for peak `peak_omega`
+/// [rad/s] and peak enhancement `gamma` [-].
+pub fn jonswap_shape(omega: f64, peak_omega: f64, gamma: f64) -> f64 {
+    if omega <= 0.0 {
+        return 0.0;
+    }
+    let sigma = if omega <= peak_omega { 0.07 } else { 0.09 };
+    let r = (-(omega - peak_omega).powi(2) / (2.0 * sigma * sigma * peak_omega * peak_omega)).exp();
+    omega.powi(-5) * (-1.25 * (peak_omega / omega).powi(4)).exp() * gamma.powf(r)
+}
+
+/// JONSWAP spectral density S(ω) [m²·s] for `sea`, normalised to 4·√m₀ = H_s (trapezoid
+/// over 0.2·ω_p … 10·ω_p on 4000 points).
+pub fn jonswap_density(sea: &Jonswap, omega: f64) -> f64 {
+    let wp = 2.0 * std::f64::consts::PI / sea.peak_period;
+    jonswap_shape(omega, wp, sea.gamma) * jonswap_scale(sea)
+}
+
+fn jonswap_scale(sea: &Jonswap) -> f64 {
+    let wp = 2.0 * std::f64::consts::PI / sea.peak_period;
+    let (lo, hi, n) = (0.2 * wp, 10.0 * wp, 4000);
+    let h = (hi - lo) / n as f64;
+    let mut m0 = 0.0;
+    for k in 0..=n {
+        let w = lo + k as f64 * h;
+        let weight = if k == 0 || k == n { 0.5 } else { 1.0 };
+        m0 += weight * jonswap_shape(w, wp, sea.gamma) * h;
+    }
+    let target = (sea.significant_height / 4.0).powi(2);
+    target / m0
+}
+
+/// Heave RAO at wave period `period` [s] from a table sorted by period (linear, constant
+/// beyond the ends; empty table: 1).
+pub fn rao_at(rao: &[(f64, f64)], period: f64) -> f64 {
+    match rao {
+        [] => 1.0,
+        [(_, r)] => *r,
+        _ => {
+            if period <= rao[0].0 {
+                return rao[0].1;
+            }
+            for w in rao.windows(2) {
+                let ((p0, r0), (p1, r1)) = (w[0], w[1]);
+                if period <= p1 {
+                    return r0 + (r1 - r0) * (period - p0) / (p1 - p0);
+                }
+            }
+            rao[rao.len() - 1].1
+        }
+    }
+}
+
+/// The harmonics of a JONSWAP sea through `rao` (module docs).
+pub fn jonswap_harmonics(sea: &Jonswap, rao: &[(f64, f64)]) -> Vec<Harmonic> {
+    let wp = 2.0 * std::f64::consts::PI / sea.peak_period;
+    let (lo, hi) = (0.5 * wp, 5.0 * wp);
+    let n = sea.components.max(1);
+    let dw = (hi - lo) / n as f64;
+    let scale = jonswap_scale(sea);
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(sea.seed);
+    (0..n)
+        .map(|k| {
+            let w = lo + (k as f64 + 0.5) * dw;
+            let s = jonswap_shape(w, wp, sea.gamma) * scale;
+            let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+            let period = 2.0 * std::f64::consts::PI / w;
+            Harmonic { amplitude: (2.0 * s * dw).sqrt() * rao_at(rao, period), angular_frequency: w, phase: 2.0 * std::f64::consts::PI * u }
+        })
+        .collect()
+}
+
+/// A heave history Y(t) [m], positive up.
+#[derive(Clone, Debug)]
+pub enum Heave {
+    /// Y = A·sin(ωt + π/2): eq. 5.22 started at a crest, so the string starts at rest
+    Regular(Wave),
+    /// Σ aᵢ·cos(ωᵢt + εᵢ), faded in over `ramp` [s] with a half-cosine
+    Irregular { harmonics: Vec<Harmonic>, ramp: f64 },
+}
+
+impl Heave {
+    /// The heave for a sea state (the RAO applies to the irregular sea only; the study's
+    /// regular wave is already the rig's heave).
+    pub fn new(sea: &Sea, rao: &[(f64, f64)]) -> Heave {
+        match sea {
+            Sea::Regular(w) => Heave::Regular(*w),
+            Sea::Jonswap(j) => Heave::Irregular { harmonics: jonswap_harmonics(j, rao), ramp: j.peak_period },
+        }
+    }
+
+    /// Y(t) [m] at time `t` [s].
+    pub fn displacement(&self, t: f64) -> f64 {
+        match self {
+            Heave::Regular(w) => w.amplitude() * (w.angular_frequency() * t + 0.5 * std::f64::consts::PI).sin(),
+            Heave::Irregular { harmonics, ramp } => {
+                let y: f64 = harmonics.iter().map(|h| h.amplitude * (h.angular_frequency * t + h.phase).cos()).sum();
+                if t < *ramp {
+                    y * 0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos())
+                } else {
+                    y
+                }
+            }
+        }
+    }
+
+    /// Heave phase of eq. 5.22 [rad] at `t` for the regular wave.
+    pub fn regular_phase(&self, t: f64) -> Option<f64> {
+        match self {
+            Heave::Regular(w) => Some(w.angular_frequency() * t + 0.5 * std::f64::consts::PI),
+            Heave::Irregular { .. } => None,
+        }
+    }
+
+    /// A representative period [s]: the wave period, or Tp.
+    pub fn period(&self) -> f64 {
+        match self {
+            Heave::Regular(w) => w.period,
+            Heave::Irregular { ramp, .. } => *ramp,
+        }
+    }
+}
+
+/// Significant height 4·σ [m] of samples `y` (zero-mean assumed, mean removed).
+pub fn significant_height(y: &[f64]) -> f64 {
+    let n = y.len() as f64;
+    let mean = y.iter().sum::<f64>() / n;
+    4.0 * (y.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt()
+}
+
+/// Peak period [s] of samples `y` taken every `dt` [s]: the maximum of the periodogram
+/// smoothed over `band` [rad/s], searched between `omega_lo` and `omega_hi` [rad/s] on
+/// `points` frequencies (a direct DFT, O(samples × points)).
+pub fn peak_period(y: &[f64], dt: f64, omega_lo: f64, omega_hi: f64, points: usize, band: f64) -> f64 {
+    let n = y.len();
+    let power: Vec<(f64, f64)> = (0..points)
+        .map(|k| {
+            let w = omega_lo + (omega_hi - omega_lo) * k as f64 / (points - 1) as f64;
+            let (mut re, mut im) = (0.0, 0.0);
+            let (sd, cd) = (w * dt).sin_cos();
+            let (mut s, mut c) = (0.0f64, 1.0f64);
+            for &v in y {
+                re += v * c;
+                im += v * s;
+                let c2 = c * cd - s * sd;
+                s = s * cd + c * sd;
+                c = c2;
+            }
+            (w, (re * re + im * im) / n as f64)
+        })
+        .collect();
+    let mut best = (0.0, f64::NEG_INFINITY);
+    for &(w, _) in &power {
+        let (sum, count) = power.iter().filter(|(x, _)| (x - w).abs() <= band / 2.0).fold((0.0, 0), |(s, c), (_, p)| (s + p, c + 1));
+        let avg = sum / count as f64;
+        if avg > best.1 {
+            best = (w, avg);
+        }
+    }
+    2.0 * std::f64::consts::PI / best.0
+}
