@@ -3,6 +3,7 @@
 
 pub mod mechanics;
 pub mod output;
+pub mod simulate;
 
 use std::path::PathBuf;
 
@@ -49,6 +50,8 @@ pub enum Command {
     Profile(mechanics::ProfileArgs),
     /// Write an editable copy of the default study and catalogues into DIR.
     Init(mechanics::InitArgs),
+    /// Time-domain connection: string in slips on a heaving rig, stick-slip friction, RPM sweep vs eq. 5.30.
+    Simulate(simulate::SimulateArgs),
 }
 
 /// The study a command reads, and how to change it.
@@ -120,5 +123,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Sweep { kind } => mechanics::run_sweep(&kind, units),
         Command::Profile(a) => mechanics::run_profile(&a, units),
         Command::Init(a) => mechanics::run_init(&a),
+        Command::Simulate(a) => simulate::run_simulate(&a),
     }
 }
