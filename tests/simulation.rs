@@ -409,3 +409,91 @@ fn default_settings_are_the_documented_ones() {
     assert_eq!(d.element_length, 10.0);
     assert_eq!(d.jonswap.gamma, 3.3);
 }
+
+// ---- the binary ----
+
+fn stickslip(args: &[&str], dir: &std::path::Path) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stickslip")).args(args).current_dir(dir).output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).to_string(), String::from_utf8_lossy(&out.stderr).to_string())
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("stickslip-sim-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A short, coarse study for CLI runs: 8,000 ft, 40 m elements.
+const SHORT: [&str; 4] = ["--set", "well.total_depth=\"8000 ft\"", "--set", "simulation=(element_length: \"40 m\")"];
+
+#[test]
+fn cli_run_json_keys_and_csv() {
+    let d = tmp("run");
+    let mut args = vec!["simulate", "--rpm", "60", "--duration", "30 s", "--json", "--csv", "series.csv"];
+    args.extend(SHORT);
+    let (code, out, err) = stickslip(&args, &d);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in ["elements", "time_step_s", "heave_cycles", "axial_slips", "slips_per_cycle", "max_bha_axial_velocity_m_s", "bit_stick_fraction", "max_bit_rpm"] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["elements"], 62);
+    let csv = std::fs::read_to_string(d.join("series.csv")).unwrap();
+    assert!(csv.starts_with("time [s],heave [m]"));
+    // 0.05 s sampling (rounded to a whole number of steps) over 30 s: about 600 rows
+    assert!((csv.lines().count() as f64 / 601.0 - 1.0).abs() < 0.05, "{}", csv.lines().count());
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn cli_sweep_json_has_the_quasi_static_rpm() {
+    let d = tmp("sweep");
+    let mut args = vec!["simulate", "--sweep-rpm", "0:100:50", "--duration", "30 s", "--json"];
+    args.extend(SHORT);
+    let (code, out, err) = stickslip(&args, &d);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let sweep = v["sweep"].as_array().unwrap();
+    assert_eq!(sweep.len(), 3);
+    for p in sweep {
+        for key in ["rpm", "slips_per_cycle", "max_bha_axial_velocity_m_s"] {
+            assert!(p.get(key).is_some(), "missing {key}");
+        }
+    }
+    // Table 5, 8,000 ft: both windows finite, so both minimum RPMs are numbers
+    assert!(v["quasi_static_min_rpm_t1"].as_f64().unwrap() > 0.0);
+    assert!(v["quasi_static_min_rpm_t2"].as_f64().unwrap() > 0.0);
+    // no progress bar when stderr is not a terminal
+    assert!(err.is_empty(), "{err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn cli_bad_input_exits_1_and_writes_nothing() {
+    let d = tmp("bad");
+    let cases: Vec<(Vec<&str>, &[&str])> = vec![
+        (vec!["--rotation", "stop:40s@msl", "--rpm", "100", "--duration", "30 s"], &["--rotation", "longer than the run"]),
+        (vec!["--rotation", "stop:6s@noon", "--rpm", "100"], &["--rotation", "unknown phase"]),
+        (vec!["--sea", "jonswap", "--hs", "-3 m"], &["--hs", "greater than zero"]),
+        (vec!["--sea", "jonswap", "--tp", "-12 s"], &["--tp", "greater than zero"]),
+        (vec!["--sea", "jonswap", "--gamma", "-1"], &["--gamma", "-1"]),
+        (vec!["--sweep-rpm", "0:100"], &["--sweep-rpm", "FROM:TO:STEP"]),
+        (vec!["--duration", "10 m"], &["--duration", "time"]),
+        (vec!["--set", "simulation=(element_length: \"100 m\")"], &["simulation.element_length", "DC"]),
+        (vec!["--set", "simulation=(time_step: \"1 s\")"], &["simulation.time_step", "stability limit", "use at most"]),
+        (vec!["--set", "simulation=(static_friction: 0.1, kinetic_friction: 0.2)"], &["simulation.kinetic_friction", "must not exceed"]),
+        (vec!["--set", "simulation=(rao: [(\"10 s\", 1.0), (\"5 s\", 1.0)])"], &["simulation.rao.1.0", "sorted"]),
+    ];
+    for (extra, needles) in cases {
+        let mut args = vec!["simulate", "--csv", "out.csv"];
+        args.extend(extra.iter().copied());
+        let (code, _, err) = stickslip(&args, &d);
+        assert_eq!(code, 1, "{args:?}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: `{n}` not in {err}");
+        }
+        assert!(!d.join("out.csv").exists(), "{args:?} wrote a file");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -178,14 +178,17 @@ pub fn run_simulate(a: &SimulateArgs) -> Result<(), CliError> {
     let study = a.study.load()?;
     let settings = simulation::settings(&study)?;
     let spec = run_spec(a, &study, &settings)?;
+    let rpms = match &a.sweep_rpm {
+        Some(text) => Some(parse_sweep(&study, text)?),
+        None => None,
+    };
     if a.csv.is_some() && (a.sweep_rpm.is_some() || a.connections.is_some()) {
         return Err(flag_error(&study, "--csv", a.csv.as_ref().map(|p| p.display().to_string()).unwrap_or_default(), "the time series is written for a single run only (not with --sweep-rpm or --connections)"));
     }
     if a.sweep_rpm.is_some() && a.connections.is_some() {
         return Err(InputError::Invalid { origin: study.origin.clone(), message: "give --sweep-rpm or --connections, not both".into() }.into());
     }
-    if let Some(text) = &a.sweep_rpm {
-        let rpms = parse_sweep(&study, text)?;
+    if let Some(rpms) = rpms {
         let bar = progress_bar(rpms.len(), "RPM sweep");
         let tick = || {
             if let Some(b) = &bar {

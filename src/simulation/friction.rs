@@ -97,7 +97,9 @@ impl NodeMasses {
 ///
 /// While the friction impulse is small against the momentum (ε = a/m ≪ |w*|) the root is
 /// taken from its expansion s = |w*| − ε̄ + 3/(2|w*|)·Σ pₖ(εₖ − ε̄)², pₖ = wₖ*²/|w*|²,
-/// ε̄ = Σ pₖεₖ (error O(ε³/|w*|²)); otherwise by Newton's method.
+/// ε̄ = Σ pₖεₖ (error O(ε³/|w*|²), i.e. below 10⁻⁴ of the friction impulse while
+/// ε/|w*| ≤ 10⁻²), refined by one Newton step when ε/|w*| > 10⁻² and solved by Newton's
+/// method to convergence when ε/|w*| > 3·10⁻² (near sticking).
 #[inline]
 pub fn contact_update(law: &FrictionLaw, axial_trial: f64, tangential_trial: f64, masses: &NodeMasses, normal_force: f64, previous_speed: f64, dt: f64) -> ContactUpdate {
     let stop_a = masses.axial * axial_trial;
@@ -131,9 +133,15 @@ pub fn contact_update(law: &FrictionLaw, axial_trial: f64, tangential_trial: f64
     let (pa, pt) = (axial_trial * axial_trial * inverse_w2, tangential_trial * tangential_trial * inverse_w2);
     let mean = pa * eps_a + pt * eps_t;
     let mut s = w - mean + 1.5 * w * inverse_w2 * (pa * (eps_a - mean).powi(2) + pt * (eps_t - mean).powi(2));
-    if eps_a.max(eps_t) > 1e-3 * w {
-        s = s.max((w - eps_a.max(eps_t)).max(0.0));
-        for _ in 0..50 {
+    let ratio = eps_a.max(eps_t) / w;
+    if ratio > 1e-2 {
+        // refine: one Newton step from the expansion while ε/|w*| is small (the error goes
+        // from O((ε/w)²) to O((ε/w)⁴) of the impulse), to convergence near sticking
+        let iterations = if ratio < 3e-2 { 1 } else { 50 };
+        if iterations > 1 {
+            s = s.max((w - eps_a.max(eps_t)).max(0.0));
+        }
+        for _ in 0..iterations {
             let da = masses.axial * s + a;
             let dtn = masses.tangential * s + a;
             let ga = stop_a / da;
@@ -186,14 +194,19 @@ mod tests {
 
     #[test]
     fn expansion_and_newton_agree() {
-        // small impulse (expansion) against the exact root g(s) = 0
+        // the friction impulse must have magnitude a = Δt·μ·N and oppose the end velocity,
+        // on the expansion path (ε/|w*| ≈ 0.004), the one-step path and the Newton path
         let law = FrictionLaw::coulomb(0.2);
-        let m = NodeMasses::new(300.0, 150.0);
-        let u = contact_update(&law, 0.5, 1.3, &m, 2500.0, 1.0, 0.0016);
-        let a = 0.0016 * 0.2 * 2500.0;
-        let s = u.axial_velocity.hypot(u.tangential_velocity);
-        let g = (300.0 * 0.5 / (300.0 * s + a)).powi(2) + (150.0 * 1.3 / (150.0 * s + a)).powi(2) - 1.0;
-        assert!(g.abs() < 1e-9, "{g}");
+        for (m_t, normal) in [(150.0, 2500.0), (150.0, 10_000.0), (150.0, 40_000.0)] {
+            let m = NodeMasses::new(300.0, m_t);
+            let (va, vt, dt) = (0.5, 1.3, 0.0016);
+            let u = contact_update(&law, va, vt, &m, normal, 1.0, dt);
+            let a = dt * 0.2 * normal;
+            let (fa, ft) = (300.0 * (u.axial_velocity - va), m_t * (u.tangential_velocity - vt));
+            assert!((fa.hypot(ft) / a - 1.0).abs() < 1e-4, "N {normal}: {} vs {a}", fa.hypot(ft));
+            let cross = (fa * u.tangential_velocity - ft * u.axial_velocity) / (a * u.axial_velocity.hypot(u.tangential_velocity));
+            assert!(cross.abs() < 1e-4, "N {normal}: direction off by {cross}");
+        }
     }
 
     #[test]
