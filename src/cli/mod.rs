@@ -1,9 +1,12 @@
 //! Command-line interface: argument parsing, output formatting and exit codes. The library
 //! does the work; this module only loads, calls, prints and writes.
 
+pub mod concepts;
 pub mod mechanics;
 pub mod output;
 pub mod simulate;
+pub mod score;
+pub mod vibration;
 
 use std::path::PathBuf;
 
@@ -52,6 +55,19 @@ pub enum Command {
     Init(mechanics::InitArgs),
     /// Time-domain connection: string in slips on a heaving rig, stick-slip friction, RPM sweep vs eq. 5.30.
     Simulate(simulate::SimulateArgs),
+    /// The three tool concepts (chapter 7): requirement, capacity, margin, pass/fail, and
+    /// connection time and cost per trip (chapter 8).
+    Concepts(concepts::ConceptsArgs),
+    /// Size the PDM tool and its mud pumps: a fixed stack (--motors N --ratio I) or a search
+    /// of the design space over the catalogues.
+    PumpSize(concepts::PumpSizeArgs),
+    /// Show the motor or pump catalogue.
+    Catalog(concepts::CatalogCmdArgs),
+    /// Torsional natural frequencies, resonance-free RPM bands, frequency response and
+    /// amplitude along the string (chapter 6, Dareing–Livesay, any number of sections).
+    Vibration(vibration::VibrationArgs),
+    /// Trade-study scoring (Tables 10–11): ranking, weight stability, Monte-Carlo rank probabilities.
+    Score(score::ScoreArgs),
 }
 
 /// The study a command reads, and how to change it.
@@ -124,5 +140,10 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Profile(a) => mechanics::run_profile(&a, units),
         Command::Init(a) => mechanics::run_init(&a),
         Command::Simulate(a) => simulate::run_simulate(&a),
+        Command::Concepts(a) => concepts::run_concepts(&a),
+        Command::PumpSize(a) => concepts::run_pump_size(&a),
+        Command::Catalog(a) => concepts::run_catalog(&a),
+        Command::Vibration(a) => vibration::run_vibration(&a, units),
+        Command::Score(a) => score::run_score(&a),
     }
 }
