@@ -18,9 +18,27 @@ fn run(rpm: f64) {
     let study = base();
     let settings = simulation::settings(&study).unwrap();
     let (model, dt) = simulation::prepare(&study, &settings).unwrap();
-    let rotation = if rpm > 0.0 { Rotation::Constant { speed: rpm * std::f64::consts::PI / 30.0 } } else { Rotation::None };
-    let spec = RunSpec { duration: 120.0, rotation, sea: Sea::Regular(study.heave) };
-    let r = simulation::run_model(divan::black_box(&model), &settings, &spec, dt, &study.name, &study.origin).unwrap();
+    let rotation = if rpm > 0.0 {
+        Rotation::Constant {
+            speed: rpm * std::f64::consts::PI / 30.0,
+        }
+    } else {
+        Rotation::None
+    };
+    let spec = RunSpec {
+        duration: 120.0,
+        rotation,
+        sea: Sea::Regular(study.heave),
+    };
+    let r = simulation::run_model(
+        divan::black_box(&model),
+        &settings,
+        &spec,
+        dt,
+        &study.name,
+        &study.origin,
+    )
+    .unwrap();
     divan::black_box(r);
 }
 

@@ -11,7 +11,10 @@ use stickslip::simulation::friction::FrictionLaw;
 use stickslip::simulation::integrator::Integrator;
 use stickslip::simulation::lumped::LumpedString;
 use stickslip::simulation::sea::{jonswap_harmonics, peak_period, significant_height, Heave};
-use stickslip::simulation::{self, settings::check_run, Jonswap, Rotation, RunSpec, Sea, SimulationError, SimulationSettings, StopPhase};
+use stickslip::simulation::{
+    self, settings::check_run, Jonswap, Rotation, RunSpec, Sea, SimulationError,
+    SimulationSettings, StopPhase,
+};
 
 const E: f64 = 200e9; // Table 4
 const G: f64 = 79.3e9; // Table 6
@@ -28,7 +31,14 @@ fn dp_polar() -> f64 {
 
 /// Uniform steel drill pipe with mass ρ·A (so c = √(E/ρ) exactly).
 fn steel_pipe(length: f64, elements: usize) -> LumpedString {
-    LumpedString::uniform(length, elements, E * dp_area(), G * dp_polar(), RHO * dp_area(), RHO * dp_polar())
+    LumpedString::uniform(
+        length,
+        elements,
+        E * dp_area(),
+        G * dp_polar(),
+        RHO * dp_area(),
+        RHO * dp_polar(),
+    )
 }
 
 fn base() -> Study {
@@ -42,7 +52,13 @@ fn study_with(extra: &str) -> Study {
 
 /// Drive the top down at `rate` [m/s] with no rotation until the bit node first moves;
 /// returns the top displacement then [m].
-fn first_bit_motion(model: &LumpedString, law: FrictionLaw, rate: f64, damping: f64, limit: f64) -> f64 {
+fn first_bit_motion(
+    model: &LumpedString,
+    law: FrictionLaw,
+    rate: f64,
+    damping: f64,
+    limit: f64,
+) -> f64 {
     let dt = 0.9 * model.stability_limit();
     let mut sim = Integrator::new(model, law, dt, damping, damping);
     let bit = model.len() - 1;
@@ -64,7 +80,14 @@ fn quasi_static_limit_with_the_drag_at_the_bit_is_eq_5_17() {
     let study = base();
     let sol = stickslip::mechanics::solve(&study).unwrap();
     let length = study.total_depth;
-    let mut model = LumpedString::uniform(length, 60, E * dp_area(), G * dp_polar(), 32.59, RHO * dp_polar());
+    let mut model = LumpedString::uniform(
+        length,
+        60,
+        E * dp_area(),
+        G * dp_polar(),
+        32.59,
+        RHO * dp_polar(),
+    );
     let bit = model.len() - 1;
     model.normal_force[bit] = sol.hoisting.total_normal;
     model.contact_radius[bit] = 0.0889;
@@ -72,7 +95,10 @@ fn quasi_static_limit_with_the_drag_at_the_bit_is_eq_5_17() {
     assert!((x_crit - 1.84).abs() < 0.01, "eq. 5.17 gives {x_crit}");
     let x = first_bit_motion(&model, FrictionLaw::coulomb(0.18), 0.01, 0.05, 3.0);
     eprintln!("drag at the bit: first BHA motion at {x:.4} m, eq. 5.17 {x_crit:.4} m");
-    assert!((x / x_crit - 1.0).abs() < 0.03, "simulated {x:.3} m vs eq. 5.17 {x_crit:.3} m");
+    assert!(
+        (x / x_crit - 1.0).abs() < 0.03,
+        "simulated {x:.3} m vs eq. 5.17 {x_crit:.3} m"
+    );
 }
 
 #[test]
@@ -91,7 +117,10 @@ fn quasi_static_limit_with_distributed_drag_follows_the_slip_front() {
     }
     let x = first_bit_motion(&model, FrictionLaw::coulomb(0.18), 0.01, 0.05, 3.0);
     eprintln!("distributed drag: first BHA motion at {x:.4} m, slip-front sum {expected:.4} m");
-    assert!((x / expected - 1.0).abs() < 0.03, "simulated {x:.3} m vs slip-front sum {expected:.3} m");
+    assert!(
+        (x / expected - 1.0).abs() < 0.03,
+        "simulated {x:.3} m vs slip-front sum {expected:.3} m"
+    );
     // … which is well below the thesis's 1.84 m (its drag-at-the-bit assumption)
     assert!(x < 0.8 * 1.84, "{x}");
 }
@@ -108,7 +137,11 @@ fn lumped_modes_match_the_continuous_fixed_free_bar() {
             let exact = (2 * k - 1) as f64 * PI * c / (2.0 * length);
             let err = w[k - 1] / exact - 1.0;
             eprintln!("mode {k} torsional={torsional}: lumped {:.5} rad/s, continuous {exact:.5} rad/s ({err:+.2e})", w[k - 1]);
-            assert!(err.abs() < 0.01, "mode {k} torsional={torsional}: {} vs {exact} ({err:+.4})", w[k - 1]);
+            assert!(
+                err.abs() < 0.01,
+                "mode {k} torsional={torsional}: {} vs {exact} ({err:+.4})",
+                w[k - 1]
+            );
         }
     }
 }
@@ -171,7 +204,10 @@ fn energy_is_conserved_without_friction_or_damping() {
     // the ordinary energy, taken with the staggered (half-step) velocities, only oscillates,
     // by O(ω₁·Δt) for first-mode data: ω₁·Δt = 0.9·π/(2·40) = 0.035 here
     let omega_dt = 0.9 * PI / 80.0;
-    assert!(worst_ordinary < omega_dt, "ordinary energy moved by {worst_ordinary:e}");
+    assert!(
+        worst_ordinary < omega_dt,
+        "ordinary energy moved by {worst_ordinary:e}"
+    );
 }
 
 #[test]
@@ -189,7 +225,11 @@ fn axial_pulse_reaches_the_bit_after_l_over_c() {
     let height = 1e-3;
     let mut t = 0.0;
     let arrival = loop {
-        let ramp = if t < rise { 0.5 * (1.0 - (PI * t / rise).cos()) } else { 1.0 };
+        let ramp = if t < rise {
+            0.5 * (1.0 - (PI * t / rise).cos())
+        } else {
+            1.0
+        };
         sim.step(height * ramp, 0.0, false);
         t += dt;
         if sim.u[bit] >= height {
@@ -199,7 +239,10 @@ fn axial_pulse_reaches_the_bit_after_l_over_c() {
     };
     let expected = length / c + 0.5 * rise;
     eprintln!("pulse arrival {arrival:.5} s, L/c + rise/2 = {expected:.5} s");
-    assert!((arrival - expected).abs() < 10.0 / c, "arrival {arrival:.4} s vs L/c {expected:.4} s");
+    assert!(
+        (arrival - expected).abs() < 10.0 / c,
+        "arrival {arrival:.4} s vs L/c {expected:.4} s"
+    );
 }
 
 #[test]
@@ -213,7 +256,13 @@ fn rigid_body_sticks_and_slips_at_mu_s_times_sum_n() {
     model.axial_stiffness[0] = 1e5;
     model.normal_force = vec![1000.0, 2000.0, 3000.0, 4000.0];
     model.contact_radius = vec![0.1; 4];
-    let law = FrictionLaw { static_friction: 0.3, kinetic_friction: 0.2, stribeck_velocity: 1e-3, stribeck_exponent: 1.0, viscous: 0.0 };
+    let law = FrictionLaw {
+        static_friction: 0.3,
+        kinetic_friction: 0.2,
+        stribeck_velocity: 1e-3,
+        stribeck_exponent: 1.0,
+        viscous: 0.0,
+    };
     let dt = 0.9 * model.stability_limit();
     let mut sim = Integrator::new(&model, law, dt, 0.0, 0.0);
     let rate = 0.01;
@@ -240,7 +289,10 @@ fn rigid_body_sticks_and_slips_at_mu_s_times_sum_n() {
     eprintln!("break-away forces {breakaways:?} N");
     assert!(breakaways.len() >= 3, "{breakaways:?}");
     for f in &breakaways {
-        assert!((f / 3000.0 - 1.0).abs() < 0.01, "break-away at {f} N, expected 3000 N: {breakaways:?}");
+        assert!(
+            (f / 3000.0 - 1.0).abs() < 0.01,
+            "break-away at {f} N, expected 3000 N: {breakaways:?}"
+        );
     }
 }
 
@@ -273,25 +325,44 @@ fn lumped_base_case_keeps_the_contact_and_the_string() {
     assert_eq!(model.len(), 10 + 540);
     // stability limit: the collar's 9.144 m elements at c = √(E·A/m′) = 5057 m/s
     let limit = model.stability_limit();
-    assert!(limit > 0.9 * 9.144 / 5057.0 && limit <= 9.99 / 4804.0, "{limit}");
+    assert!(
+        limit > 0.9 * 9.144 / 5057.0 && limit <= 9.99 / 4804.0,
+        "{limit}"
+    );
 }
 
 fn regular(study: &Study, duration: f64, rotation: Rotation) -> RunSpec {
-    RunSpec { duration, rotation, sea: Sea::Regular(study.heave) }
+    RunSpec {
+        duration,
+        rotation,
+        sea: Sea::Regular(study.heave),
+    }
 }
 
 #[test]
 fn short_string_run_reports_events_and_keys() {
     // 8,000 ft string, 40 m elements, no rotation: x_crit (eq. 5.17) = 0.19 m « A = 1.5 m, so
     // the BHA must stick and slip twice per heave cycle (up and down) — Table 5.
-    let study = study_with("simulation: (element_length: \"40 m\"),").with_total_depth(8000.0 * 0.3048).unwrap();
+    let study = study_with("simulation: (element_length: \"40 m\"),")
+        .with_total_depth(8000.0 * 0.3048)
+        .unwrap();
     let settings = simulation::settings(&study).unwrap();
-    let r = simulation::simulate(&study, &settings, &regular(&study, 60.0, Rotation::None)).unwrap();
+    let r =
+        simulation::simulate(&study, &settings, &regular(&study, 60.0, Rotation::None)).unwrap();
     assert!((r.slips_per_cycle - 2.0).abs() <= 0.25, "{r:?}");
     assert!(r.bit_stick_fraction > 0.99);
     assert!(r.max_bha_axial_velocity_m_s > 0.1);
     let v = serde_json::to_value(&r).unwrap();
-    for key in ["elements", "time_step_s", "heave_cycles", "axial_slips", "slips_per_cycle", "max_bha_axial_velocity_m_s", "bit_stick_fraction", "max_bit_rpm"] {
+    for key in [
+        "elements",
+        "time_step_s",
+        "heave_cycles",
+        "axial_slips",
+        "slips_per_cycle",
+        "max_bha_axial_velocity_m_s",
+        "bit_stick_fraction",
+        "max_bit_rpm",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
 }
@@ -300,20 +371,56 @@ fn short_string_run_reports_events_and_keys() {
 fn rotation_stop_is_centred_on_the_phase() {
     // 12 s wave starting at a crest: mean sea level (going up) is at t = 9 s + k·12 s; the
     // first one after one period (12 s) is 21 s, so a 6 s stop runs 18–24 s.
-    let study = study_with("simulation: (element_length: \"40 m\"),").with_total_depth(8000.0 * 0.3048).unwrap();
+    let study = study_with("simulation: (element_length: \"40 m\"),")
+        .with_total_depth(8000.0 * 0.3048)
+        .unwrap();
     let settings = simulation::settings(&study).unwrap();
     let speed = 100.0 * PI / 30.0;
-    let r = simulation::simulate(&study, &settings, &regular(&study, 40.0, Rotation::Stop { speed, length: 6.0, phase: StopPhase::MeanSeaLevel })).unwrap();
+    let r = simulation::simulate(
+        &study,
+        &settings,
+        &regular(
+            &study,
+            40.0,
+            Rotation::Stop {
+                speed,
+                length: 6.0,
+                phase: StopPhase::MeanSeaLevel,
+            },
+        ),
+    )
+    .unwrap();
     let (a, b) = r.stop_window_s.unwrap();
-    assert!((a - 18.0).abs() < 1e-9 && (b - 24.0).abs() < 1e-9, "{a} {b}");
-    let top: Vec<(f64, f64)> = r.series.time_s.iter().copied().zip(r.series.top_rpm.iter().copied()).collect();
-    assert!(top.iter().filter(|(t, _)| *t > 18.1 && *t < 23.9).all(|(_, rpm)| *rpm == 0.0));
-    assert!(top.iter().filter(|(t, _)| *t < 17.9 || *t > 24.1).all(|(_, rpm)| (*rpm - 100.0).abs() < 1e-9));
+    assert!(
+        (a - 18.0).abs() < 1e-9 && (b - 24.0).abs() < 1e-9,
+        "{a} {b}"
+    );
+    let top: Vec<(f64, f64)> = r
+        .series
+        .time_s
+        .iter()
+        .copied()
+        .zip(r.series.top_rpm.iter().copied())
+        .collect();
+    assert!(top
+        .iter()
+        .filter(|(t, _)| *t > 18.1 && *t < 23.9)
+        .all(|(_, rpm)| *rpm == 0.0));
+    assert!(top
+        .iter()
+        .filter(|(t, _)| *t < 17.9 || *t > 24.1)
+        .all(|(_, rpm)| (*rpm - 100.0).abs() < 1e-9));
 }
 
 #[test]
 fn same_seed_same_sea_and_jonswap_hs_tp() {
-    let sea = Jonswap { significant_height: 3.0, peak_period: 12.0, gamma: 3.3, seed: 4, components: 200 };
+    let sea = Jonswap {
+        significant_height: 3.0,
+        peak_period: 12.0,
+        gamma: 3.3,
+        seed: 4,
+        components: 200,
+    };
     let a = jonswap_harmonics(&sea, &[]);
     let b = jonswap_harmonics(&sea, &[]);
     assert_eq!(a, b);
@@ -324,12 +431,17 @@ fn same_seed_same_sea_and_jonswap_hs_tp() {
     // bit for bit
     for k in 0..200 {
         let t = k as f64 * 1.7;
-        assert_eq!(heave.displacement(t).to_bits(), again.displacement(t).to_bits());
+        assert_eq!(
+            heave.displacement(t).to_bits(),
+            again.displacement(t).to_bits()
+        );
     }
     // spectrum of the synthesised record (after the fade-in): Hs = 4σ and the periodogram's
     // peak against the JONSWAP input, within 5 % (issue 7)
     let dt = 0.5;
-    let y: Vec<f64> = (0..4800).map(|k| heave.displacement(12.0 + k as f64 * dt)).collect();
+    let y: Vec<f64> = (0..4800)
+        .map(|k| heave.displacement(12.0 + k as f64 * dt))
+        .collect();
     let hs = significant_height(&y);
     eprintln!("synthesised Hs {hs:.4} m");
     assert!((hs / 3.0 - 1.0).abs() < 0.05, "Hs {hs}");
@@ -338,7 +450,9 @@ fn same_seed_same_sea_and_jonswap_hs_tp() {
     assert!((tp / 12.0 - 1.0).abs() < 0.05, "Tp {tp}");
     // a constant RAO of 0.5 halves the heave
     let half = Heave::new(&Sea::Jonswap(sea), &[(5.0, 0.5), (20.0, 0.5)]);
-    let yh: Vec<f64> = (0..4800).map(|k| half.displacement(12.0 + k as f64 * dt)).collect();
+    let yh: Vec<f64> = (0..4800)
+        .map(|k| half.displacement(12.0 + k as f64 * dt))
+        .collect();
     assert!((significant_height(&yh) / hs - 0.5).abs() < 1e-9);
 }
 
@@ -366,21 +480,48 @@ fn bad_simulation_settings_name_the_field() {
         }
     };
     let e = settings_error("simulation: (element_length: \"100 m\"),");
-    assert!(e.contains("simulation.element_length") && e.contains("section `DC`") && e.contains("91.44"), "{e}");
+    assert!(
+        e.contains("simulation.element_length")
+            && e.contains("section `DC`")
+            && e.contains("91.44"),
+        "{e}"
+    );
     let e = settings_error("simulation: (element_length: \"6000 m\"),");
-    assert!(e.contains("simulation.element_length") && e.contains("longer than the string"), "{e}");
+    assert!(
+        e.contains("simulation.element_length") && e.contains("longer than the string"),
+        "{e}"
+    );
     let e = settings_error("simulation: (time_step: \"0.01 s\"),");
-    assert!(e.contains("simulation.time_step") && e.contains("stability limit") && e.contains("use at most"), "{e}");
+    assert!(
+        e.contains("simulation.time_step")
+            && e.contains("stability limit")
+            && e.contains("use at most"),
+        "{e}"
+    );
     let e = settings_error("simulation: (static_friction: 0.2, kinetic_friction: 0.3),");
-    assert!(e.contains("simulation.kinetic_friction") && e.contains("0.3") && e.contains("must not exceed"), "{e}");
+    assert!(
+        e.contains("simulation.kinetic_friction")
+            && e.contains("0.3")
+            && e.contains("must not exceed"),
+        "{e}"
+    );
     let e = settings_error("simulation: (jonswap: (significant_height: \"-3 m\")),");
-    assert!(e.contains("simulation.jonswap.significant_height") && e.contains("greater than zero"), "{e}");
+    assert!(
+        e.contains("simulation.jonswap.significant_height") && e.contains("greater than zero"),
+        "{e}"
+    );
     let e = settings_error("simulation: (jonswap: (peak_period: \"-12 s\")),");
     assert!(e.contains("simulation.jonswap.peak_period"), "{e}");
     let e = settings_error("simulation: (jonswap: (gamma: -1.0)),");
-    assert!(e.contains("simulation.jonswap.gamma") && e.contains("-1"), "{e}");
+    assert!(
+        e.contains("simulation.jonswap.gamma") && e.contains("-1"),
+        "{e}"
+    );
     let e = settings_error("simulation: (rao: [(\"10 s\", 1.0), (\"8 s\", 0.9)]),");
-    assert!(e.contains("simulation.rao.1.0") && e.contains("sorted"), "{e}");
+    assert!(
+        e.contains("simulation.rao.1.0") && e.contains("sorted"),
+        "{e}"
+    );
     let e = settings_error("simulation: (elemnt_length: \"10 m\"),");
     assert!(e.contains("elemnt_length"), "{e}");
 }
@@ -388,16 +529,44 @@ fn bad_simulation_settings_name_the_field() {
 #[test]
 fn bad_run_specifications() {
     let study = base();
-    let sea = Jonswap { significant_height: 3.0, peak_period: 12.0, gamma: 3.3, seed: 1, components: 200 };
+    let sea = Jonswap {
+        significant_height: 3.0,
+        peak_period: 12.0,
+        gamma: 3.3,
+        seed: 1,
+        components: 200,
+    };
     let check = |spec: RunSpec| check_run(&spec, "test").unwrap_err().to_string();
-    let stop = Rotation::Stop { speed: 10.0, length: 30.0, phase: StopPhase::MeanSeaLevel };
+    let stop = Rotation::Stop {
+        speed: 10.0,
+        length: 30.0,
+        phase: StopPhase::MeanSeaLevel,
+    };
     let e = check(regular(&study, 20.0, stop));
-    assert!(e.contains("--rotation") && e.contains("longer than the run"), "{e}");
-    let e = check(RunSpec { sea: Sea::Jonswap(Jonswap { significant_height: -1.0, ..sea }), ..regular(&study, 20.0, Rotation::None) });
+    assert!(
+        e.contains("--rotation") && e.contains("longer than the run"),
+        "{e}"
+    );
+    let e = check(RunSpec {
+        sea: Sea::Jonswap(Jonswap {
+            significant_height: -1.0,
+            ..sea
+        }),
+        ..regular(&study, 20.0, Rotation::None)
+    });
     assert!(e.contains("--hs"), "{e}");
-    let e = check(RunSpec { sea: Sea::Jonswap(Jonswap { peak_period: -1.0, ..sea }), ..regular(&study, 20.0, Rotation::None) });
+    let e = check(RunSpec {
+        sea: Sea::Jonswap(Jonswap {
+            peak_period: -1.0,
+            ..sea
+        }),
+        ..regular(&study, 20.0, Rotation::None)
+    });
     assert!(e.contains("--tp"), "{e}");
-    let e = check(RunSpec { sea: Sea::Jonswap(Jonswap { gamma: -2.0, ..sea }), ..regular(&study, 20.0, Rotation::None) });
+    let e = check(RunSpec {
+        sea: Sea::Jonswap(Jonswap { gamma: -2.0, ..sea }),
+        ..regular(&study, 20.0, Rotation::None)
+    });
     assert!(e.contains("--gamma"), "{e}");
     let e = check(regular(&study, -5.0, Rotation::None));
     assert!(e.contains("--duration"), "{e}");
@@ -413,8 +582,16 @@ fn default_settings_are_the_documented_ones() {
 // ---- the binary ----
 
 fn stickslip(args: &[&str], dir: &std::path::Path) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stickslip")).args(args).current_dir(dir).output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).to_string(), String::from_utf8_lossy(&out.stderr).to_string())
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+        String::from_utf8_lossy(&out.stderr).to_string(),
+    )
 }
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -425,31 +602,65 @@ fn tmp(name: &str) -> std::path::PathBuf {
 }
 
 /// A short, coarse study for CLI runs: 8,000 ft, 40 m elements.
-const SHORT: [&str; 4] = ["--set", "well.total_depth=\"8000 ft\"", "--set", "simulation=(element_length: \"40 m\")"];
+const SHORT: [&str; 4] = [
+    "--set",
+    "well.total_depth=\"8000 ft\"",
+    "--set",
+    "simulation=(element_length: \"40 m\")",
+];
 
 #[test]
 fn cli_run_json_keys_and_csv() {
     let d = tmp("run");
-    let mut args = vec!["simulate", "--rpm", "60", "--duration", "30 s", "--json", "--csv", "series.csv"];
+    let mut args = vec![
+        "simulate",
+        "--rpm",
+        "60",
+        "--duration",
+        "30 s",
+        "--json",
+        "--csv",
+        "series.csv",
+    ];
     args.extend(SHORT);
     let (code, out, err) = stickslip(&args, &d);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    for key in ["elements", "time_step_s", "heave_cycles", "axial_slips", "slips_per_cycle", "max_bha_axial_velocity_m_s", "bit_stick_fraction", "max_bit_rpm"] {
+    for key in [
+        "elements",
+        "time_step_s",
+        "heave_cycles",
+        "axial_slips",
+        "slips_per_cycle",
+        "max_bha_axial_velocity_m_s",
+        "bit_stick_fraction",
+        "max_bit_rpm",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert_eq!(v["elements"], 62);
     let csv = std::fs::read_to_string(d.join("series.csv")).unwrap();
     assert!(csv.starts_with("time [s],heave [m]"));
     // 0.05 s sampling (rounded to a whole number of steps) over 30 s: about 600 rows
-    assert!((csv.lines().count() as f64 / 601.0 - 1.0).abs() < 0.05, "{}", csv.lines().count());
+    assert!(
+        (csv.lines().count() as f64 / 601.0 - 1.0).abs() < 0.05,
+        "{}",
+        csv.lines().count()
+    );
     std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn cli_sweep_json_has_the_quasi_static_rpm() {
     let d = tmp("sweep");
-    let mut args = vec!["simulate", "--sweep-rpm", "0:100:50", "--duration", "30 s", "--json"];
+    let mut args = vec![
+        "simulate",
+        "--sweep-rpm",
+        "0:100:50",
+        "--duration",
+        "30 s",
+        "--json",
+    ];
     args.extend(SHORT);
     let (code, out, err) = stickslip(&args, &d);
     assert_eq!(code, 0, "{err}");
@@ -473,17 +684,60 @@ fn cli_sweep_json_has_the_quasi_static_rpm() {
 fn cli_bad_input_exits_1_and_writes_nothing() {
     let d = tmp("bad");
     let cases: Vec<(Vec<&str>, &[&str])> = vec![
-        (vec!["--rotation", "stop:40s@msl", "--rpm", "100", "--duration", "30 s"], &["--rotation", "longer than the run"]),
-        (vec!["--rotation", "stop:6s@noon", "--rpm", "100"], &["--rotation", "unknown phase"]),
-        (vec!["--sea", "jonswap", "--hs", "-3 m"], &["--hs", "greater than zero"]),
-        (vec!["--sea", "jonswap", "--tp", "-12 s"], &["--tp", "greater than zero"]),
-        (vec!["--sea", "jonswap", "--gamma", "-1"], &["--gamma", "-1"]),
-        (vec!["--sweep-rpm", "0:100"], &["--sweep-rpm", "FROM:TO:STEP"]),
+        (
+            vec![
+                "--rotation",
+                "stop:40s@msl",
+                "--rpm",
+                "100",
+                "--duration",
+                "30 s",
+            ],
+            &["--rotation", "longer than the run"],
+        ),
+        (
+            vec!["--rotation", "stop:6s@noon", "--rpm", "100"],
+            &["--rotation", "unknown phase"],
+        ),
+        (
+            vec!["--sea", "jonswap", "--hs", "-3 m"],
+            &["--hs", "greater than zero"],
+        ),
+        (
+            vec!["--sea", "jonswap", "--tp", "-12 s"],
+            &["--tp", "greater than zero"],
+        ),
+        (
+            vec!["--sea", "jonswap", "--gamma", "-1"],
+            &["--gamma", "-1"],
+        ),
+        (
+            vec!["--sweep-rpm", "0:100"],
+            &["--sweep-rpm", "FROM:TO:STEP"],
+        ),
         (vec!["--duration", "10 m"], &["--duration", "time"]),
-        (vec!["--set", "simulation=(element_length: \"100 m\")"], &["simulation.element_length", "DC"]),
-        (vec!["--set", "simulation=(time_step: \"1 s\")"], &["simulation.time_step", "stability limit", "use at most"]),
-        (vec!["--set", "simulation=(static_friction: 0.1, kinetic_friction: 0.2)"], &["simulation.kinetic_friction", "must not exceed"]),
-        (vec!["--set", "simulation=(rao: [(\"10 s\", 1.0), (\"5 s\", 1.0)])"], &["simulation.rao.1.0", "sorted"]),
+        (
+            vec!["--set", "simulation=(element_length: \"100 m\")"],
+            &["simulation.element_length", "DC"],
+        ),
+        (
+            vec!["--set", "simulation=(time_step: \"1 s\")"],
+            &["simulation.time_step", "stability limit", "use at most"],
+        ),
+        (
+            vec![
+                "--set",
+                "simulation=(static_friction: 0.1, kinetic_friction: 0.2)",
+            ],
+            &["simulation.kinetic_friction", "must not exceed"],
+        ),
+        (
+            vec![
+                "--set",
+                "simulation=(rao: [(\"10 s\", 1.0), (\"5 s\", 1.0)])",
+            ],
+            &["simulation.rao.1.0", "sorted"],
+        ),
     ];
     for (extra, needles) in cases {
         let mut args = vec!["simulate", "--csv", "out.csv"];

@@ -4,8 +4,8 @@
 pub mod concepts;
 pub mod mechanics;
 pub mod output;
-pub mod simulate;
 pub mod score;
+pub mod simulate;
 pub mod vibration;
 
 use std::path::PathBuf;

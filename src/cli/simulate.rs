@@ -9,7 +9,9 @@ use clap::{Args, ValueEnum};
 use super::output::{write_atomic, Table};
 use super::{to_json, CliError, StudyArgs};
 use crate::input::{Checker, InputError, Study};
-use crate::simulation::{self, Jonswap, Rotation, RunResult, RunSpec, Sea, SimulationError, StopPhase, SweepResult};
+use crate::simulation::{
+    self, Jonswap, Rotation, RunResult, RunSpec, Sea, SimulationError, StopPhase, SweepResult,
+};
 use crate::units::{parse_quantity, Kind};
 
 /// Which heave drives the top.
@@ -66,8 +68,17 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
-fn flag_error(study: &Study, flag: &str, value: impl std::fmt::Display, problem: impl Into<String>) -> CliError {
-    Checker { origin: &study.origin }.field_error(flag, value, problem).into()
+fn flag_error(
+    study: &Study,
+    flag: &str,
+    value: impl std::fmt::Display,
+    problem: impl Into<String>,
+) -> CliError {
+    Checker {
+        origin: &study.origin,
+    }
+    .field_error(flag, value, problem)
+    .into()
 }
 
 fn simulation_error(e: SimulationError) -> CliError {
@@ -87,33 +98,71 @@ fn parse_rotation(study: &Study, text: &str, speed: f64) -> Result<Rotation, Cli
         _ => {}
     }
     let Some(rest) = t.strip_prefix("stop:") else {
-        return Err(flag_error(study, "--rotation", format!("\"{text}\""), "expected `constant`, `none` or `stop:LENGTH@PHASE`, e.g. stop:6s@msl"));
+        return Err(flag_error(
+            study,
+            "--rotation",
+            format!("\"{text}\""),
+            "expected `constant`, `none` or `stop:LENGTH@PHASE`, e.g. stop:6s@msl",
+        ));
     };
     let (length, phase) = rest.split_once('@').unwrap_or((rest, "msl"));
-    let length = parse_quantity(length, Kind::Time).map_err(|e| flag_error(study, "--rotation", format!("\"{text}\""), format!("the stop length: {e}")))?;
+    let length = parse_quantity(length, Kind::Time).map_err(|e| {
+        flag_error(
+            study,
+            "--rotation",
+            format!("\"{text}\""),
+            format!("the stop length: {e}"),
+        )
+    })?;
     let phase = match phase.trim() {
         "msl" | "msl-up" => StopPhase::MeanSeaLevel,
         "msl-down" => StopPhase::MeanSeaLevelDown,
         "crest" => StopPhase::Crest,
         "trough" => StopPhase::Trough,
-        other => return Err(flag_error(study, "--rotation", format!("\"{text}\""), format!("unknown phase `{other}`: expected msl, msl-down, crest or trough"))),
+        other => {
+            return Err(flag_error(
+                study,
+                "--rotation",
+                format!("\"{text}\""),
+                format!("unknown phase `{other}`: expected msl, msl-down, crest or trough"),
+            ))
+        }
     };
     if speed <= 0.0 {
-        return Err(flag_error(study, "--rpm", speed * 30.0 / std::f64::consts::PI, "a rotation stop needs a top-drive speed above zero, e.g. --rpm 140"));
+        return Err(flag_error(
+            study,
+            "--rpm",
+            speed * 30.0 / std::f64::consts::PI,
+            "a rotation stop needs a top-drive speed above zero, e.g. --rpm 140",
+        ));
     }
-    Ok(Rotation::Stop { speed, length, phase })
+    Ok(Rotation::Stop {
+        speed,
+        length,
+        phase,
+    })
 }
 
 /// `0:220:10` → [0, 10, …, 220].
 fn parse_sweep(study: &Study, text: &str) -> Result<Vec<f64>, CliError> {
-    let bad = |problem: &str| flag_error(study, "--sweep-rpm", format!("\"{text}\""), problem.to_string());
+    let bad = |problem: &str| {
+        flag_error(
+            study,
+            "--sweep-rpm",
+            format!("\"{text}\""),
+            problem.to_string(),
+        )
+    };
     let parts: Vec<&str> = text.split(':').collect();
     if parts.len() != 3 {
         return Err(bad("expected FROM:TO:STEP in rpm, e.g. 0:220:10"));
     }
     let mut v = [0.0; 3];
     for (slot, p) in v.iter_mut().zip(&parts) {
-        *slot = p.trim().parse::<f64>().map_err(|_| bad("expected three numbers FROM:TO:STEP in rpm, e.g. 0:220:10"))?;
+        *slot = p
+            .trim()
+            .parse::<f64>()
+            .map_err(|_| bad("expected three numbers FROM:TO:STEP in rpm, e.g. 0:220:10"))?;
     }
     let [from, to, step] = v;
     if !(from >= 0.0 && to >= from && step > 0.0 && from.is_finite() && to.is_finite()) {
@@ -126,8 +175,19 @@ fn parse_sweep(study: &Study, text: &str) -> Result<Vec<f64>, CliError> {
     Ok((0..count).map(|k| from + k as f64 * step).collect())
 }
 
-fn run_spec(a: &SimulateArgs, study: &Study, settings: &simulation::SimulationSettings) -> Result<RunSpec, CliError> {
-    let duration = parse_quantity(&a.duration, Kind::Time).map_err(|e| flag_error(study, "--duration", format!("\"{}\"", a.duration), e.to_string()))?;
+fn run_spec(
+    a: &SimulateArgs,
+    study: &Study,
+    settings: &simulation::SimulationSettings,
+) -> Result<RunSpec, CliError> {
+    let duration = parse_quantity(&a.duration, Kind::Time).map_err(|e| {
+        flag_error(
+            study,
+            "--duration",
+            format!("\"{}\"", a.duration),
+            e.to_string(),
+        )
+    })?;
     if !a.rpm.is_finite() || a.rpm < 0.0 {
         return Err(flag_error(study, "--rpm", a.rpm, "must be zero or more"));
     }
@@ -136,17 +196,24 @@ fn run_spec(a: &SimulateArgs, study: &Study, settings: &simulation::SimulationSe
     let sea = match a.sea {
         SeaKind::Regular => {
             if a.hs.is_some() || a.tp.is_some() || a.gamma.is_some() || a.seed.is_some() {
-                return Err(flag_error(study, "--sea", "regular", "--hs, --tp, --gamma and --seed need --sea jonswap"));
+                return Err(flag_error(
+                    study,
+                    "--sea",
+                    "regular",
+                    "--hs, --tp, --gamma and --seed need --sea jonswap",
+                ));
             }
             Sea::Regular(study.heave)
         }
         SeaKind::Jonswap => {
             let mut j: Jonswap = settings.jonswap;
             if let Some(h) = &a.hs {
-                j.significant_height = parse_quantity(h, Kind::Length).map_err(|e| flag_error(study, "--hs", format!("\"{h}\""), e.to_string()))?;
+                j.significant_height = parse_quantity(h, Kind::Length)
+                    .map_err(|e| flag_error(study, "--hs", format!("\"{h}\""), e.to_string()))?;
             }
             if let Some(t) = &a.tp {
-                j.peak_period = parse_quantity(t, Kind::Time).map_err(|e| flag_error(study, "--tp", format!("\"{t}\""), e.to_string()))?;
+                j.peak_period = parse_quantity(t, Kind::Time)
+                    .map_err(|e| flag_error(study, "--tp", format!("\"{t}\""), e.to_string()))?;
             }
             if let Some(g) = a.gamma {
                 j.gamma = g;
@@ -157,7 +224,11 @@ fn run_spec(a: &SimulateArgs, study: &Study, settings: &simulation::SimulationSe
             Sea::Jonswap(j)
         }
     };
-    Ok(RunSpec { duration, rotation, sea })
+    Ok(RunSpec {
+        duration,
+        rotation,
+        sea,
+    })
 }
 
 /// A progress bar on a terminal (stderr), nothing otherwise.
@@ -166,7 +237,9 @@ fn progress_bar(len: usize, what: &str) -> Option<indicatif::ProgressBar> {
         return None;
     }
     let bar = indicatif::ProgressBar::new(len as u64);
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})") {
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})")
+    {
         bar.set_style(style.progress_chars("=> "));
     }
     bar.set_message(what.to_string());
@@ -186,7 +259,11 @@ pub fn run_simulate(a: &SimulateArgs) -> Result<(), CliError> {
         return Err(flag_error(&study, "--csv", a.csv.as_ref().map(|p| p.display().to_string()).unwrap_or_default(), "the time series is written for a single run only (not with --sweep-rpm or --connections)"));
     }
     if a.sweep_rpm.is_some() && a.connections.is_some() {
-        return Err(InputError::Invalid { origin: study.origin.clone(), message: "give --sweep-rpm or --connections, not both".into() }.into());
+        return Err(InputError::Invalid {
+            origin: study.origin.clone(),
+            message: "give --sweep-rpm or --connections, not both".into(),
+        }
+        .into());
     }
     if let Some(rpms) = rpms {
         let bar = progress_bar(rpms.len(), "RPM sweep");
@@ -195,7 +272,8 @@ pub fn run_simulate(a: &SimulateArgs) -> Result<(), CliError> {
                 b.inc(1);
             }
         };
-        let r = simulation::sweep_rpm(&study, &settings, &spec, &rpms, &tick).map_err(simulation_error)?;
+        let r = simulation::sweep_rpm(&study, &settings, &spec, &rpms, &tick)
+            .map_err(simulation_error)?;
         if let Some(b) = &bar {
             b.finish_and_clear();
         }
@@ -213,22 +291,50 @@ pub fn run_simulate(a: &SimulateArgs) -> Result<(), CliError> {
                 b.inc(1);
             }
         };
-        let r = simulation::connections(&study, &settings, &spec, count, &tick).map_err(simulation_error)?;
+        let r = simulation::connections(&study, &settings, &spec, count, &tick)
+            .map_err(simulation_error)?;
         if let Some(b) = &bar {
             b.finish_and_clear();
         }
         if a.json {
             println!("{}", to_json(&r)?);
         } else {
-            let mut out = format!("{} — {} irregular-sea connections of {} s\n({})\n", study.name, r.connections, spec.duration, study.origin);
+            let mut out = format!(
+                "{} — {} irregular-sea connections of {} s\n({})\n",
+                study.name, r.connections, spec.duration, study.origin
+            );
             let mut t = Table::new(["", "value"]);
-            t.row(["Elements / time step".to_string(), format!("{} / {:.3} ms", r.elements, r.time_step_s * 1e3)]);
-            t.row(["Heave cycles (all connections)".to_string(), format!("{:.0}", r.heave_cycles)]);
-            t.row(["Axial slips / per heave cycle".to_string(), format!("{} / {:.3}", r.axial_slips, r.slips_per_cycle)]);
-            t.row(["Connections with a slip".to_string(), format!("{:.1} %", 100.0 * r.connections_with_slip)]);
-            t.row(["Largest BHA speed, max / median".to_string(), format!("{:.3} / {:.3} m/s", r.max_bha_axial_velocity_m_s, r.median_max_bha_axial_velocity_m_s)]);
-            t.row(["Bit torsional stick share".to_string(), format!("{:.1} %", 100.0 * r.bit_stick_fraction)]);
-            t.row(["Largest bit speed".to_string(), format!("{:.0} rpm", r.max_bit_rpm)]);
+            t.row([
+                "Elements / time step".to_string(),
+                format!("{} / {:.3} ms", r.elements, r.time_step_s * 1e3),
+            ]);
+            t.row([
+                "Heave cycles (all connections)".to_string(),
+                format!("{:.0}", r.heave_cycles),
+            ]);
+            t.row([
+                "Axial slips / per heave cycle".to_string(),
+                format!("{} / {:.3}", r.axial_slips, r.slips_per_cycle),
+            ]);
+            t.row([
+                "Connections with a slip".to_string(),
+                format!("{:.1} %", 100.0 * r.connections_with_slip),
+            ]);
+            t.row([
+                "Largest BHA speed, max / median".to_string(),
+                format!(
+                    "{:.3} / {:.3} m/s",
+                    r.max_bha_axial_velocity_m_s, r.median_max_bha_axial_velocity_m_s
+                ),
+            ]);
+            t.row([
+                "Bit torsional stick share".to_string(),
+                format!("{:.1} %", 100.0 * r.bit_stick_fraction),
+            ]);
+            t.row([
+                "Largest bit speed".to_string(),
+                format!("{:.0} rpm", r.max_bit_rpm),
+            ]);
             out.push_str(&t.render());
             print!("{out}");
         }
@@ -247,25 +353,39 @@ pub fn run_simulate(a: &SimulateArgs) -> Result<(), CliError> {
 }
 
 fn opt_rpm(v: Option<f64>) -> String {
-    v.map(|x| format!("{x:.0}")).unwrap_or_else(|| "no limit".into())
+    v.map(|x| format!("{x:.0}"))
+        .unwrap_or_else(|| "no limit".into())
 }
 
 /// Human summary of one run.
 pub fn render_run(study: &Study, r: &RunResult) -> String {
-    let mut out = format!("{} — dynamic connection, {} s\n({})\n", study.name, r.duration_s, study.origin);
+    let mut out = format!(
+        "{} — dynamic connection, {} s\n({})\n",
+        study.name, r.duration_s, study.origin
+    );
     let sea = match r.sea {
         Sea::Regular(w) => format!("regular wave {:.2} m / {:.1} s", w.height, w.period),
-        Sea::Jonswap(j) => format!("JONSWAP Hs {:.2} m, Tp {:.1} s, γ {}, seed {}", j.significant_height, j.peak_period, j.gamma, j.seed),
+        Sea::Jonswap(j) => format!(
+            "JONSWAP Hs {:.2} m, Tp {:.1} s, γ {}, seed {}",
+            j.significant_height, j.peak_period, j.gamma, j.seed
+        ),
     };
     let rotation = match r.rotation {
         Rotation::None => "no rotation".to_string(),
         Rotation::Constant { .. } => format!("constant {:.0} rpm", r.surface_rpm),
         Rotation::Stop { length, phase, .. } => {
             let (a, b) = r.stop_window_s.unwrap_or((0.0, 0.0));
-            format!("{:.0} rpm with a {length} s stop at {phase:?} ({a:.1}–{b:.1} s)", r.surface_rpm)
+            format!(
+                "{:.0} rpm with a {length} s stop at {phase:?} ({a:.1}–{b:.1} s)",
+                r.surface_rpm
+            )
         }
     };
-    let _ = writeln!(out, "Sea: {sea}. Rotation: {rotation}. Friction μ_s {} / μ_k {}.", r.friction.static_friction, r.friction.kinetic_friction);
+    let _ = writeln!(
+        out,
+        "Sea: {sea}. Rotation: {rotation}. Friction μ_s {} / μ_k {}.",
+        r.friction.static_friction, r.friction.kinetic_friction
+    );
     let _ = writeln!(
         out,
         "Model: {} elements (≤ {:.2} m), {}; time step {:.3} ms (stability limit {:.3} ms, axial wave speed {:.0} m/s); statistics after the first {:.0} s.\n",
@@ -279,18 +399,51 @@ pub fn render_run(study: &Study, r: &RunResult) -> String {
     );
     let mut t = Table::new(["", "value"]);
     t.row(["Heave cycles".to_string(), format!("{:.2}", r.heave_cycles)]);
-    t.row(["Axial slips at the BHA".to_string(), format!("{}", r.axial_slips)]);
-    t.row(["Slips per heave cycle".to_string(), format!("{:.3}", r.slips_per_cycle)]);
-    t.row(["Largest BHA axial speed".to_string(), format!("{:.3} m/s", r.max_bha_axial_velocity_m_s)]);
-    t.row(["Largest deceleration in a slip".to_string(), format!("{:.2} m/s²", r.max_bha_deceleration_m_s2)]);
-    t.row(["Bit torsional stick share".to_string(), format!("{:.1} %", 100.0 * r.bit_stick_fraction)]);
-    let ratio = r.max_bit_rpm_ratio.map(|x| format!(" ({x:.2} × surface)")).unwrap_or_default();
-    t.row(["Largest bit speed".to_string(), format!("{:.0} rpm{ratio}", r.max_bit_rpm)]);
+    t.row([
+        "Axial slips at the BHA".to_string(),
+        format!("{}", r.axial_slips),
+    ]);
+    t.row([
+        "Slips per heave cycle".to_string(),
+        format!("{:.3}", r.slips_per_cycle),
+    ]);
+    t.row([
+        "Largest BHA axial speed".to_string(),
+        format!("{:.3} m/s", r.max_bha_axial_velocity_m_s),
+    ]);
+    t.row([
+        "Largest deceleration in a slip".to_string(),
+        format!("{:.2} m/s²", r.max_bha_deceleration_m_s2),
+    ]);
+    t.row([
+        "Bit torsional stick share".to_string(),
+        format!("{:.1} %", 100.0 * r.bit_stick_fraction),
+    ]);
+    let ratio = r
+        .max_bit_rpm_ratio
+        .map(|x| format!(" ({x:.2} × surface)"))
+        .unwrap_or_default();
+    t.row([
+        "Largest bit speed".to_string(),
+        format!("{:.0} rpm{ratio}", r.max_bit_rpm),
+    ]);
     out.push_str(&t.render());
     if !r.slip_events.is_empty() {
-        let mut e = Table::new(["Slip", "start [s]", "size [m]", "peak speed [m/s]", "peak decel. [m/s²]"]);
+        let mut e = Table::new([
+            "Slip",
+            "start [s]",
+            "size [m]",
+            "peak speed [m/s]",
+            "peak decel. [m/s²]",
+        ]);
         for (i, ev) in r.slip_events.iter().enumerate().take(20) {
-            e.row([format!("{}", i + 1), format!("{:.2}", ev.start_s), format!("{:+.3}", ev.size_m), format!("{:+.3}", ev.peak_velocity_m_s), format!("{:.2}", ev.peak_deceleration_m_s2)]);
+            e.row([
+                format!("{}", i + 1),
+                format!("{:.2}", ev.start_s),
+                format!("{:+.3}", ev.size_m),
+                format!("{:+.3}", ev.peak_velocity_m_s),
+                format!("{:.2}", ev.peak_deceleration_m_s2),
+            ]);
         }
         out.push('\n');
         out.push_str(&e.render());
@@ -303,8 +456,22 @@ pub fn render_run(study: &Study, r: &RunResult) -> String {
 
 /// Human table of the RPM sweep.
 pub fn render_sweep(study: &Study, r: &SweepResult) -> String {
-    let mut out = format!("{} — RPM sweep, {} s per case, {} elements, time step {:.3} ms\n({})\n", study.name, r.duration_s, r.elements, r.time_step_s * 1e3, study.origin);
-    let mut t = Table::new(["rpm", "slips/cycle", "max BHA speed [m/s]", "max decel. [m/s²]", "bit stick", "max bit rpm"]);
+    let mut out = format!(
+        "{} — RPM sweep, {} s per case, {} elements, time step {:.3} ms\n({})\n",
+        study.name,
+        r.duration_s,
+        r.elements,
+        r.time_step_s * 1e3,
+        study.origin
+    );
+    let mut t = Table::new([
+        "rpm",
+        "slips/cycle",
+        "max BHA speed [m/s]",
+        "max decel. [m/s²]",
+        "bit stick",
+        "max bit rpm",
+    ]);
     for p in &r.sweep {
         t.row([
             format!("{:.0}", p.rpm),

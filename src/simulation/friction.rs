@@ -38,7 +38,13 @@ pub struct FrictionLaw {
 impl FrictionLaw {
     /// Coulomb friction with one factor `mu` [-] (the thesis's model, eq. 2.1).
     pub fn coulomb(mu: f64) -> Self {
-        FrictionLaw { static_friction: mu, kinetic_friction: mu, stribeck_velocity: 1.0, stribeck_exponent: 2.0, viscous: 0.0 }
+        FrictionLaw {
+            static_friction: mu,
+            kinetic_friction: mu,
+            stribeck_velocity: 1.0,
+            stribeck_exponent: 2.0,
+            viscous: 0.0,
+        }
     }
 
     /// True when μ does not depend on the sliding speed (μ_s = μ_k, no viscous term).
@@ -54,7 +60,8 @@ impl FrictionLaw {
             return self.kinetic_friction;
         }
         let stribeck = if self.static_friction > self.kinetic_friction {
-            (self.static_friction - self.kinetic_friction) * (-(speed / self.stribeck_velocity).powf(self.stribeck_exponent)).exp()
+            (self.static_friction - self.kinetic_friction)
+                * (-(speed / self.stribeck_velocity).powf(self.stribeck_exponent)).exp()
         } else {
             0.0
         };
@@ -86,7 +93,16 @@ impl NodeMasses {
     /// From the axial mass `axial` [kg] and the tangential mass `tangential` [kg] (0: no
     /// rotation at the contact).
     pub fn new(axial: f64, tangential: f64) -> Self {
-        NodeMasses { axial, tangential, inverse_axial: 1.0 / axial, inverse_tangential: if tangential > 0.0 { 1.0 / tangential } else { 0.0 } }
+        NodeMasses {
+            axial,
+            tangential,
+            inverse_axial: 1.0 / axial,
+            inverse_tangential: if tangential > 0.0 {
+                1.0 / tangential
+            } else {
+                0.0
+            },
+        }
     }
 }
 
@@ -101,38 +117,66 @@ impl NodeMasses {
 /// ε/|w*| ≤ 10⁻²), refined by one Newton step when ε/|w*| > 10⁻² and solved by Newton's
 /// method to convergence when ε/|w*| > 3·10⁻² (near sticking).
 #[inline]
-pub fn contact_update(law: &FrictionLaw, axial_trial: f64, tangential_trial: f64, masses: &NodeMasses, normal_force: f64, previous_speed: f64, dt: f64) -> ContactUpdate {
+pub fn contact_update(
+    law: &FrictionLaw,
+    axial_trial: f64,
+    tangential_trial: f64,
+    masses: &NodeMasses,
+    normal_force: f64,
+    previous_speed: f64,
+    dt: f64,
+) -> ContactUpdate {
     let stop_a = masses.axial * axial_trial;
     let stop_t = masses.tangential * tangential_trial;
     // |f_stick| ≤ μ_s·N, compared as momenta squared (no root, no division)
     let stop2 = stop_a * stop_a + stop_t * stop_t;
     let static_impulse = law.static_friction * normal_force * dt;
     if stop2 <= static_impulse * static_impulse {
-        return ContactUpdate { axial_velocity: 0.0, tangential_velocity: 0.0, stuck: true };
+        return ContactUpdate {
+            axial_velocity: 0.0,
+            tangential_velocity: 0.0,
+            stuck: true,
+        };
     }
     let mu = law.sliding(previous_speed);
     let limit = mu * normal_force;
     if mu > law.static_friction && stop2 <= (dt * limit).powi(2) {
         // the viscous term can exceed μ_s: it still cannot reverse the motion
-        return ContactUpdate { axial_velocity: 0.0, tangential_velocity: 0.0, stuck: true };
+        return ContactUpdate {
+            axial_velocity: 0.0,
+            tangential_velocity: 0.0,
+            stuck: true,
+        };
     }
     let a = dt * limit;
     let eps_a = a * masses.inverse_axial;
     if tangential_trial == 0.0 || masses.tangential == 0.0 {
         let s = axial_trial.abs() - eps_a;
-        return ContactUpdate { axial_velocity: axial_trial.signum() * s, tangential_velocity: 0.0, stuck: false };
+        return ContactUpdate {
+            axial_velocity: axial_trial.signum() * s,
+            tangential_velocity: 0.0,
+            stuck: false,
+        };
     }
     let eps_t = a * masses.inverse_tangential;
     if axial_trial == 0.0 {
         let s = tangential_trial.abs() - eps_t;
-        return ContactUpdate { axial_velocity: 0.0, tangential_velocity: tangential_trial.signum() * s, stuck: false };
+        return ContactUpdate {
+            axial_velocity: 0.0,
+            tangential_velocity: tangential_trial.signum() * s,
+            stuck: false,
+        };
     }
     let w2 = axial_trial * axial_trial + tangential_trial * tangential_trial;
     let w = w2.sqrt();
     let inverse_w2 = 1.0 / w2;
-    let (pa, pt) = (axial_trial * axial_trial * inverse_w2, tangential_trial * tangential_trial * inverse_w2);
+    let (pa, pt) = (
+        axial_trial * axial_trial * inverse_w2,
+        tangential_trial * tangential_trial * inverse_w2,
+    );
     let mean = pa * eps_a + pt * eps_t;
-    let mut s = w - mean + 1.5 * w * inverse_w2 * (pa * (eps_a - mean).powi(2) + pt * (eps_t - mean).powi(2));
+    let mut s = w - mean
+        + 1.5 * w * inverse_w2 * (pa * (eps_a - mean).powi(2) + pt * (eps_t - mean).powi(2));
     let ratio = eps_a.max(eps_t) / w;
     if ratio > 1e-2 {
         // refine: one Newton step from the expansion while ε/|w*| is small (the error goes
@@ -158,7 +202,11 @@ pub fn contact_update(law: &FrictionLaw, axial_trial: f64, tangential_trial: f64
     // wₖ = wₖ*·s/(s + εₖ), one division for both
     let (da, dtn) = (s + eps_a, s + eps_t);
     let inverse = s / (da * dtn);
-    ContactUpdate { axial_velocity: axial_trial * dtn * inverse, tangential_velocity: tangential_trial * da * inverse, stuck: false }
+    ContactUpdate {
+        axial_velocity: axial_trial * dtn * inverse,
+        tangential_velocity: tangential_trial * da * inverse,
+        stuck: false,
+    }
 }
 
 #[cfg(test)]
@@ -169,10 +217,26 @@ mod tests {
     fn sticks_below_the_static_limit_and_slides_above() {
         let law = FrictionLaw::coulomb(0.3);
         // m v/dt = 100·0.001/0.001 = 100 N < 0.3·1000 N: sticks
-        let u = contact_update(&law, 0.001, 0.0, &NodeMasses::new(100.0, 50.0), 1000.0, 0.0, 0.001);
+        let u = contact_update(
+            &law,
+            0.001,
+            0.0,
+            &NodeMasses::new(100.0, 50.0),
+            1000.0,
+            0.0,
+            0.001,
+        );
         assert!(u.stuck && u.axial_velocity == 0.0);
         // 100·1/0.001 = 1e5 N > 300 N: slides, losing Δv = 300·0.001/100 = 0.003 m/s
-        let u = contact_update(&law, 1.0, 0.0, &NodeMasses::new(100.0, 50.0), 1000.0, 1.0, 0.001);
+        let u = contact_update(
+            &law,
+            1.0,
+            0.0,
+            &NodeMasses::new(100.0, 50.0),
+            1000.0,
+            1.0,
+            0.001,
+        );
         assert!(!u.stuck && (u.axial_velocity - 0.997).abs() < 1e-12);
     }
 
@@ -180,13 +244,35 @@ mod tests {
     fn friction_opposes_the_final_velocity_vector() {
         // equal masses: the direction is kept and the speed drops by a/m (hand calculation)
         let law = FrictionLaw::coulomb(0.2);
-        let u = contact_update(&law, 0.6, 0.8, &NodeMasses::new(10.0, 10.0), 500.0, 1.0, 0.01);
+        let u = contact_update(
+            &law,
+            0.6,
+            0.8,
+            &NodeMasses::new(10.0, 10.0),
+            500.0,
+            1.0,
+            0.01,
+        );
         let drop = 0.01 * 0.2 * 500.0 / 10.0;
-        assert!((u.axial_velocity - 0.6 * (1.0 - drop)).abs() < 1e-9, "{u:?}");
+        assert!(
+            (u.axial_velocity - 0.6 * (1.0 - drop)).abs() < 1e-9,
+            "{u:?}"
+        );
         assert!((u.tangential_velocity - 0.8 * (1.0 - drop)).abs() < 1e-9);
         // unequal masses: the friction impulse a must point against the end velocity
-        let u = contact_update(&law, 0.6, 0.8, &NodeMasses::new(10.0, 3.0), 500.0, 1.0, 0.01);
-        let (fa, ft) = (10.0 * (u.axial_velocity - 0.6), 3.0 * (u.tangential_velocity - 0.8));
+        let u = contact_update(
+            &law,
+            0.6,
+            0.8,
+            &NodeMasses::new(10.0, 3.0),
+            500.0,
+            1.0,
+            0.01,
+        );
+        let (fa, ft) = (
+            10.0 * (u.axial_velocity - 0.6),
+            3.0 * (u.tangential_velocity - 0.8),
+        );
         let cross = fa * u.tangential_velocity - ft * u.axial_velocity;
         assert!(cross.abs() < 1e-9 && fa < 0.0 && ft < 0.0);
         assert!((fa.hypot(ft) - 0.01 * 0.2 * 500.0).abs() < 1e-9);
@@ -202,16 +288,30 @@ mod tests {
             let (va, vt, dt) = (0.5, 1.3, 0.0016);
             let u = contact_update(&law, va, vt, &m, normal, 1.0, dt);
             let a = dt * 0.2 * normal;
-            let (fa, ft) = (300.0 * (u.axial_velocity - va), m_t * (u.tangential_velocity - vt));
-            assert!((fa.hypot(ft) / a - 1.0).abs() < 1e-4, "N {normal}: {} vs {a}", fa.hypot(ft));
-            let cross = (fa * u.tangential_velocity - ft * u.axial_velocity) / (a * u.axial_velocity.hypot(u.tangential_velocity));
+            let (fa, ft) = (
+                300.0 * (u.axial_velocity - va),
+                m_t * (u.tangential_velocity - vt),
+            );
+            assert!(
+                (fa.hypot(ft) / a - 1.0).abs() < 1e-4,
+                "N {normal}: {} vs {a}",
+                fa.hypot(ft)
+            );
+            let cross = (fa * u.tangential_velocity - ft * u.axial_velocity)
+                / (a * u.axial_velocity.hypot(u.tangential_velocity));
             assert!(cross.abs() < 1e-4, "N {normal}: direction off by {cross}");
         }
     }
 
     #[test]
     fn stribeck_curve_limits() {
-        let law = FrictionLaw { static_friction: 0.3, kinetic_friction: 0.2, stribeck_velocity: 0.1, stribeck_exponent: 2.0, viscous: 0.01 };
+        let law = FrictionLaw {
+            static_friction: 0.3,
+            kinetic_friction: 0.2,
+            stribeck_velocity: 0.1,
+            stribeck_exponent: 2.0,
+            viscous: 0.01,
+        };
         assert!((law.sliding(0.0) - 0.3).abs() < 1e-15);
         // at s = v_s: 0.2 + 0.1·e^−1 + 0.001
         assert!((law.sliding(0.1) - (0.2 + 0.1 * (-1.0f64).exp() + 0.001)).abs() < 1e-15);

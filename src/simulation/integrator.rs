@@ -56,9 +56,26 @@ pub struct Integrator<'a> {
 
 impl<'a> Integrator<'a> {
     /// At rest in the reference state.
-    pub fn new(model: &'a LumpedString, law: FrictionLaw, dt: f64, axial_damping: f64, torsional_damping: f64) -> Self {
+    pub fn new(
+        model: &'a LumpedString,
+        law: FrictionLaw,
+        dt: f64,
+        axial_damping: f64,
+        torsional_damping: f64,
+    ) -> Self {
         let n = model.len();
-        let masses = (0..n).map(|i| NodeMasses::new(model.mass[i], if model.contact_radius[i] > 0.0 { model.inertia[i] / model.contact_radius[i].powi(2) } else { 0.0 })).collect();
+        let masses = (0..n)
+            .map(|i| {
+                NodeMasses::new(
+                    model.mass[i],
+                    if model.contact_radius[i] > 0.0 {
+                        model.inertia[i] / model.contact_radius[i].powi(2)
+                    } else {
+                        0.0
+                    },
+                )
+            })
+            .collect();
         Integrator {
             model,
             law,
@@ -101,11 +118,15 @@ impl<'a> Integrator<'a> {
         self.top_tension = tension_above;
         self.top_torque = torque_above;
         if track_energy {
-            energy += 0.5 * tension_above * tension_above / m.axial_stiffness[0] + 0.5 * torque_above * torque_above / m.torsional_stiffness[0];
+            energy += 0.5 * tension_above * tension_above / m.axial_stiffness[0]
+                + 0.5 * torque_above * torque_above / m.torsional_stiffness[0];
         }
         for i in 0..n {
             let (tension_below, torque_below) = if i + 1 < n {
-                (m.axial_stiffness[i + 1] * (self.u[i + 1] - self.u[i]), m.torsional_stiffness[i + 1] * (self.phi[i] - self.phi[i + 1]))
+                (
+                    m.axial_stiffness[i + 1] * (self.u[i + 1] - self.u[i]),
+                    m.torsional_stiffness[i + 1] * (self.phi[i] - self.phi[i + 1]),
+                )
             } else {
                 (0.0, 0.0)
             };
@@ -120,16 +141,34 @@ impl<'a> Integrator<'a> {
             let mut stuck = false;
             if normal > 0.0 {
                 let r = m.contact_radius[i];
-                let previous_speed = if coulomb { 0.0 } else { (self.v[i] * self.v[i] + (self.omega[i] * r).powi(2)).sqrt() };
-                let c = contact_update(&self.law, v_new, w_new * r, &self.masses[i], normal, previous_speed, dt);
+                let previous_speed = if coulomb {
+                    0.0
+                } else {
+                    (self.v[i] * self.v[i] + (self.omega[i] * r).powi(2)).sqrt()
+                };
+                let c = contact_update(
+                    &self.law,
+                    v_new,
+                    w_new * r,
+                    &self.masses[i],
+                    normal,
+                    previous_speed,
+                    dt,
+                );
                 v_new = c.axial_velocity;
-                w_new = if r > 0.0 { c.tangential_velocity / r } else { w_new };
+                w_new = if r > 0.0 {
+                    c.tangential_velocity / r
+                } else {
+                    w_new
+                };
                 stuck = c.stuck;
             }
             if track_energy {
-                energy += 0.5 * m.mass[i] * self.v[i] * v_new + 0.5 * m.inertia[i] * self.omega[i] * w_new;
+                energy += 0.5 * m.mass[i] * self.v[i] * v_new
+                    + 0.5 * m.inertia[i] * self.omega[i] * w_new;
                 if i + 1 < n {
-                    energy += 0.5 * tension_below * tension_below / m.axial_stiffness[i + 1] + 0.5 * torque_below * torque_below / m.torsional_stiffness[i + 1];
+                    energy += 0.5 * tension_below * tension_below / m.axial_stiffness[i + 1]
+                        + 0.5 * torque_below * torque_below / m.torsional_stiffness[i + 1];
                 }
             }
             self.v[i] = v_new;
@@ -149,9 +188,14 @@ impl<'a> Integrator<'a> {
         let m = self.model;
         let mut e = 0.0;
         for i in 0..m.len() {
-            let (above_u, above_phi) = if i == 0 { (top_u, top_phi) } else { (self.u[i - 1], self.phi[i - 1]) };
+            let (above_u, above_phi) = if i == 0 {
+                (top_u, top_phi)
+            } else {
+                (self.u[i - 1], self.phi[i - 1])
+            };
             e += 0.5 * m.mass[i] * self.v[i].powi(2) + 0.5 * m.inertia[i] * self.omega[i].powi(2);
-            e += 0.5 * m.axial_stiffness[i] * (self.u[i] - above_u).powi(2) + 0.5 * m.torsional_stiffness[i] * (self.phi[i] - above_phi).powi(2);
+            e += 0.5 * m.axial_stiffness[i] * (self.u[i] - above_u).powi(2)
+                + 0.5 * m.torsional_stiffness[i] * (self.phi[i] - above_phi).powi(2);
         }
         e
     }

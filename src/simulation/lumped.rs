@@ -54,7 +54,11 @@ pub struct LumpedString {
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelError {
     /// user input: the message names the field, the value and what was expected
-    Input { field: String, value: String, problem: String },
+    Input {
+        field: String,
+        value: String,
+        problem: String,
+    },
     /// the mechanics core failed
     Mechanics(String),
 }
@@ -62,7 +66,11 @@ pub enum ModelError {
 impl std::fmt::Display for ModelError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            ModelError::Input { field, value, problem } => write!(f, "`{field}` = {value}: {problem}"),
+            ModelError::Input {
+                field,
+                value,
+                problem,
+            } => write!(f, "`{field}` = {value}: {problem}"),
             ModelError::Mechanics(m) => write!(f, "mechanics: {m}"),
         }
     }
@@ -81,7 +89,14 @@ impl LumpedString {
     /// A uniform string from explicit properties, no wall contact: `length` L [m] in
     /// `elements` pieces, `axial_rigidity` E·A [N], `torsional_rigidity` G·J [N·m²],
     /// `mass_per_length` m′ [kg/m], `inertia_per_length` ρ·J [kg·m]. For the validation tests.
-    pub fn uniform(length: f64, elements: usize, axial_rigidity: f64, torsional_rigidity: f64, mass_per_length: f64, inertia_per_length: f64) -> Self {
+    pub fn uniform(
+        length: f64,
+        elements: usize,
+        axial_rigidity: f64,
+        torsional_rigidity: f64,
+        mass_per_length: f64,
+        inertia_per_length: f64,
+    ) -> Self {
         let dl = length / elements as f64;
         let mut s = LumpedString {
             node_md: (1..=elements).map(|i| i as f64 * dl).collect(),
@@ -114,7 +129,10 @@ impl LumpedString {
             return Err(ModelError::Input {
                 field: "simulation.element_length".into(),
                 value,
-                problem: format!("is longer than the string ({:.1} m): use at most {:.1} m", study.total_depth, study.total_depth),
+                problem: format!(
+                    "is longer than the string ({:.1} m): use at most {:.1} m",
+                    study.total_depth, study.total_depth
+                ),
             });
         }
         let e_mod = study.steel.youngs_modulus;
@@ -126,13 +144,20 @@ impl LumpedString {
                 return Err(ModelError::Input {
                     field: "simulation.element_length".into(),
                     value,
-                    problem: format!("is longer than the section `{}` ({:.2} m): use at most {:.2} m", s.name, s.length, s.length),
+                    problem: format!(
+                        "is longer than the section `{}` ({:.2} m): use at most {:.2} m",
+                        s.name, s.length, s.length
+                    ),
                 });
             }
             let count = ((s.length / dl) - 1e-9).ceil().max(1.0) as usize;
             let piece = s.length / count as f64;
             for k in 0..count {
-                elements.push((s.top_md + k as f64 * piece, s.top_md + (k + 1) as f64 * piece, index));
+                elements.push((
+                    s.top_md + k as f64 * piece,
+                    s.top_md + (k + 1) as f64 * piece,
+                    index,
+                ));
             }
         }
         let n = elements.len();
@@ -159,7 +184,9 @@ impl LumpedString {
             let inertia = rho_eff * s.polar_moment() * len;
             model.axial_stiffness[i] = e_mod * s.area() / len;
             model.torsional_stiffness[i] = g_mod * s.polar_moment() / len;
-            model.axial_wave_speed = model.axial_wave_speed.max((e_mod * s.area() / s.weight_per_length).sqrt());
+            model.axial_wave_speed = model
+                .axial_wave_speed
+                .max((e_mod * s.area() / s.weight_per_length).sqrt());
             model.torsional_wave_speed = model.torsional_wave_speed.max((g_mod / rho_eff).sqrt());
             model.mass[i] += 0.5 * m;
             model.inertia[i] += 0.5 * inertia;
@@ -181,14 +208,22 @@ impl LumpedString {
             }
             let contact = forces.normal[g].abs() * grid_element.length;
             let r = sol.sections[grid_element.section].contact_radius();
-            let shares: [(usize, f64); 2] = if e == 0 { [(0, contact), (0, 0.0)] } else { [(e - 1, 0.5 * contact), (e, 0.5 * contact)] };
+            let shares: [(usize, f64); 2] = if e == 0 {
+                [(0, contact), (0, 0.0)]
+            } else {
+                [(e - 1, 0.5 * contact), (e, 0.5 * contact)]
+            };
             for (node, share) in shares {
                 model.normal_force[node] += share;
                 radius_weight[node] += share * r;
             }
         }
         for i in 0..n {
-            model.contact_radius[i] = if model.normal_force[i] > 0.0 { radius_weight[i] / model.normal_force[i] } else { fallback_radius[i] };
+            model.contact_radius[i] = if model.normal_force[i] > 0.0 {
+                radius_weight[i] / model.normal_force[i]
+            } else {
+                fallback_radius[i]
+            };
         }
         Ok(model)
     }
@@ -205,8 +240,16 @@ impl LumpedString {
         let n = self.len();
         let mut lambda: f64 = 0.0;
         for i in 0..n {
-            let below_a = if i + 1 < n { self.axial_stiffness[i + 1] } else { 0.0 };
-            let below_t = if i + 1 < n { self.torsional_stiffness[i + 1] } else { 0.0 };
+            let below_a = if i + 1 < n {
+                self.axial_stiffness[i + 1]
+            } else {
+                0.0
+            };
+            let below_t = if i + 1 < n {
+                self.torsional_stiffness[i + 1]
+            } else {
+                0.0
+            };
             lambda = lambda.max(2.0 * (self.axial_stiffness[i] + below_a) / self.mass[i]);
             lambda = lambda.max(2.0 * (self.torsional_stiffness[i] + below_t) / self.inertia[i]);
         }
@@ -217,7 +260,11 @@ impl LumpedString {
     /// first: eigenvalues of M^(−½)·K·M^(−½), axial (`torsional` false) or torsional.
     pub fn natural_frequencies(&self, torsional: bool) -> Vec<f64> {
         let n = self.len();
-        let (k, m) = if torsional { (&self.torsional_stiffness, &self.inertia) } else { (&self.axial_stiffness, &self.mass) };
+        let (k, m) = if torsional {
+            (&self.torsional_stiffness, &self.inertia)
+        } else {
+            (&self.axial_stiffness, &self.mass)
+        };
         let mut a = nalgebra::DMatrix::<f64>::zeros(n, n);
         for i in 0..n {
             let below = if i + 1 < n { k[i + 1] } else { 0.0 };
@@ -228,7 +275,11 @@ impl LumpedString {
                 a[(i + 1, i)] = off;
             }
         }
-        let mut w: Vec<f64> = nalgebra::SymmetricEigen::new(a).eigenvalues.iter().map(|l| l.max(0.0).sqrt()).collect();
+        let mut w: Vec<f64> = nalgebra::SymmetricEigen::new(a)
+            .eigenvalues
+            .iter()
+            .map(|l| l.max(0.0).sqrt())
+            .collect();
         w.sort_by(f64::total_cmp);
         w
     }

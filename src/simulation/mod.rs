@@ -32,7 +32,10 @@ use friction::FrictionLaw;
 use integrator::Integrator;
 use lumped::{LumpedString, ModelError};
 use sea::Heave;
-pub use settings::{settings, Jonswap, NormalForceCase, Rotation, RunSpec, Sea, SimulationFile, SimulationSettings, StopPhase};
+pub use settings::{
+    settings, Jonswap, NormalForceCase, Rotation, RunSpec, Sea, SimulationFile, SimulationSettings,
+    StopPhase,
+};
 
 use crate::input::{InputError, Study};
 
@@ -53,7 +56,16 @@ pub enum SimulationError {
 
 fn model_error(study: &Study, e: ModelError) -> SimulationError {
     match e {
-        ModelError::Input { field, value, problem } => SimulationError::Input(InputError::Field { origin: study.origin.clone(), field, value, problem }),
+        ModelError::Input {
+            field,
+            value,
+            problem,
+        } => SimulationError::Input(InputError::Field {
+            origin: study.origin.clone(),
+            field,
+            value,
+            problem,
+        }),
         ModelError::Mechanics(m) => SimulationError::Internal(m),
     }
 }
@@ -182,7 +194,13 @@ impl TopRotation {
 
 /// Where the stop goes: centred on the first occurrence of `phase` after one heave period
 /// (and after half the stop), [start, end] [s].
-fn schedule_stop(heave: &Heave, phase: StopPhase, length: f64, duration: f64, origin: &str) -> Result<(f64, f64), InputError> {
+fn schedule_stop(
+    heave: &Heave,
+    phase: StopPhase,
+    length: f64,
+    duration: f64,
+    origin: &str,
+) -> Result<(f64, f64), InputError> {
     use std::f64::consts::PI;
     let earliest = heave.period().max(0.5 * length);
     let centre = match heave {
@@ -228,7 +246,10 @@ fn schedule_stop(heave: &Heave, phase: StopPhase, length: f64, duration: f64, or
 }
 
 /// Set up and check: lumped model and time step.
-pub fn prepare(study: &Study, settings: &SimulationSettings) -> Result<(LumpedString, f64), SimulationError> {
+pub fn prepare(
+    study: &Study,
+    settings: &SimulationSettings,
+) -> Result<(LumpedString, f64), SimulationError> {
     let model = LumpedString::from_study(study, settings).map_err(|e| model_error(study, e))?;
     let limit = model.stability_limit();
     let dt = match settings.time_step {
@@ -253,7 +274,11 @@ pub fn prepare(study: &Study, settings: &SimulationSettings) -> Result<(LumpedSt
 }
 
 /// Run one connection for a study.
-pub fn simulate(study: &Study, settings: &SimulationSettings, spec: &RunSpec) -> Result<RunResult, SimulationError> {
+pub fn simulate(
+    study: &Study,
+    settings: &SimulationSettings,
+    spec: &RunSpec,
+) -> Result<RunResult, SimulationError> {
     settings::check_run(spec, &study.origin)?;
     let (model, dt) = prepare(study, settings)?;
     run_model(&model, settings, spec, dt, &study.name, &study.origin)
@@ -276,17 +301,34 @@ pub fn friction_law(settings: &SimulationSettings) -> FrictionLaw {
 }
 
 /// Run one connection on a built model with time step `dt` [s].
-pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &RunSpec, dt: f64, study_name: &str, origin: &str) -> Result<RunResult, SimulationError> {
+pub fn run_model(
+    model: &LumpedString,
+    settings: &SimulationSettings,
+    spec: &RunSpec,
+    dt: f64,
+    study_name: &str,
+    origin: &str,
+) -> Result<RunResult, SimulationError> {
     let heave = Heave::new(&spec.sea, &settings.rao);
     let law = friction_law(settings);
     let speed = spec.rotation.speed();
     let stop = match spec.rotation {
-        Rotation::Stop { length, phase, .. } => Some(schedule_stop(&heave, phase, length, spec.duration, origin)?),
+        Rotation::Stop { length, phase, .. } => {
+            Some(schedule_stop(&heave, phase, length, spec.duration, origin)?)
+        }
         _ => None,
     };
     let top = TopRotation { speed, stop };
-    let axial_damping = damping_rate(settings.axial_damping_ratio, model.axial_wave_speed, model.length);
-    let torsional_damping = damping_rate(settings.torsional_damping_ratio, model.torsional_wave_speed, model.length);
+    let axial_damping = damping_rate(
+        settings.axial_damping_ratio,
+        model.axial_wave_speed,
+        model.length,
+    );
+    let torsional_damping = damping_rate(
+        settings.torsional_damping_ratio,
+        model.torsional_wave_speed,
+        model.length,
+    );
     let mut sim = Integrator::new(model, law, dt, axial_damping, torsional_damping);
     let n = model.len();
     // start: at rest axially at the top's position; rotating steadily when the top turns
@@ -297,15 +339,21 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
         let mut torques = vec![0.0; n];
         for i in (0..n).rev() {
             let r = model.contact_radius[i];
-            torque += law.sliding(speed * r) * r * model.normal_force[i] + torsional_damping * model.inertia[i] * speed;
+            torque += law.sliding(speed * r) * r * model.normal_force[i]
+                + torsional_damping * model.inertia[i] * speed;
             torques[i] = torque;
         }
         let mut phi = 0.0;
-        for i in 0..n {
-            phi -= torques[i] / model.torsional_stiffness[i];
-            sim.phi[i] = phi;
-            sim.omega[i] = speed;
+        for ((angle, torque), stiffness) in sim
+            .phi
+            .iter_mut()
+            .zip(&torques)
+            .zip(&model.torsional_stiffness)
+        {
+            phi -= torque / stiffness;
+            *angle = phi;
         }
+        sim.omega.iter_mut().for_each(|w| *w = speed);
     }
 
     let steps = (spec.duration / dt).ceil() as u64;
@@ -313,7 +361,11 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
     let mut series = TimeSeries::default();
     let bit = n - 1;
     let bit_u0 = sim.u[bit];
-    let stick_threshold = if speed > 0.0 { 0.01 * speed } else { 0.1 * 2.0 * std::f64::consts::PI / 60.0 };
+    let stick_threshold = if speed > 0.0 {
+        0.01 * speed
+    } else {
+        0.1 * 2.0 * std::f64::consts::PI / 60.0
+    };
     let mut stick_steps = 0u64;
     let mut max_bit_omega: f64 = 0.0;
     let mut max_velocity: f64 = 0.0;
@@ -329,7 +381,11 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
     let mut last_heave = heave.displacement(0.0);
     for k in 0..steps {
         let t = k as f64 * dt;
-        let y = if k == 0 { last_heave } else { heave.displacement(t) };
+        let y = if k == 0 {
+            last_heave
+        } else {
+            heave.displacement(t)
+        };
         if t >= settle && last_heave < 0.0 && y >= 0.0 {
             up_crossings += 1;
         }
@@ -342,7 +398,11 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
         let speed_bha = v.abs();
         let counted = t_new > settle;
         let accel = (-(sim.v[bit]) + v_before) / dt;
-        let deceleration = if v_before != 0.0 { accel * v_before.signum() } else { 0.0 };
+        let deceleration = if v_before != 0.0 {
+            accel * v_before.signum()
+        } else {
+            0.0
+        };
         let w_bit = sim.omega[bit].abs();
         if counted {
             counted_steps += 1;
@@ -366,9 +426,20 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
             }
         } else {
             if open.is_none() {
-                let rested = rest_since.map(|s| t_new - s >= settings.min_stick_time).unwrap_or(false);
+                let rested = rest_since
+                    .map(|s| t_new - s >= settings.min_stick_time)
+                    .unwrap_or(false);
                 let position = -(sim.u[bit] - bit_u0);
-                open = Some((SlipEvent { start_s: t, end_s: t_new, size_m: position, peak_velocity_m_s: 0.0, peak_deceleration_m_s2: 0.0 }, rested));
+                open = Some((
+                    SlipEvent {
+                        start_s: t,
+                        end_s: t_new,
+                        size_m: position,
+                        peak_velocity_m_s: 0.0,
+                        peak_deceleration_m_s2: 0.0,
+                    },
+                    rested,
+                ));
                 rest_since = None;
             }
             if let Some((e, _)) = open.as_mut() {
@@ -381,16 +452,26 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
         if k % record_every == 0 {
             series.time_s.push(t);
             series.heave_m.push(y);
-            series.top_rotation_rev.push(top_phi / (2.0 * std::f64::consts::PI));
-            series.top_rpm.push(top.speed_at(t) * 60.0 / (2.0 * std::f64::consts::PI));
+            series
+                .top_rotation_rev
+                .push(top_phi / (2.0 * std::f64::consts::PI));
+            series
+                .top_rpm
+                .push(top.speed_at(t) * 60.0 / (2.0 * std::f64::consts::PI));
             series.bha_position_m.push(-(sim.u[bit] - bit_u0));
             series.bha_velocity_m_s.push(v);
-            series.bit_rpm.push(sim.omega[bit] * 60.0 / (2.0 * std::f64::consts::PI));
+            series
+                .bit_rpm
+                .push(sim.omega[bit] * 60.0 / (2.0 * std::f64::consts::PI));
             series.surface_torque_nm.push(sim.top_torque);
-            series.top_force_n.push(model.static_top_tension + sim.top_tension);
+            series
+                .top_force_n
+                .push(model.static_top_tension + sim.top_tension);
         }
         if !sim.v[bit].is_finite() {
-            return Err(SimulationError::Internal(format!("the integration diverged at t = {t:.3} s (time step {dt:.3e} s)")));
+            return Err(SimulationError::Internal(format!(
+                "the integration diverged at t = {t:.3} s (time step {dt:.3e} s)"
+            )));
         }
     }
     if let Some((mut e, rested)) = open.take() {
@@ -402,7 +483,10 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
     }
     // a motion counts as a slip once it reaches slip_velocity
     events.retain(|e| e.peak_velocity_m_s.abs() >= settings.slip_velocity && e.start_s >= settle);
-    let max_deceleration = events.iter().map(|e| e.peak_deceleration_m_s2).fold(0.0, f64::max);
+    let max_deceleration = events
+        .iter()
+        .map(|e| e.peak_deceleration_m_s2)
+        .fold(0.0, f64::max);
     let heave_cycles = match heave {
         Heave::Regular(w) => (spec.duration - settle) / w.period,
         Heave::Irregular { .. } => up_crossings as f64,
@@ -413,12 +497,15 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
         study: study_name.to_string(),
         scheme: SCHEME,
         elements: n,
-        element_length_m: model.node_md.iter().scan(0.0, |prev, &md| {
-            let l = md - *prev;
-            *prev = md;
-            Some(l)
-        })
-        .fold(0.0, f64::max),
+        element_length_m: model
+            .node_md
+            .iter()
+            .scan(0.0, |prev, &md| {
+                let l = md - *prev;
+                *prev = md;
+                Some(l)
+            })
+            .fold(0.0, f64::max),
         time_step_s: dt,
         stability_limit_s: model.stability_limit(),
         axial_wave_speed_m_s: model.axial_wave_speed,
@@ -433,12 +520,20 @@ pub fn run_model(model: &LumpedString, settings: &SimulationSettings, spec: &Run
         surface_rpm: rpm(speed),
         heave_cycles,
         axial_slips,
-        slips_per_cycle: if heave_cycles > 0.0 { axial_slips as f64 / heave_cycles } else { 0.0 },
+        slips_per_cycle: if heave_cycles > 0.0 {
+            axial_slips as f64 / heave_cycles
+        } else {
+            0.0
+        },
         max_bha_axial_velocity_m_s: max_velocity,
         max_bha_deceleration_m_s2: max_deceleration,
         bit_stick_fraction: stick_steps as f64 / counted_steps.max(1) as f64,
         max_bit_rpm: rpm(max_bit_omega),
-        max_bit_rpm_ratio: if speed > 0.0 { Some(max_bit_omega / speed) } else { None },
+        max_bit_rpm_ratio: if speed > 0.0 {
+            Some(max_bit_omega / speed)
+        } else {
+            None
+        },
         stop_window_s: stop,
         slip_events: events,
         series,
@@ -479,7 +574,13 @@ pub struct SweepResult {
 /// Sweep constant top-drive speeds `rpms` [rpm] (in parallel, rayon); `progress` is called
 /// once per finished case. The rotation pattern of `spec` is kept (a stop stays a stop),
 /// only its speed changes.
-pub fn sweep_rpm(study: &Study, settings: &SimulationSettings, spec: &RunSpec, rpms: &[f64], progress: &(dyn Fn() + Sync)) -> Result<SweepResult, SimulationError> {
+pub fn sweep_rpm(
+    study: &Study,
+    settings: &SimulationSettings,
+    spec: &RunSpec,
+    rpms: &[f64],
+    progress: &(dyn Fn() + Sync),
+) -> Result<SweepResult, SimulationError> {
     settings::check_run(spec, &study.origin)?;
     let (model, dt) = prepare(study, settings)?;
     let mechanics = crate::mechanics::analyse(study).map_err(SimulationError::Internal)?;
@@ -488,11 +589,22 @@ pub fn sweep_rpm(study: &Study, settings: &SimulationSettings, spec: &RunSpec, r
         .map(|&rpm| {
             let speed = rpm * 2.0 * std::f64::consts::PI / 60.0;
             let rotation = match spec.rotation {
-                Rotation::Stop { length, phase, .. } if rpm > 0.0 => Rotation::Stop { speed, length, phase },
+                Rotation::Stop { length, phase, .. } if rpm > 0.0 => Rotation::Stop {
+                    speed,
+                    length,
+                    phase,
+                },
                 _ if rpm > 0.0 => Rotation::Constant { speed },
                 _ => Rotation::None,
             };
-            let r = run_model(&model, settings, &RunSpec { rotation, ..*spec }, dt, &study.name, &study.origin);
+            let r = run_model(
+                &model,
+                settings,
+                &RunSpec { rotation, ..*spec },
+                dt,
+                &study.name,
+                &study.origin,
+            );
             progress();
             r
         })
@@ -557,20 +669,47 @@ pub struct ConnectionsResult {
 }
 
 /// Run `count` connections with seeds `seed`, `seed + 1`, … in parallel (rayon).
-pub fn connections(study: &Study, settings: &SimulationSettings, spec: &RunSpec, count: usize, progress: &(dyn Fn() + Sync)) -> Result<ConnectionsResult, SimulationError> {
+pub fn connections(
+    study: &Study,
+    settings: &SimulationSettings,
+    spec: &RunSpec,
+    count: usize,
+    progress: &(dyn Fn() + Sync),
+) -> Result<ConnectionsResult, SimulationError> {
     settings::check_run(spec, &study.origin)?;
     let Sea::Jonswap(sea) = spec.sea else {
-        return Err(SimulationError::Input(InputError::Invalid { origin: study.origin.clone(), message: "--connections needs an irregular sea: add --sea jonswap".into() }));
+        return Err(SimulationError::Input(InputError::Invalid {
+            origin: study.origin.clone(),
+            message: "--connections needs an irregular sea: add --sea jonswap".into(),
+        }));
     };
     if count == 0 {
-        return Err(SimulationError::Input(InputError::Field { origin: study.origin.clone(), field: "--connections".into(), value: "0".into(), problem: "expected at least one connection".into() }));
+        return Err(SimulationError::Input(InputError::Field {
+            origin: study.origin.clone(),
+            field: "--connections".into(),
+            value: "0".into(),
+            problem: "expected at least one connection".into(),
+        }));
     }
     let (model, dt) = prepare(study, settings)?;
     let runs: Vec<Result<RunResult, SimulationError>> = (0..count)
         .into_par_iter()
         .map(|k| {
-            let sea_k = Jonswap { seed: sea.seed.wrapping_add(k as u64), ..sea };
-            let r = run_model(&model, settings, &RunSpec { sea: Sea::Jonswap(sea_k), ..*spec }, dt, &study.name, &study.origin);
+            let sea_k = Jonswap {
+                seed: sea.seed.wrapping_add(k as u64),
+                ..sea
+            };
+            let r = run_model(
+                &model,
+                settings,
+                &RunSpec {
+                    sea: Sea::Jonswap(sea_k),
+                    ..*spec
+                },
+                dt,
+                &study.name,
+                &study.origin,
+            );
             progress();
             r
         })
@@ -580,7 +719,11 @@ pub fn connections(study: &Study, settings: &SimulationSettings, spec: &RunSpec,
     let slips: usize = runs.iter().map(|r| r.axial_slips).sum();
     let mut maxima: Vec<f64> = runs.iter().map(|r| r.max_bha_axial_velocity_m_s).collect();
     maxima.sort_by(f64::total_cmp);
-    let median = if maxima.len() % 2 == 1 { maxima[maxima.len() / 2] } else { 0.5 * (maxima[maxima.len() / 2 - 1] + maxima[maxima.len() / 2]) };
+    let median = if maxima.len() % 2 == 1 {
+        maxima[maxima.len() / 2]
+    } else {
+        0.5 * (maxima[maxima.len() / 2 - 1] + maxima[maxima.len() / 2])
+    };
     Ok(ConnectionsResult {
         study: study.name.clone(),
         scheme: SCHEME,
@@ -590,8 +733,13 @@ pub fn connections(study: &Study, settings: &SimulationSettings, spec: &RunSpec,
         first_seed: sea.seed,
         heave_cycles: cycles,
         axial_slips: slips,
-        slips_per_cycle: if cycles > 0.0 { slips as f64 / cycles } else { 0.0 },
-        connections_with_slip: runs.iter().filter(|r| r.axial_slips > 0).count() as f64 / count as f64,
+        slips_per_cycle: if cycles > 0.0 {
+            slips as f64 / cycles
+        } else {
+            0.0
+        },
+        connections_with_slip: runs.iter().filter(|r| r.axial_slips > 0).count() as f64
+            / count as f64,
         max_bha_axial_velocity_m_s: maxima.last().copied().unwrap_or(0.0),
         median_max_bha_axial_velocity_m_s: median,
         bit_stick_fraction: runs.iter().map(|r| r.bit_stick_fraction).sum::<f64>() / count as f64,

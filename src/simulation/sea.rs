@@ -97,7 +97,11 @@ pub fn jonswap_harmonics(sea: &Jonswap, rao: &[(f64, f64)]) -> Vec<Harmonic> {
             let s = jonswap_shape(w, wp, sea.gamma) * scale;
             let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
             let period = 2.0 * std::f64::consts::PI / w;
-            Harmonic { amplitude: (2.0 * s * dw).sqrt() * rao_at(rao, period), angular_frequency: w, phase: 2.0 * std::f64::consts::PI * u }
+            Harmonic {
+                amplitude: (2.0 * s * dw).sqrt() * rao_at(rao, period),
+                angular_frequency: w,
+                phase: 2.0 * std::f64::consts::PI * u,
+            }
         })
         .collect()
 }
@@ -117,16 +121,24 @@ impl Heave {
     pub fn new(sea: &Sea, rao: &[(f64, f64)]) -> Heave {
         match sea {
             Sea::Regular(w) => Heave::Regular(*w),
-            Sea::Jonswap(j) => Heave::Irregular { harmonics: jonswap_harmonics(j, rao), ramp: j.peak_period },
+            Sea::Jonswap(j) => Heave::Irregular {
+                harmonics: jonswap_harmonics(j, rao),
+                ramp: j.peak_period,
+            },
         }
     }
 
     /// Y(t) [m] at time `t` [s].
     pub fn displacement(&self, t: f64) -> f64 {
         match self {
-            Heave::Regular(w) => w.amplitude() * (w.angular_frequency() * t + 0.5 * std::f64::consts::PI).sin(),
+            Heave::Regular(w) => {
+                w.amplitude() * (w.angular_frequency() * t + 0.5 * std::f64::consts::PI).sin()
+            }
             Heave::Irregular { harmonics, ramp } => {
-                let y: f64 = harmonics.iter().map(|h| h.amplitude * (h.angular_frequency * t + h.phase).cos()).sum();
+                let y: f64 = harmonics
+                    .iter()
+                    .map(|h| h.amplitude * (h.angular_frequency * t + h.phase).cos())
+                    .sum();
                 if t < *ramp {
                     y * 0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos())
                 } else {
@@ -163,7 +175,14 @@ pub fn significant_height(y: &[f64]) -> f64 {
 /// Peak period [s] of samples `y` taken every `dt` [s]: the maximum of the periodogram
 /// smoothed over `band` [rad/s], searched between `omega_lo` and `omega_hi` [rad/s] on
 /// `points` frequencies (a direct DFT, O(samples × points)).
-pub fn peak_period(y: &[f64], dt: f64, omega_lo: f64, omega_hi: f64, points: usize, band: f64) -> f64 {
+pub fn peak_period(
+    y: &[f64],
+    dt: f64,
+    omega_lo: f64,
+    omega_hi: f64,
+    points: usize,
+    band: f64,
+) -> f64 {
     let n = y.len();
     let power: Vec<(f64, f64)> = (0..points)
         .map(|k| {
@@ -183,7 +202,10 @@ pub fn peak_period(y: &[f64], dt: f64, omega_lo: f64, omega_hi: f64, points: usi
         .collect();
     let mut best = (0.0, f64::NEG_INFINITY);
     for &(w, _) in &power {
-        let (sum, count) = power.iter().filter(|(x, _)| (x - w).abs() <= band / 2.0).fold((0.0, 0), |(s, c), (_, p)| (s + p, c + 1));
+        let (sum, count) = power
+            .iter()
+            .filter(|(x, _)| (x - w).abs() <= band / 2.0)
+            .fold((0.0, 0), |(s, c), (_, p)| (s + p, c + 1));
         let avg = sum / count as f64;
         if avg > best.1 {
             best = (w, avg);

@@ -158,7 +158,13 @@ impl SimulationSettings {
             slip_velocity: 0.1,
             rest_velocity: 0.01,
             min_stick_time: 0.2,
-            jonswap: Jonswap { significant_height: 3.0, peak_period: 12.0, gamma: 3.3, seed: 1, components: 200 },
+            jonswap: Jonswap {
+                significant_height: 3.0,
+                peak_period: 12.0,
+                gamma: 3.3,
+                seed: 1,
+                components: 200,
+            },
             rao: Vec::new(),
         }
     }
@@ -166,7 +172,9 @@ impl SimulationSettings {
 
 /// Validate the study's `simulation` section (absent: defaults).
 pub fn settings(study: &Study) -> Result<SimulationSettings, InputError> {
-    let c = Checker { origin: &study.origin };
+    let c = Checker {
+        origin: &study.origin,
+    };
     let mut s = SimulationSettings::defaults(study.friction);
     let Some(f) = &study.file.simulation else {
         return Ok(s);
@@ -195,13 +203,16 @@ pub fn settings(study: &Study) -> Result<SimulationSettings, InputError> {
         s.stribeck_exponent = c.number_in("simulation.stribeck_exponent", d, 0.0, 10.0, true)?;
     }
     if let Some(v) = f.viscous_friction_s_per_m {
-        s.viscous_friction_s_per_m = c.number_in("simulation.viscous_friction_s_per_m", v, 0.0, 100.0, false)?;
+        s.viscous_friction_s_per_m =
+            c.number_in("simulation.viscous_friction_s_per_m", v, 0.0, 100.0, false)?;
     }
     if let Some(z) = f.axial_damping_ratio {
-        s.axial_damping_ratio = c.number_in("simulation.axial_damping_ratio", z, 0.0, 1.0, false)?;
+        s.axial_damping_ratio =
+            c.number_in("simulation.axial_damping_ratio", z, 0.0, 1.0, false)?;
     }
     if let Some(z) = f.torsional_damping_ratio {
-        s.torsional_damping_ratio = c.number_in("simulation.torsional_damping_ratio", z, 0.0, 1.0, false)?;
+        s.torsional_damping_ratio =
+            c.number_in("simulation.torsional_damping_ratio", z, 0.0, 1.0, false)?;
     }
     if let Some(t) = &f.time_step {
         s.time_step = Some(c.positive("simulation.time_step", t, Kind::Time)?);
@@ -219,14 +230,19 @@ pub fn settings(study: &Study) -> Result<SimulationSettings, InputError> {
         s.rest_velocity = c.positive("simulation.rest_velocity", t, Kind::Velocity)?;
     }
     if s.rest_velocity >= s.slip_velocity {
-        return Err(c.field_error("simulation.rest_velocity", format!("{} m/s", s.rest_velocity), format!("must be below slip_velocity ({} m/s)", s.slip_velocity)));
+        return Err(c.field_error(
+            "simulation.rest_velocity",
+            format!("{} m/s", s.rest_velocity),
+            format!("must be below slip_velocity ({} m/s)", s.slip_velocity),
+        ));
     }
     if let Some(t) = &f.min_stick_time {
         s.min_stick_time = c.non_negative("simulation.min_stick_time", t, Kind::Time)?;
     }
     if let Some(j) = &f.jonswap {
         if let Some(h) = &j.significant_height {
-            s.jonswap.significant_height = c.positive("simulation.jonswap.significant_height", h, Kind::Length)?;
+            s.jonswap.significant_height =
+                c.positive("simulation.jonswap.significant_height", h, Kind::Length)?;
         }
         if let Some(t) = &j.peak_period {
             s.jonswap.peak_period = c.positive("simulation.jonswap.peak_period", t, Kind::Time)?;
@@ -239,7 +255,11 @@ pub fn settings(study: &Study) -> Result<SimulationSettings, InputError> {
         }
         if let Some(n) = j.components {
             if !(10..=5000).contains(&n) {
-                return Err(c.field_error("simulation.jonswap.components", n, "expected 10 to 5000 harmonic components"));
+                return Err(c.field_error(
+                    "simulation.jonswap.components",
+                    n,
+                    "expected 10 to 5000 harmonic components",
+                ));
             }
             s.jonswap.components = n;
         }
@@ -249,10 +269,20 @@ pub fn settings(study: &Study) -> Result<SimulationSettings, InputError> {
         let field = format!("simulation.rao.{i}");
         let p = c.positive(&format!("{field}.0"), period, Kind::Time)?;
         if p <= last {
-            return Err(c.field_error(&format!("{field}.0"), format!("\"{period}\""), format!("the RAO table must be sorted by increasing period: this row follows {last} s")));
+            return Err(c.field_error(
+                &format!("{field}.0"),
+                format!("\"{period}\""),
+                format!(
+                    "the RAO table must be sorted by increasing period: this row follows {last} s"
+                ),
+            ));
         }
         if !(ratio.is_finite() && *ratio >= 0.0) {
-            return Err(c.field_error(&format!("{field}.1"), ratio, "expected a heave response ratio ≥ 0"));
+            return Err(c.field_error(
+                &format!("{field}.1"),
+                ratio,
+                "expected a heave response ratio ≥ 0",
+            ));
         }
         last = p;
         s.rao.push((p, *ratio));
@@ -304,7 +334,11 @@ pub enum Rotation {
     /// constant speed [rad/s]
     Constant { speed: f64 },
     /// constant speed with one stop of `length` [s] centred on `phase` of the heave
-    Stop { speed: f64, length: f64, phase: StopPhase },
+    Stop {
+        speed: f64,
+        length: f64,
+        phase: StopPhase,
+    },
 }
 
 impl Rotation {
@@ -340,32 +374,65 @@ pub struct RunSpec {
 pub fn check_run(spec: &RunSpec, origin: &str) -> Result<(), InputError> {
     let c = Checker { origin };
     if !(spec.duration.is_finite() && spec.duration > 0.0) {
-        return Err(c.field_error("--duration", format!("{} s", spec.duration), "must be greater than zero"));
+        return Err(c.field_error(
+            "--duration",
+            format!("{} s", spec.duration),
+            "must be greater than zero",
+        ));
     }
     if spec.duration > 48.0 * 3600.0 {
-        return Err(c.field_error("--duration", format!("{} s", spec.duration), "is longer than 48 h: simulate shorter connections"));
+        return Err(c.field_error(
+            "--duration",
+            format!("{} s", spec.duration),
+            "is longer than 48 h: simulate shorter connections",
+        ));
     }
     match spec.rotation {
         Rotation::None => {}
-        Rotation::Constant { speed } | Rotation::Stop { speed, .. } if !(speed.is_finite() && speed >= 0.0) => {
-            return Err(c.field_error("--rpm", format!("{} rpm", speed * 30.0 / std::f64::consts::PI), "must not be negative"));
+        Rotation::Constant { speed } | Rotation::Stop { speed, .. }
+            if !(speed.is_finite() && speed >= 0.0) =>
+        {
+            return Err(c.field_error(
+                "--rpm",
+                format!("{} rpm", speed * 30.0 / std::f64::consts::PI),
+                "must not be negative",
+            ));
         }
         _ => {}
     }
     if let Rotation::Stop { length, .. } = spec.rotation {
         if !(length.is_finite() && length > 0.0) {
-            return Err(c.field_error("--rotation", format!("stop:{length}s"), "the stop must last longer than zero"));
+            return Err(c.field_error(
+                "--rotation",
+                format!("stop:{length}s"),
+                "the stop must last longer than zero",
+            ));
         }
         if length >= spec.duration {
-            return Err(c.field_error("--rotation", format!("stop:{length}s"), format!("the stop is longer than the run ({} s): give a longer --duration", spec.duration)));
+            return Err(c.field_error(
+                "--rotation",
+                format!("stop:{length}s"),
+                format!(
+                    "the stop is longer than the run ({} s): give a longer --duration",
+                    spec.duration
+                ),
+            ));
         }
     }
     if let Sea::Jonswap(j) = spec.sea {
         if !(j.significant_height.is_finite() && j.significant_height > 0.0) {
-            return Err(c.field_error("--hs", format!("{} m", j.significant_height), "the significant wave height must be greater than zero"));
+            return Err(c.field_error(
+                "--hs",
+                format!("{} m", j.significant_height),
+                "the significant wave height must be greater than zero",
+            ));
         }
         if !(j.peak_period.is_finite() && j.peak_period > 0.0) {
-            return Err(c.field_error("--tp", format!("{} s", j.peak_period), "the peak period must be greater than zero"));
+            return Err(c.field_error(
+                "--tp",
+                format!("{} s", j.peak_period),
+                "the peak period must be greater than zero",
+            ));
         }
         check_gamma(&c, "--gamma", j.gamma)?;
     }
