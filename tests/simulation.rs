@@ -370,7 +370,8 @@ fn short_string_run_reports_events_and_keys() {
 #[test]
 fn rotation_stop_is_centred_on_the_phase() {
     // 12 s wave starting at a crest: mean sea level (going up) is at t = 9 s + k·12 s; the
-    // first one after one period (12 s) is 21 s, so a 6 s stop runs 18–24 s.
+    // first one at least half a stop (3 s) after the first period (12 s) is 21 s, so a 6 s
+    // stop runs 18–24 s.
     let study = study_with("simulation: (element_length: \"40 m\"),")
         .with_total_depth(8000.0 * 0.3048)
         .unwrap();

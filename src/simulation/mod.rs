@@ -192,8 +192,9 @@ impl TopRotation {
     }
 }
 
-/// Where the stop goes: centred on the first occurrence of `phase` after one heave period
-/// (and after half the stop), [start, end] [s].
+/// Where the stop goes: centred on the first occurrence of `phase` at least half a stop
+/// after the first heave period (the start-up left out of the statistics), so the whole stop
+/// is counted; [start, end] [s].
 fn schedule_stop(
     heave: &Heave,
     phase: StopPhase,
@@ -202,7 +203,7 @@ fn schedule_stop(
     origin: &str,
 ) -> Result<(f64, f64), InputError> {
     use std::f64::consts::PI;
-    let earliest = heave.period().max(0.5 * length);
+    let earliest = heave.period() + 0.5 * length;
     let centre = match heave {
         Heave::Regular(w) => {
             let omega = w.angular_frequency();
