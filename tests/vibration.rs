@@ -116,6 +116,24 @@ fn thesis_table_9() {
 }
 
 #[test]
+fn figure_30_and_its_frequencies() {
+    // Section 6.3.1: "the first six natural frequencies are found at 37, 74, 111, 148, 185
+    // and 222 RPM" — the longest string of Fig. 30, 34,000 ft.
+    let rpm = mode_rpms(&thesis_study("34000 ft", &[]));
+    for (a, b) in rpm.iter().zip([37.0, 74.0, 111.0, 148.0, 185.0, 222.0]) {
+        assert!((a - b).abs() <= 1.0, "{rpm:?}");
+    }
+    // Section 6.2.2: at 14,000 ft "the 1st mode ... 22.75 Hz which corresponds to 91 RPM",
+    // at 26,000 ft "12 Hz ... 48 RPM". The RPM are right; the Hz are f_e·RPM without the
+    // /60 of eq. 6.62 (91 × 0.25 = 22.75): the frequencies are 0.38 and 0.20 Hz.
+    let (_, r14) = run(&thesis_study("14000 ft", &[]), VibrationOptions::default());
+    assert!((r14.modes[0].rpm - 91.0).abs() <= 1.0);
+    assert!((r14.modes[0].frequency_hz - 91.0 * 0.25 / 60.0).abs() < 0.005);
+    let (_, r26) = run(&thesis_study("26000 ft", &[]), VibrationOptions::default());
+    assert!((r26.modes[0].frequency_hz - 48.0 * 0.25 / 60.0).abs() < 0.005);
+}
+
+#[test]
 fn both_shear_wave_speeds() {
     // The thesis's c = 10,400 ft/s (Table 8) against √(G/ρ) of the study's steel
     // (79.3 GPa, 7850 kg/m³): √(79.3e9/7850) = 3178.4 m/s = 10,428 ft/s (hand calculation).
@@ -283,10 +301,17 @@ fn boundary_conditions_hold_to_1e_9() {
         });
         for case in &cases {
             let string = torsional_string(study, &s, &case.damping_n_s).unwrap();
-            for rpm in (0..=300).map(f64::from) {
-                let r = string
-                    .forced_response(excitation_angular_frequency(rpm, 0.25))
-                    .unwrap();
+            // 0–300 RPM at the thesis's f_e = 0.25, and up to 400 RPM at f_e = 2 (Fig. 29)
+            let omegas = (0..=300)
+                .map(|rpm| excitation_angular_frequency(f64::from(rpm), 0.25))
+                .chain(
+                    (0..=400)
+                        .step_by(5)
+                        .map(|rpm| excitation_angular_frequency(f64::from(rpm), 2.0)),
+                );
+            for w in omegas {
+                let rpm = rpm_of(w, 0.25);
+                let r = string.forced_response(w).unwrap();
                 for res in r.residuals() {
                     assert!(
                         res.relative < 1e-9,
@@ -646,6 +671,7 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
         r.rig_modes[0].frequency_hz
     );
     assert!(r.rig_modes[0].rpm < 5.0);
+    assert_eq!(r.rig_modes[0].dominant_section, "rig");
     assert!(r.modes.iter().all(|m| m.rpm > 5.0));
     assert_eq!(r.modes.len(), 4);
     let mechanics = stickslip::mechanics::analyse(&study).unwrap();
@@ -684,9 +710,26 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
 }
 
 #[test]
+fn a_minimum_rpm_outside_the_range_is_not_judged() {
+    // base case: min RPM 141.0; with rpm_max = 120 it lies outside the analysed range
+    let study = load(Source::Default, &["vibration.rpm_max=120".to_string()]).unwrap();
+    let (_, r) = run(&study, VibrationOptions::default());
+    assert!(!r.min_rpm.within_rpm_range);
+    assert!(!r.min_rpm.in_resonance_band);
+    assert_eq!(r.min_rpm.lowest_resonance_free_rpm, None);
+    assert!(r.modes.iter().all(|m| m.rpm <= 120.0));
+    // and inside the range it is judged
+    let (_, full) = run(
+        &load(Source::Default, &[]).unwrap(),
+        VibrationOptions::default(),
+    );
+    assert!(full.min_rpm.within_rpm_range);
+}
+
+#[test]
 fn a_study_without_a_vibration_section_gets_table_8() {
     let start = DEFAULT_STUDY.find("    // Torsional vibration").unwrap();
-    let end = DEFAULT_STUDY.rfind(")").unwrap();
+    let end = start + DEFAULT_STUDY[start..].find("\n    ),\n").unwrap() + "\n    ),\n".len();
     let text = format!("{}{}", &DEFAULT_STUDY[..start], &DEFAULT_STUDY[end..]);
     let bare = load_text(&text, "no vibration section", None, &[]).unwrap();
     assert!(bare.file.vibration.is_none());
@@ -774,6 +817,41 @@ fn cli_json_has_the_stable_keys() {
     assert_eq!(response[0]["max_amplitude"].as_array().unwrap().len(), 301);
     assert!(v["min_rpm"]["in_resonance_band"].is_boolean());
     assert!(v.get("shape").is_none());
+}
+
+#[test]
+fn cli_json_mode_shapes() {
+    // The 18,000 ft base case: 4 modes; mode n of the (practically) fixed–fixed string has
+    // n − 1 interior nodes, starts at 0 at the (fixed) bit and peaks at 1.
+    let (code, out, err) = stickslip(&["vibration", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let shapes = v["mode_shapes"].as_array().unwrap();
+    assert_eq!(shapes.len(), v["modes"].as_array().unwrap().len());
+    for (n, shape) in shapes.iter().enumerate() {
+        assert_eq!(shape["mode"], n + 1);
+        let angle: Vec<f64> = shape["angle"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_f64().unwrap())
+            .collect();
+        assert_eq!(angle.len(), 101);
+        assert!(angle[0].abs() < 1e-12);
+        assert!((angle.iter().fold(0.0f64, |m, a| m.max(a.abs())) - 1.0).abs() < 1e-12);
+        let nodes = angle[1..100]
+            .windows(2)
+            .filter(|p| p[0].signum() != p[1].signum())
+            .count();
+        assert_eq!(nodes, n, "mode {}", n + 1);
+        let share: f64 = shape["energy_share"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_f64().unwrap())
+            .sum();
+        assert!((share - 1.0).abs() < 1e-12);
+    }
 }
 
 #[test]
@@ -1033,4 +1111,78 @@ fn the_model_rejects_bad_strings() {
     .unwrap();
     assert!(ok.forced_response(-1.0).is_err());
     assert!(ok.with_damping(&[1.0, 2.0]).is_err());
+}
+
+// ---------------------------------------------------------------- properties
+
+use proptest::prelude::*;
+
+fn arbitrary_string() -> impl Strategy<Value = TorsionalString> {
+    let section = (
+        10.0f64..3000.0,
+        1.0e5f64..1.0e8,
+        prop_oneof![Just(0.0), 0.0f64..200.0],
+    );
+    (
+        proptest::collection::vec(section, 1..5),
+        3000.0f64..3300.0,
+        prop_oneof![
+            Just(TopCondition::Fixed),
+            (0.0f64..3.0e8, 0.0f64..1.0e6).prop_map(|(inertia, stiffness)| TopCondition::Rig {
+                inertia,
+                stiffness: stiffness + 1.0
+            })
+        ],
+        prop_oneof![
+            Just(BitCondition::Prescribed),
+            (0.0f64..500.0).prop_map(|inertia| BitCondition::FreeWithBhaInertia { inertia })
+        ],
+    )
+        .prop_map(|(sections, c, top, bit)| {
+            let sections = sections
+                .into_iter()
+                .enumerate()
+                .map(
+                    |(k, (length, torsional_rigidity, damping))| TorsionalSection {
+                        name: format!("S{k}"),
+                        length,
+                        torsional_rigidity,
+                        damping,
+                    },
+                )
+                .collect();
+            TorsionalString::new(sections, c, top, bit).unwrap()
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// Any string of 1–4 sections, any end conditions, any damping: the forced response meets
+    /// every boundary and joint condition to 1e-9 and its envelope is finite and ≥ 0.
+    #[test]
+    fn any_string_meets_its_boundary_conditions(string in arbitrary_string(), w in 0.0f64..60.0) {
+        if let Ok(r) = string.forced_response(w) {
+            for res in r.residuals() {
+                prop_assert!(res.relative < 1e-9, "{} = {:e} at ω = {w}", res.condition, res.relative);
+            }
+            let a = r.max_amplitude(200);
+            prop_assert!(a.is_finite() && a >= 0.0);
+        }
+    }
+
+    /// Every natural frequency found is a sign change of the undamped characteristic and is
+    /// ascending.
+    #[test]
+    fn natural_frequencies_are_roots(string in arbitrary_string()) {
+        let undamped = string.with_damping(&vec![0.0; string.sections.len()]).unwrap();
+        let roots = undamped.natural_frequencies(20.0);
+        for pair in roots.windows(2) {
+            prop_assert!(pair[1] > pair[0]);
+        }
+        for &w in &roots {
+            let (lo, hi) = (undamped.characteristic(w * (1.0 - 1e-7)), undamped.characteristic(w * (1.0 + 1e-7)));
+            prop_assert!(lo.signum() != hi.signum() || lo == 0.0 || hi == 0.0, "ω = {w}: {lo} {hi}");
+        }
+    }
 }

@@ -234,12 +234,24 @@ pub struct Requirement {
     pub torque: f64,
     /// minimum speed [rad/s] (0: no requirement)
     pub speed: f64,
+    /// power the tool must deliver [W] when it is not torque × speed (an envelope over bit
+    /// depths pairs each depth's torque with its own speed)
+    pub power_demand: Option<f64>,
 }
 
 impl Requirement {
+    /// Torque [N·m] and speed [rad/s], power = torque × speed.
+    pub fn new(torque: f64, speed: f64) -> Requirement {
+        Requirement {
+            torque,
+            speed,
+            power_demand: None,
+        }
+    }
+
     /// [W]
     pub fn power(&self) -> f64 {
-        self.torque * self.speed
+        self.power_demand.unwrap_or(self.torque * self.speed)
     }
 }
 
@@ -356,10 +368,27 @@ pub struct Sizing {
     pub feasible: bool,
     /// the check with the smallest margin: what fails, or what binds first
     pub limiting_factor: String,
-    /// the smallest margin of all checks
+    /// the smallest margin of the checks (pump flow only when it fails: its margin is spm rounding)
     pub min_margin: Option<f64>,
     pub checks: Vec<Check>,
     pub warnings: Vec<String>,
+}
+
+/// The binding check and its margin: the smallest margin of all checks, except that the
+/// pump-flow margin counts only when it fails (the pump speed is chosen to just meet the
+/// flow, so that margin is rounding, not headroom). Ranks configurations and names the
+/// limiting factor.
+fn binding(margins: &[f64; 8]) -> (usize, f64) {
+    let mut best = (0, f64::INFINITY);
+    for (k, &m) in margins.iter().enumerate() {
+        if k == 4 && m >= 0.0 {
+            continue;
+        }
+        if m < best.1 {
+            best = (k, m);
+        }
+    }
+    best
 }
 
 fn sizing(
@@ -398,14 +427,7 @@ fn sizing(
             "kW",
         ),
     ];
-    let (worst_i, worst) =
-        ev.margins
-            .iter()
-            .enumerate()
-            .fold(
-                (0, f64::INFINITY),
-                |(bi, bm), (i, &m)| if m < bm { (i, m) } else { (bi, bm) },
-            );
+    let (worst_i, worst) = binding(&ev.margins);
     let mut warnings = Vec::new();
     if let Some(limit) = pumps.valve_life_flow {
         let per_pump = pumps.flow / pumps.count as f64;
@@ -578,14 +600,13 @@ pub fn search(
                         };
                         let ev = evaluate_stack(&stack, req, limits, Some(pm));
                         evaluated += 1;
-                        let mut worst = f64::INFINITY;
                         for (k, &m) in ev.margins.iter().enumerate() {
                             if m < 0.0 {
                                 failed[k] += 1;
                             }
                             best_margin[k] = best_margin[k].max(m);
-                            worst = worst.min(m);
                         }
+                        let worst = binding(&ev.margins).1;
                         if worst >= 0.0 {
                             feasible_count += 1;
                             if feasible.len() < keep || feasible.last().is_some_and(|e| worst > e.0)
@@ -679,11 +700,13 @@ fn explain(
     match k {
         0 => {
             let per_motor = space.motors.iter().map(|m| m.operational_power).fold(0.0, f64::max);
+            let basis = match req.power_demand {
+                Some(_) => "the largest torque × minimum RPM over the slip interval".to_string(),
+                None => format!("{:.0} N·m at {:.1} rpm", req.torque, req.speed / RPM),
+            };
             format!(
-                "the tool must deliver {:.0} kW ({:.0} N·m at {:.1} rpm), but at most {} motors of {:.0} kW give {:.0} kW (best margin {}); no gear ratio or arrangement changes power",
+                "the tool must deliver {:.0} kW ({basis}), but at most {} motors of {:.0} kW give {:.0} kW (best margin {}); no gear ratio or arrangement changes power",
                 req.power() / 1e3,
-                req.torque,
-                req.speed / RPM,
                 space.max_motors,
                 per_motor / 1e3,
                 space.max_motors as f64 * per_motor * space.gear_efficiency / 1e3,

@@ -8,6 +8,9 @@
 //!   Saaty's random index RI; CR above 0.1 means the comparisons contradict each other too
 //!   much to trust the weights.
 
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use serde::Serialize;
 
 /// Saaty's random consistency index RI(n) for n = 1 … 15 (Saaty 1980, extended in Saaty 1990,

@@ -5,6 +5,9 @@
 //! to 1. A [`Scorer`] precomputes what does not depend on the weights, so the Monte-Carlo
 //! loop only does the weighted part.
 
+// Matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use serde::{Deserialize, Serialize};
 
 /// How the scores are aggregated.
@@ -192,7 +195,12 @@ impl Scorer {
 
     /// Notes about a weight vector: TOPSIS with all distances zero, weighted product zeroed
     /// by a 0 score.
-    pub fn degenerate_note(&self, weights: &[f64]) -> Vec<String> {
+    pub fn degenerate_note(
+        &self,
+        weights: &[f64],
+        criteria: &[String],
+        concepts: &[String],
+    ) -> Vec<String> {
         let m = self.concepts;
         let mut notes = Vec::new();
         match self.method {
@@ -210,7 +218,7 @@ impl Scorer {
                 for i in 0..self.criteria {
                     for j in 0..m {
                         if weights[i] > 0.0 && self.raw[i * m + j] == 0.0 {
-                            notes.push(format!("weighted product: concept {} scores 0 on criterion {} (weight > 0), so its product is 0", j + 1, i + 1));
+                            notes.push(format!("weighted product: {} scores 0 on \"{}\" (weight > 0), so its product is 0", concepts[j], criteria[i]));
                         }
                     }
                 }

@@ -10,7 +10,7 @@ use super::{
 };
 use crate::input::{Checker, InputError, Study};
 use crate::mechanics::string::Section;
-use crate::units::{Kind, M_PER_FT, NM_PER_FTLBF, N_PER_LBF};
+use crate::units::{parse_quantity, Kind, M_PER_FT, NM_PER_FTLBF, N_PER_LBF};
 
 /// `vibration: (...)` as written in the study file.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -120,7 +120,18 @@ fn damping_per_section(
 ) -> Result<Vec<f64>, InputError> {
     let mut out = vec![0.0; sections.len()];
     for (i, (name, value)) in entries.iter().enumerate() {
-        let gamma = c.non_negative(&format!("{field}.{i}.1"), value, Kind::TorsionalDamping)?;
+        let at = format!("{field}.{i}.1");
+        let gamma = match parse_quantity(value, Kind::TorsionalDamping) {
+            Ok(g) if g < 0.0 => return Err(c.field_error(&at, format!("\"{value}\""), "must not be negative")),
+            Ok(g) => g,
+            Err(e) => {
+                return Err(c.field_error(
+                    &at,
+                    format!("\"{value}\""),
+                    format!("{e} (eq. 6.35's γ multiplies the angular velocity θ_t, so it is a torque per length per rad/s; `lbf*ft*s/ft^2` would be per linear velocity)"),
+                ))
+            }
+        };
         let mut found = false;
         for (k, s) in sections.iter().enumerate() {
             if &s.name == name {
@@ -337,7 +348,9 @@ pub fn settings(study: &Study) -> Result<VibrationSettings, InputError> {
     })
 }
 
-/// The torsional model of a study's string with damping γ [N·s] per section.
+/// The torsional model of a study's string: each resolved section (bit upward) with
+/// J G = polar moment [m⁴] × the steel's G [Pa], `damping` γ [N·s] per section, the
+/// settings' c [m/s] and end conditions.
 pub fn torsional_string(
     study: &Study,
     settings: &VibrationSettings,
@@ -367,6 +380,7 @@ pub struct Mode {
     /// at the study's f_e (eq. 6.62)
     pub rpm: f64,
     /// the section with the highest energy per unit length: where the mode lives
+    /// ("rig" for a rig mode)
     pub dominant_section: String,
     /// that section's share of the mode's total energy [-]
     pub dominant_energy_share: f64,
@@ -391,6 +405,8 @@ pub struct MinRpmCheck {
     pub band_mode: Option<usize>,
     /// the lowest RPM ≥ min_rpm_t1 outside every resonance band, within the RPM range
     pub lowest_resonance_free_rpm: Option<f64>,
+    /// false when min_rpm_t1 lies outside [rpm_min, rpm_max], so it was not checked
+    pub within_rpm_range: bool,
 }
 
 /// One damping case's frequency response: max over the string of |θ(x)|/θ₀.
@@ -457,7 +473,21 @@ pub struct VibrationResult {
     /// with `--shape`
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shape: Option<Vec<ShapeCurve>>,
+    /// undamped mode shape of each entry of `modes`, 101 points from the bit to the top
+    pub mode_shapes: Vec<ModeShape>,
     pub notes: Vec<String>,
+}
+
+/// An undamped mode shape, scaled to max |θ| = 1.
+#[derive(Clone, Debug, Serialize)]
+pub struct ModeShape {
+    pub mode: usize,
+    /// distance from the bit [m]
+    pub x_m: Vec<f64>,
+    /// θ(x) / max |θ| [-]
+    pub angle: Vec<f64>,
+    /// share of the mode's energy per section, bit upward [-]
+    pub energy_share: Vec<f64>,
 }
 
 /// What to compute beyond the modes.
@@ -471,7 +501,9 @@ pub struct VibrationOptions {
 /// A mode below this RPM in which the rig turns is the rig's own (issue 3).
 pub const RIG_MODE_RPM: f64 = 5.0;
 
-/// Natural modes (undamped), their classification and analytic counterparts.
+/// The undamped natural modes up to rpm_max / (1 − margin) [RPM at f_e], split into string
+/// modes and rig modes (below [`RIG_MODE_RPM`] with the top turning ≥ half the largest
+/// amplitude). Dominant section: the highest energy per unit length.
 pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mode>, Vec<Mode>) {
     let fe = settings.excitations_per_rotation;
     // search a little past rpm_max so a band reaching into the range is not missed
@@ -503,6 +535,7 @@ pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mod
         if rpm < RIG_MODE_RPM && shape.top_share >= 0.5 {
             rig_modes.push(Mode {
                 mode: rig_modes.len() + 1,
+                dominant_section: "rig".into(),
                 ..m
             });
         } else {
@@ -515,8 +548,8 @@ pub fn modes(string: &TorsionalString, settings: &VibrationSettings) -> (Vec<Mod
     (string_modes, rig_modes)
 }
 
-/// Resonance bands (mode RPM × (1 ± margin), clipped to the range, overlaps merged) and the
-/// resonance-free bands between them.
+/// Resonance bands (mode RPM × (1 ± `margin`), clipped to [`rpm_min`, `rpm_max`] [RPM],
+/// overlaps merged) and the resonance-free bands between them.
 pub fn bands(
     modes: &[Mode],
     rpm_min: f64,
@@ -561,13 +594,17 @@ pub fn bands(
     (resonant, free)
 }
 
-/// Where `rpm` sits relative to the bands.
+/// Where `rpm` [RPM] (the chapter-5 minimum) sits relative to the bands: inside a mode's
+/// ±`margin` band, and the lowest resonance-free RPM at or above it within [rpm_min, rpm_max].
+#[allow(clippy::too_many_arguments)]
 pub fn check_rpm(
     rpm: Option<f64>,
     modes: &[Mode],
     resonant: &[RpmBand],
     free: &[RpmBand],
     margin: f64,
+    rpm_min: f64,
+    rpm_max: f64,
 ) -> MinRpmCheck {
     let Some(r) = rpm else {
         return MinRpmCheck {
@@ -575,8 +612,22 @@ pub fn check_rpm(
             in_resonance_band: false,
             band_mode: None,
             lowest_resonance_free_rpm: free.first().map(|b| b.from_rpm),
+            within_rpm_range: true,
         };
     };
+    if r < rpm_min || r > rpm_max {
+        return MinRpmCheck {
+            min_rpm_t1: Some(r),
+            in_resonance_band: false,
+            band_mode: None,
+            lowest_resonance_free_rpm: if r < rpm_min {
+                free.first().map(|b| b.from_rpm)
+            } else {
+                None
+            },
+            within_rpm_range: false,
+        };
+    }
     // the mode whose own band holds r (bands may be merged, so test each mode)
     let band_mode = modes
         .iter()
@@ -595,6 +646,7 @@ pub fn check_rpm(
         in_resonance_band: in_band,
         band_mode,
         lowest_resonance_free_rpm: lowest,
+        within_rpm_range: true,
     }
 }
 
@@ -606,7 +658,9 @@ pub fn rpm_grid(settings: &VibrationSettings) -> Vec<f64> {
         .collect()
 }
 
-/// Everything `stickslip vibration` reports.
+/// Everything `stickslip vibration` reports: modes, eq. 6.61 beside them, rig modes, bands,
+/// the chapter-5 minimum-RPM check (`mechanics::analyse(study).min_rpm_t1`) and, on request,
+/// the frequency response and the amplitude along the string for each damping case.
 pub fn analyse(
     study: &Study,
     settings: &VibrationSettings,
@@ -644,6 +698,18 @@ pub fn analyse(
         .cloned()
         .collect();
     let reported = in_range.len();
+    let mode_shapes = in_range
+        .iter()
+        .map(|m| {
+            let shape = string.mode_shape(2.0 * std::f64::consts::PI * m.frequency_hz, 101);
+            ModeShape {
+                mode: m.mode,
+                x_m: shape.x_m,
+                angle: shape.angle,
+                energy_share: shape.energy_share,
+            }
+        })
+        .collect();
     let mechanics = crate::mechanics::analyse(study)?;
     let min_rpm = check_rpm(
         mechanics.min_rpm_t1,
@@ -651,6 +717,8 @@ pub fn analyse(
         &resonance_bands,
         &resonance_free_bands,
         settings.resonance_margin,
+        settings.rpm_min,
+        settings.rpm_max,
     );
     let mut notes = Vec::new();
     if !settings.from_study {
@@ -734,6 +802,7 @@ pub fn analyse(
         min_rpm,
         response,
         shape,
+        mode_shapes,
         notes,
     })
 }
