@@ -752,3 +752,73 @@ fn cli_bad_input_exits_1_and_writes_nothing() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn tapered_lumped_torsion_matches_the_vibration_layer() {
+    // Issue 7 proof (2) against the vibration layer's continuous model (chapter 6, transfer
+    // of the exact wave solution across sections): the base case's DC 300 ft × 7 in × 2.25 in
+    // below 17,700 ft of 5.5 in DP, top fixed, bit free, steel ρ = 7850 kg/m³, G = 79.3 GPa.
+    use stickslip::mechanics::vibration::{
+        BitCondition, TopCondition, TorsionalSection, TorsionalString,
+    };
+    let polar =
+        |od: f64, id: f64| PI / 32.0 * ((od * 0.0254f64).powi(4) - (id * 0.0254f64).powi(4));
+    let (j_dc, j_dp) = (polar(7.0, 2.25), polar(5.5, 4.778));
+    let (l_dc, l_dp) = (91.44, 5486.4 - 91.44);
+    let continuous = TorsionalString::new(
+        vec![
+            TorsionalSection {
+                name: "DC".into(),
+                length: l_dc,
+                torsional_rigidity: G * j_dc,
+                damping: 0.0,
+            },
+            TorsionalSection {
+                name: "DP".into(),
+                length: l_dp,
+                torsional_rigidity: G * j_dp,
+                damping: 0.0,
+            },
+        ],
+        (G / RHO).sqrt(),
+        TopCondition::Fixed,
+        BitCondition::FreeWithBhaInertia { inertia: 0.0 },
+    )
+    .unwrap();
+    let reference = continuous.natural_frequencies(6.0);
+    assert!(reference.len() >= 3, "{reference:?}");
+    // lumped: 108 DP elements (50 m) from the top, then 4 DC elements (small, so the
+    // eigen-solve stays fast in debug builds)
+    let mut pieces: Vec<(f64, f64)> = vec![(l_dp / 108.0, j_dp); 108];
+    pieces.extend(vec![(l_dc / 4.0, j_dc); 4]);
+    let n = pieces.len();
+    let mut model = LumpedString::uniform(5486.4, n, 1.0, 1.0, 1.0, 1.0);
+    model.inertia = vec![0.0; n];
+    let mut md = 0.0;
+    for (i, &(dl, j)) in pieces.iter().enumerate() {
+        md += dl;
+        model.node_md[i] = md;
+        model.torsional_stiffness[i] = G * j / dl;
+        model.inertia[i] += 0.5 * RHO * j * dl;
+        if i > 0 {
+            model.inertia[i - 1] += 0.5 * RHO * j * dl;
+        }
+    }
+    let lumped = model.natural_frequencies(true);
+    for k in 0..3 {
+        let err = lumped[k] / reference[k] - 1.0;
+        eprintln!(
+            "tapered torsion mode {}: lumped {:.5} rad/s, vibration layer {:.5} rad/s ({err:+.2e})",
+            k + 1,
+            lumped[k],
+            reference[k]
+        );
+        assert!(
+            err.abs() < 0.01,
+            "mode {}: {} vs {}",
+            k + 1,
+            lumped[k],
+            reference[k]
+        );
+    }
+}
