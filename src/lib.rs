@@ -10,5 +10,6 @@ pub mod input;
 pub mod mechanics;
 pub mod report;
 pub mod scoring;
+pub mod simulation;
 pub mod study;
 pub mod units;

@@ -6,6 +6,7 @@ pub mod mechanics;
 pub mod output;
 pub mod report;
 pub mod score;
+pub mod simulate;
 pub mod vibration;
 
 use std::path::PathBuf;
@@ -53,6 +54,8 @@ pub enum Command {
     Profile(mechanics::ProfileArgs),
     /// Write an editable copy of the default study and catalogues into DIR.
     Init(mechanics::InitArgs),
+    /// Time-domain connection: string in slips on a heaving rig, stick-slip friction, RPM sweep vs eq. 5.30.
+    Simulate(simulate::SimulateArgs),
     /// The three tool concepts (chapter 7): requirement, capacity, margin, pass/fail, and
     /// connection time and cost per trip (chapter 8).
     Concepts(concepts::ConceptsArgs),
@@ -139,6 +142,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Sweep { kind } => mechanics::run_sweep(&kind, units),
         Command::Profile(a) => mechanics::run_profile(&a, units),
         Command::Init(a) => mechanics::run_init(&a),
+        Command::Simulate(a) => simulate::run_simulate(&a),
         Command::Concepts(a) => concepts::run_concepts(&a),
         Command::PumpSize(a) => concepts::run_pump_size(&a),
         Command::Catalog(a) => concepts::run_catalog(&a),

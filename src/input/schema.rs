@@ -35,6 +35,9 @@ pub struct StudyFile {
     pub windows: WindowMethod,
     #[serde(default)]
     pub sweeps: SweepsFile,
+    /// Dynamic connection simulator settings (`stickslip simulate`); all optional.
+    #[serde(default)]
+    pub simulation: Option<crate::simulation::SimulationFile>,
     /// Settings of the tool concepts (chapter 7–8); every field optional.
     #[serde(default)]
     pub concepts: Option<crate::concepts::ConceptsFile>,
