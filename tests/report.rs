@@ -711,12 +711,16 @@ fn snapshot_of_the_template_text() {
         "sweeps.waves=[(\"3 m\", \"12 s\")]",
     ]);
     let html = html_of(&r);
-    // drop the inline CSS, SVG and script bodies, keep everything else's text
+    // drop the inline CSS, SVG and script bodies, keep everything else's text; drop too the
+    // notes the layers write (their wording is theirs, not the template's) and the study-file
+    // echo (it grows with every new schema field)
     let mut page = html;
     for (open, close) in [
         ("<style>", "</style>"),
         ("<svg", "</svg>"),
         ("<script", "</script>"),
+        ("<ul class=\"note\">", "</ul>"),
+        ("<pre class=\"ron\">", "</pre>"),
     ] {
         page = strip_between(&page, open, close);
     }
