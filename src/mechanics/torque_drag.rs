@@ -81,74 +81,79 @@ pub fn build_grid(
     let regular = (total_depth / step).floor() as usize;
     let mut md = Vec::with_capacity(regular + breaks.len() + 2);
     md.push(0.0);
-    // regular nodes ascending: TD − k·step for k = regular .. 0
-    let mut bi = 0;
+    let mut last = 0.0;
+    // regular nodes ascending: TD − k·step for k = regular .. 0, breakpoints merged in
+    let mut pending = breaks.iter().copied().peekable();
     for k in (0..=regular).rev() {
         let x = total_depth - k as f64 * step;
         if x <= tol {
             continue;
         }
-        while bi < breaks.len() && breaks[bi] < x - tol {
-            if breaks[bi] > md[md.len() - 1] + tol {
-                md.push(breaks[bi]);
+        while let Some(b) = pending.next_if(|&b| b < x - tol) {
+            if b > last + tol {
+                md.push(b);
+                last = b;
             }
-            bi += 1;
         }
-        if bi < breaks.len() && (breaks[bi] - x).abs() <= tol {
-            bi += 1;
-        }
-        if x > md[md.len() - 1] + tol {
+        // a breakpoint on a regular node is that node
+        pending.next_if(|&b| (b - x).abs() <= tol);
+        if x > last + tol {
             md.push(x);
+            last = x;
         }
     }
-    let n = md.len();
     if let Some(last) = md.last_mut() {
         *last = total_depth;
     }
 
-    let mut inclination = Vec::with_capacity(n);
-    let mut azimuth = Vec::with_capacity(n);
-    for &x in &md {
-        let (i, a) = trajectory.direction(x);
-        inclination.push(i);
-        azimuth.push(a);
-    }
+    let (inclination, azimuth): (Vec<f64>, Vec<f64>) =
+        md.iter().map(|&x| trajectory.direction(x)).unzip();
 
-    let mut elements = Vec::with_capacity(n.saturating_sub(1));
+    // per-section constants, looked up once
+    let buoyed: Vec<f64> = sections
+        .iter()
+        .map(|s| s.weight_per_length * gravity * buoyancy_factor)
+        .collect();
+    let radius: Vec<f64> = sections.iter().map(Section::contact_radius).collect();
     let mut section = sections.len().saturating_sub(1); // top section at the surface
     let mut last_mean = f64::NAN;
     let (mut sin_mean, mut cos_mean) = (0.0, 1.0);
-    for i in 0..n.saturating_sub(1) {
-        let mid = 0.5 * (md[i] + md[i + 1]);
-        while section > 0 && mid > sections[section].bottom_md {
-            section -= 1;
-        }
-        let mean = 0.5 * (inclination[i] + inclination[i + 1]);
-        if mean != last_mean {
-            (sin_mean, cos_mean) = mean.sin_cos();
-            last_mean = mean;
-        }
-        let mut d_azi = azimuth[i] - azimuth[i + 1];
-        if d_azi > std::f64::consts::PI {
-            d_azi -= 2.0 * std::f64::consts::PI;
-        } else if d_azi < -std::f64::consts::PI {
-            d_azi += 2.0 * std::f64::consts::PI;
-        }
-        let length = md[i + 1] - md[i];
-        let buoyed_weight = sections[section].weight_per_length * gravity * buoyancy_factor;
-        elements.push(Element {
-            length,
-            section,
-            sin_mean,
-            cos_mean,
-            delta_inclination: inclination[i] - inclination[i + 1],
-            delta_azimuth: d_azi,
-            buoyed_weight,
-            weight_across: buoyed_weight * length * sin_mean,
-            weight_along: buoyed_weight * length * cos_mean,
-            contact_radius: sections[section].contact_radius(),
-        });
-    }
+    let elements: Vec<Element> = md
+        .windows(2)
+        .zip(inclination.windows(2))
+        .zip(azimuth.windows(2))
+        .map(|((m, inc), azi)| {
+            let mid = 0.5 * (m[0] + m[1]);
+            while section > 0 && mid > sections[section].bottom_md {
+                section -= 1;
+            }
+            let mean = 0.5 * (inc[0] + inc[1]);
+            if mean != last_mean {
+                (sin_mean, cos_mean) = mean.sin_cos();
+                last_mean = mean;
+            }
+            let mut d_azi = azi[0] - azi[1];
+            if d_azi > std::f64::consts::PI {
+                d_azi -= 2.0 * std::f64::consts::PI;
+            } else if d_azi < -std::f64::consts::PI {
+                d_azi += 2.0 * std::f64::consts::PI;
+            }
+            let length = m[1] - m[0];
+            let buoyed_weight = buoyed[section];
+            Element {
+                length,
+                section,
+                sin_mean,
+                cos_mean,
+                delta_inclination: inc[0] - inc[1],
+                delta_azimuth: d_azi,
+                buoyed_weight,
+                weight_across: buoyed_weight * length * sin_mean,
+                weight_along: buoyed_weight * length * cos_mean,
+                contact_radius: radius[section],
+            }
+        })
+        .collect();
     Grid {
         md,
         inclination,
@@ -250,15 +255,16 @@ pub fn twist_profile(
     shear_modulus: f64,
 ) -> Vec<f64> {
     let n = grid.md.len();
-    let stiffness: Vec<f64> = sections
+    // ½ / (J·G) per section: the mean of the two end torques, over the torsional stiffness
+    let compliance: Vec<f64> = sections
         .iter()
-        .map(|s| s.polar_moment() * shear_modulus)
+        .map(|s| 0.5 / (s.polar_moment() * shear_modulus))
         .collect();
     let mut twist = vec![0.0; n];
     let mut acc = 0.0;
     for i in (0..n.saturating_sub(1)).rev() {
         let e = &grid.elements[i];
-        acc += e.length * 0.5 * (torque[i] + torque[i + 1]) / stiffness[e.section];
+        acc += e.length * (torque[i] + torque[i + 1]) * compliance[e.section];
         twist[i] = acc;
     }
     twist
