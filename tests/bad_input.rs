@@ -328,3 +328,92 @@ fn nothing_is_written_when_the_study_is_bad() {
     assert!(r.stderr.contains("directory"), "{}", r.stderr);
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// Run `args` in a fresh directory holding `files`; expect exit 1 and every needle.
+fn expect_cli_error(name: &str, files: &[(&str, String)], args: &[&str], needles: &[&str]) {
+    let d = tmp(name);
+    for (f, text) in files {
+        std::fs::write(d.join(f), text).unwrap();
+    }
+    let r = run(args, &d);
+    assert_eq!(r.code, 1, "{name}: {}", r.stderr);
+    for n in needles {
+        assert!(r.stderr.contains(n), "{name}: `{n}` not in: {}", r.stderr);
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn bad_catalogues() {
+    let motors = include_str!("../concepts/catalog/motors.ron").to_string();
+    let pumps = include_str!("../concepts/catalog/pumps.ron").to_string();
+    expect_cli_error(
+        "cat-missing",
+        &[],
+        &["concepts", "--motor-catalog", "nowhere.ron"],
+        &["nowhere.ron", "cannot read"],
+    );
+    expect_cli_error(
+        "cat-malformed",
+        &[("m.ron", motors.replacen("motors: [", "motors: [[", 1))],
+        &["concepts", "--motor-catalog", "m.ron"],
+        &["m.ron", "line", "column"],
+    );
+    expect_cli_error(
+        "cat-unknown",
+        &[("m.ron", motors.replacen("flow_min:", "flow_minimum:", 1))],
+        &["concepts", "--motor-catalog", "m.ron"],
+        &["flow_minimum"],
+    );
+    expect_cli_error(
+        "cat-unit",
+        &[("m.ron", motors.replacen("\"105 gpm\"", "\"105 kg\"", 1))],
+        &["concepts", "--motor-catalog", "m.ron"],
+        &["flow_min", "105 kg"],
+    );
+    expect_cli_error(
+        "cat-nan",
+        &[("m.ron", motors.replacen("\"105 gpm\"", "\"NaN gpm\"", 1))],
+        &["concepts", "--motor-catalog", "m.ron"],
+        &["flow_min", "NaN"],
+    );
+    expect_cli_error(
+        "pump-missing",
+        &[],
+        &["pump-size", "--pump-catalog", "nowhere.ron"],
+        &["nowhere.ron"],
+    );
+    expect_cli_error(
+        "pump-malformed",
+        &[("p.ron", pumps.replacen("liners: [", "liners: [[", 1))],
+        &["catalog", "pumps", "--pump-catalog", "p.ron"],
+        &["p.ron", "line"],
+    );
+}
+
+#[test]
+fn bad_override_values_and_infinities() {
+    let d = tmp("override-values");
+    let r = run(&["mechanics", "--set", "heave=(height: "], &d);
+    assert_eq!(r.code, 1);
+    assert!(
+        r.stderr.contains("--set heave=(height: ") && r.stderr.contains("not valid RON"),
+        "{}",
+        r.stderr
+    );
+    let r = run(&["mechanics", "--set", "heave.height=inf m"], &d);
+    assert_eq!(r.code, 1);
+    assert!(
+        r.stderr.contains("heave.height") && r.stderr.contains("not finite"),
+        "{}",
+        r.stderr
+    );
+    let r = run(&["mechanics", "--set", "step=1e-9 m"], &d);
+    assert_eq!(r.code, 1);
+    assert!(
+        r.stderr.contains("step") && r.stderr.contains("5 million"),
+        "{}",
+        r.stderr
+    );
+    std::fs::remove_dir_all(&d).unwrap();
+}

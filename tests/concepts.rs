@@ -150,9 +150,31 @@ fn pump_table_matches_the_displacement_formula() {
     assert!((at(7.25, 100.0) - 643.0).abs() < 0.5);
     assert!((at(4.5, 40.0) - 99.0).abs() < 0.5);
     assert!((at(6.0, 60.0) - 264.0).abs() < 0.5);
-    // Rated input 1,600 hp at 120 spm; hydraulic 1,440 hp = 90 %: 669 gpm × 3,690 psi / 1714 ≈ 1,440 hp.
-    let hyd_hp = 669.0 * 3690.0 / 1714.0;
-    assert!(close(hyd_hp, 0.9 * 1600.0, 0.002), "{hyd_hp}");
+    // Rated input 1,600 hp at 120 spm (appendix E): at its maximum discharge pressure and the
+    // rated speed no liner draws more than the rated input at the 90 % mechanical efficiency,
+    // and the power-limited large liners draw it (669 gpm × 3,690 psi / 1714 = 1,440 hp =
+    // 0.9 × 1,600 hp). The small liners are pressure-limited below it.
+    let inputs: Vec<f64> = p
+        .liners
+        .iter()
+        .map(|l| {
+            pdm_tool::pump_input_power(
+                p,
+                l.max_discharge_pressure,
+                pdm_tool::pump_flow(p, l, p.rated_spm, 1),
+            )
+        })
+        .collect();
+    assert!(
+        inputs.iter().all(|&w| w <= p.rated_input_power * 1.005),
+        "{inputs:?}"
+    );
+    let most = inputs.iter().copied().fold(0.0, f64::max);
+    assert!(
+        close(most, p.rated_input_power, 0.005),
+        "{most} W vs {}",
+        p.rated_input_power
+    );
     assert_eq!(p.valve_life_flow.map(|q| (q / GPM).round()), Some(675.0));
 }
 

@@ -55,7 +55,10 @@ proptest! {
             format!("friction={mu}"),
             format!("well=JShape(kick_off: \"800 m\", build_rate: \"{build} deg/30 m\", sail_angle: \"{sail} deg\", total_depth: \"{td} m\")"),
         ];
-        let Ok(study) = input::load(Source::Default, &sets) else { return Ok(()); };
+        let loaded = input::load(Source::Default, &sets);
+        // only the builds that fit in the total depth describe a well; count the others as rejects
+        prop_assume!(loaded.is_ok());
+        let Ok(study) = loaded else { return Ok(()); };
         let sol = mechanics::solve(&study).unwrap();
         for w in sol.hoisting.tension.windows(2) {
             prop_assert!(w[0] >= w[1] - 1e-6, "tension decreases upward: {} above {}", w[0], w[1]);

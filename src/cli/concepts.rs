@@ -486,7 +486,7 @@ pub fn run_catalog(a: &CatalogCmdArgs) -> Result<(), CliError> {
                         format!("{:.0}", psi(l.max_discharge_pressure)),
                         format!(
                             "{:.0}",
-                            gpm(l.volume_per_stroke * p.rated_spm / 60.0 * p.volumetric_efficiency)
+                            gpm(crate::concepts::pdm_tool::pump_flow(p, l, p.rated_spm, 1))
                         ),
                     ]);
                 }

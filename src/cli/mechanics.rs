@@ -410,9 +410,7 @@ pub fn run_sweep(kind: &SweepKind, units: UnitSystem) -> Result<(), CliError> {
                 for w in &waves {
                     println!(
                         "\nWave {:.2} m / {:.1} s (peak heave velocity {:.3} m/s)",
-                        w.height_m,
-                        w.period_s,
-                        std::f64::consts::PI * w.height_m / w.period_s
+                        w.height_m, w.period_s, w.peak_heave_velocity_m_s
                     );
                     print!("{}", length_table(&w.rows, units));
                 }

@@ -115,11 +115,26 @@ impl<'a> Parser<'a> {
             Some(b'"') => self.string().map(Node::Str),
             Some(b'\'') => {
                 self.pos += 1;
-                let c = self.text[self.pos..]
+                let mut c = self.text[self.pos..]
                     .chars()
                     .next()
                     .ok_or_else(|| self.error("unterminated char"))?;
                 self.pos += c.len_utf8();
+                if c == '\\' {
+                    let e = self.text[self.pos..]
+                        .chars()
+                        .next()
+                        .ok_or_else(|| self.error("unterminated char"))?;
+                    self.pos += e.len_utf8();
+                    c = match e {
+                        'n' => '\n',
+                        't' => '\t',
+                        'r' => '\r',
+                        '0' => '\0',
+                        '\'' | '\\' | '"' => e,
+                        _ => return Err(self.error("unknown escape in a char")),
+                    };
+                }
                 self.expect(b'\'')?;
                 Ok(Node::Char(c))
             }
@@ -321,6 +336,7 @@ fn write_str(out: &mut String, s: &str) {
             '\n' => out.push_str("\\n"),
             '\t' => out.push_str("\\t"),
             '\r' => out.push_str("\\r"),
+            '\0' => out.push_str("\\0"),
             c => out.push(c),
         }
     }
@@ -367,7 +383,15 @@ impl Node {
             }
             Node::Ident(s) | Node::Number(s) => out.push_str(s),
             Node::Char(c) => {
-                let _ = write!(out, "'{c}'");
+                let _ = match c {
+                    '\'' => write!(out, "'\\''"),
+                    '\\' => write!(out, "'\\\\'"),
+                    '\n' => write!(out, "'\\n'"),
+                    '\t' => write!(out, "'\\t'"),
+                    '\r' => write!(out, "'\\r'"),
+                    '\0' => write!(out, "'\\0'"),
+                    c => write!(out, "'{c}'"),
+                };
             }
             Node::Str(s) => write_str(out, s),
             Node::List(items) => {
@@ -504,6 +528,7 @@ mod tests {
         waves: [("2 m", "8 s")],
         bit: Prescribed,
         opt: Some(1.5e-3),
+        chars: ['a', '\'', '\\', '\n'],
     )"#;
 
     #[test]

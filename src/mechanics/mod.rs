@@ -458,6 +458,8 @@ pub fn sweep_lengths(study: &Study) -> Result<Vec<LengthRow>, String> {
 pub struct WaveSweep {
     pub height_m: f64,
     pub period_s: f64,
+    /// Aω [m/s]
+    pub peak_heave_velocity_m_s: f64,
     pub rows: Vec<LengthRow>,
 }
 
@@ -475,6 +477,7 @@ pub fn sweep_waves(study: &Study) -> Result<Vec<WaveSweep>, String> {
             Ok(WaveSweep {
                 height_m: w.height,
                 period_s: w.period,
+                peak_heave_velocity_m_s: heave::peak_velocity(&w),
                 rows: sweep_lengths(&s)?,
             })
         })
