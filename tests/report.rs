@@ -376,12 +376,18 @@ fn the_output_path_must_be_a_report_directory() {
 
 // ---- the command line ----
 
+/// Run the binary. Unless the command asks for a PDF, it runs without a PATH, so it finds
+/// no Chromium whatever the machine has installed (the default report is then HTML only,
+/// as on a fresh machine).
 fn stickslip(args: &[&str], cwd: &Path) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"))
-        .args(args)
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"));
+    c.args(args)
         .current_dir(cwd)
-        .output()
-        .unwrap()
+        .env_remove("STICKSLIP_CHROMIUM");
+    if !args.iter().any(|a| a.contains("pdf")) {
+        c.env("PATH", "");
+    }
+    c.output().unwrap()
 }
 
 #[test]
@@ -408,10 +414,25 @@ fn cli_report_writes_the_default_report_quietly_when_piped() {
     ] {
         assert!(dir.join(f).is_file(), "{f}");
     }
-    // no progress bar on a pipe: stderr has only the one summary line
+    // no progress bar on a pipe: stderr has the note that there is no Chromium for the PDF
+    // and the one summary line
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    assert!(stderr.starts_with("wrote reports/thesis-base"), "{stderr}");
+    assert!(!dir.join("report.pdf").exists());
+    assert_eq!(stderr.lines().count(), 2, "{stderr}");
+    assert!(
+        stderr
+            .lines()
+            .next()
+            .is_some_and(|l| l.starts_with("note: no Chromium")),
+        "{stderr}"
+    );
+    assert!(
+        stderr
+            .lines()
+            .nth(1)
+            .is_some_and(|l| l.starts_with("wrote reports/thesis-base")),
+        "{stderr}"
+    );
     assert!(
         !stderr.contains('\r') && !stderr.contains('\u{1b}'),
         "no terminal control codes on a pipe"
@@ -497,6 +518,28 @@ fn cli_bad_input_writes_nothing_and_exits_1() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no-such.ron"));
     assert!(!root.join("reports").exists());
+}
+
+#[test]
+#[ignore] // needs Chromium: .ci/run installs it
+fn default_report_includes_the_pdf_when_a_chromium_is_there() {
+    let root = scratch("default-pdf");
+    // the PATH as the machine has it: Chromium found, so the default is html + pdf
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args(["report", "--quiet", "--out", "d"])
+        .current_dir(&root)
+        .env_remove("STICKSLIP_CHROMIUM")
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let pdf = std::fs::read(root.join("d/report.pdf")).unwrap();
+    assert!(pdf.starts_with(b"%PDF"));
+    assert!(root.join("d/report.html").is_file());
 }
 
 /// Needs Chromium (the PDF printer) and poppler-utils' `pdftotext`; `.ci/run` installs both.

@@ -20,9 +20,10 @@ pub struct ReportArgs {
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Formats besides study.json and tables/*.csv, comma-separated. `pdf` prints the HTML
-    /// with a headless Chromium found on PATH.
-    #[arg(long, value_enum, value_delimiter = ',', default_value = "html")]
-    pub format: Vec<Format>,
+    /// with a headless Chromium found on PATH (or $STICKSLIP_CHROMIUM). Default: html, plus
+    /// pdf when a Chromium is there (otherwise a note says how to get the PDF).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub format: Option<Vec<Format>>,
     /// Set a criterion's relative weight for the scoring section (repeatable), as
     /// `stickslip score --weight`: --weight cost=3 --weight "gross weight=0.5".
     #[arg(long = "weight", value_name = "NAME=W")]
@@ -58,6 +59,16 @@ pub fn run_report(a: &ReportArgs) -> Result<(), CliError> {
         });
     }
     let study = a.study.load()?;
+    let formats: Vec<Format> = match &a.format {
+        Some(f) => f.clone(),
+        None if report::pdf::find_browser().is_some() => vec![Format::Html, Format::Pdf],
+        None => {
+            if !a.quiet {
+                eprintln!("note: no Chromium on PATH, so no report.pdf (Debian: apt-get install chromium, or set STICKSLIP_CHROMIUM); writing the HTML report");
+            }
+            vec![Format::Html]
+        }
+    };
     let show_progress = !a.quiet && std::io::stderr().is_terminal();
     let total = (study::STAGES.len() + 2) as u64;
     let bar = if show_progress {
@@ -89,7 +100,7 @@ pub fn run_report(a: &ReportArgs) -> Result<(), CliError> {
         study::run_with(&study, &options, &mut |stage| step(stage)).map_err(CliError::Study)?;
     let analysis = started.elapsed();
     step("rendering");
-    let rendered = report::render(&result, &a.format)?;
+    let rendered = report::render(&result, &formats)?;
     step("writing");
     report::write_report(&out, &rendered.files)?;
     if let Some(b) = &bar {
