@@ -112,6 +112,26 @@ pub const THESIS_COLLAR_DAMPING: f64 = 5.0 * N_PER_LBF;
 /// Table 8 damping of the pipe, 0.5 lbf·ft·s/ft, in N·s.
 pub const THESIS_PIPE_DAMPING: f64 = 0.5 * N_PER_LBF;
 
+/// The issue's and the thesis's spelling of γ's unit, `lbf*ft*s/ft^2` (Table 8: "lb ft²/s rad",
+/// the nomenclature: "lb-ft/rad per sec/ft"), means torque (lbf·ft) per angular velocity (rad/s)
+/// per foot of string: lbf·ft·s/ft. Read literally it would be per *linear* velocity, a
+/// different dimension, so that one spelling is mapped to lbf·ft·s/ft before parsing.
+fn thesis_damping_spelling(value: &str) -> String {
+    let compact: String = value.chars().filter(|c| !c.is_whitespace()).collect();
+    for spelling in [
+        "lbf*ft*s/ft^2",
+        "lbf·ft·s/ft²",
+        "lbf*ft*s/ft2",
+        "lb*ft*s/ft^2",
+        "lbf·ft·s/ft^2",
+    ] {
+        if let Some(number) = compact.strip_suffix(spelling) {
+            return format!("{number} lbf*ft*s/ft");
+        }
+    }
+    value.to_string()
+}
+
 fn damping_per_section(
     c: &Checker,
     field: &str,
@@ -121,14 +141,14 @@ fn damping_per_section(
     let mut out = vec![0.0; sections.len()];
     for (i, (name, value)) in entries.iter().enumerate() {
         let at = format!("{field}.{i}.1");
-        let gamma = match parse_quantity(value, Kind::TorsionalDamping) {
+        let gamma = match parse_quantity(&thesis_damping_spelling(value), Kind::TorsionalDamping) {
             Ok(g) if g < 0.0 => return Err(c.field_error(&at, format!("\"{value}\""), "must not be negative")),
             Ok(g) => g,
             Err(e) => {
                 return Err(c.field_error(
                     &at,
                     format!("\"{value}\""),
-                    format!("{e} (eq. 6.35's γ multiplies the angular velocity θ_t, so it is a torque per length per rad/s; `lbf*ft*s/ft^2` would be per linear velocity)"),
+                    format!("{e} (eq. 6.35's γ multiplies the angular velocity θ_t, so it is a torque per length per rad/s, e.g. \"5 lbf*ft*s/ft\" or \"22.2 N*s\")"),
                 ))
             }
         };
@@ -805,4 +825,20 @@ pub fn analyse(
         mode_shapes,
         notes,
     })
+}
+
+#[cfg(test)]
+mod spelling_tests {
+    use super::thesis_damping_spelling;
+
+    #[test]
+    fn the_issue_spelling_of_table_8_damping_is_lbf_ft_s_per_ft() {
+        // Issue 3 writes Table 8's γ as "5 lbf*ft*s/ft^2": torque per rad/s per foot of string
+        assert_eq!(thesis_damping_spelling("5 lbf*ft*s/ft^2"), "5 lbf*ft*s/ft");
+        assert_eq!(
+            thesis_damping_spelling("0.5 lbf * ft * s / ft^2"),
+            "0.5 lbf*ft*s/ft"
+        );
+        assert_eq!(thesis_damping_spelling("22 N*s"), "22 N*s");
+    }
 }
