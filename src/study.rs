@@ -56,6 +56,108 @@ pub struct StudyResult {
     /// `stickslip score --json` with the report's weights (issue 5)
     #[serde(default)]
     pub scoring: Option<serde_json::Value>,
+    /// each concept's rotation pattern through the time-domain simulator (issue 7)
+    #[serde(default)]
+    pub dynamic: Option<DynamicChecks>,
+}
+
+/// The concepts' rotation patterns run through `stickslip simulate` at the required RPM.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct DynamicChecks {
+    /// surface speed: the quasi-static minimum RPM for T1 (eq. 5.30) [rpm]
+    pub rpm: Option<f64>,
+    /// simulated time per case [s]
+    pub duration_s: f64,
+    pub cases: Vec<DynamicCheck>,
+    /// why there are no cases, when there are none
+    pub note: Option<String>,
+}
+
+/// One rotation pattern, simulated (keys as `stickslip simulate --json`).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct DynamicCheck {
+    pub pattern: String,
+    /// the concepts that turn the string this way
+    pub concepts: Vec<String>,
+    pub surface_rpm: f64,
+    pub heave_cycles: f64,
+    pub axial_slips: usize,
+    pub slips_per_cycle: f64,
+    pub max_bha_axial_velocity_m_s: f64,
+    pub bit_stick_fraction: f64,
+    pub max_bit_rpm: f64,
+}
+
+/// Simulate no rotation, continuous rotation at the minimum RPM (PDM tool, rotating IRN) and
+/// the swivel sub's stop of `stop_s` [s] at mean sea level, three heave periods each.
+fn dynamic_checks(study: &Study, min_rpm: Option<f64>, stop_s: f64) -> DynamicChecks {
+    use crate::simulation::{self, Rotation, RunSpec, Sea, StopPhase};
+    use rayon::prelude::*;
+    let duration = 3.0 * study.heave.period;
+    let none = |note: String| DynamicChecks {
+        rpm: min_rpm,
+        duration_s: duration,
+        cases: Vec::new(),
+        note: Some(note),
+    };
+    let Some(rpm) = min_rpm else {
+        return none(
+            "no minimum RPM (the T1 window is unbounded): nothing to check dynamically".into(),
+        );
+    };
+    let settings = match simulation::settings(study) {
+        Ok(s) => s,
+        Err(e) => return none(format!("simulation settings: {e}")),
+    };
+    let speed = rpm * 2.0 * std::f64::consts::PI / 60.0;
+    let cases: Vec<(&str, Vec<String>, Rotation)> = vec![
+        ("no rotation", Vec::new(), Rotation::None),
+        (
+            "continuous at the minimum RPM",
+            vec!["PDM tool".into(), "Rotating IRN".into()],
+            Rotation::Constant { speed },
+        ),
+        (
+            "minimum RPM with the swivel sub's stop at mean sea level",
+            vec!["Swivel sub".into()],
+            Rotation::Stop {
+                speed,
+                length: stop_s,
+                phase: StopPhase::MeanSeaLevel,
+            },
+        ),
+    ];
+    let runs: Vec<Result<DynamicCheck, String>> = cases
+        .into_par_iter()
+        .map(|(pattern, concepts, rotation)| {
+            let spec = RunSpec {
+                duration,
+                rotation,
+                sea: Sea::Regular(study.heave),
+            };
+            let r = simulation::simulate(study, &settings, &spec).map_err(|e| e.to_string())?;
+            Ok(DynamicCheck {
+                pattern: pattern.to_string(),
+                concepts,
+                surface_rpm: r.surface_rpm,
+                heave_cycles: r.heave_cycles,
+                axial_slips: r.axial_slips,
+                slips_per_cycle: r.slips_per_cycle,
+                max_bha_axial_velocity_m_s: r.max_bha_axial_velocity_m_s,
+                bit_stick_fraction: r.bit_stick_fraction,
+                max_bit_rpm: r.max_bit_rpm,
+            })
+        })
+        .collect();
+    match runs.into_iter().collect::<Result<Vec<_>, _>>() {
+        Ok(cases) => DynamicChecks {
+            rpm: min_rpm,
+            duration_s: duration,
+            cases,
+            note: None,
+        },
+        Err(e) => none(format!("the simulator could not run this study: {e}")),
+    }
 }
 
 /// What the report changes in the study's own settings.
@@ -172,6 +274,7 @@ pub const STAGES: &[&str] = &[
     "vibration",
     "concepts",
     "scoring",
+    "dynamic check",
 ];
 
 /// Run every layer for `study`. `progress(stage)` is called before each of [`STAGES`].
@@ -238,6 +341,12 @@ pub fn run_with(
     let concepts = json_of("concepts", &concept_results)?;
     progress(STAGES[7]);
     let scoring = json_of("scoring", &score(study, options, &concept_results)?)?;
+    progress(STAGES[8]);
+    let dynamic = dynamic_checks(
+        study,
+        mechanics.min_rpm_t1,
+        concept_results.swivel_sub.activation_stop_s,
+    );
 
     let profile = decimate(full_profile, 600);
     let heave = heave_trace(study, &mechanics);
@@ -259,6 +368,7 @@ pub fn run_with(
         vibration_vs_length: Some(vibration_vs_length),
         concepts: Some(concepts),
         scoring: Some(scoring),
+        dynamic: Some(dynamic),
     })
 }
 

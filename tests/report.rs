@@ -885,3 +885,27 @@ fn derived_scores_say_where_they_come_from() {
         serde_json::from_slice(&std::fs::read(root.join("d/study.json")).unwrap()).unwrap();
     assert_eq!(report["scoring"]["scores"], score["scores"]);
 }
+
+/// Issue 7's finding in the report's concepts section: without rotation the base-case BHA
+/// slips about twice per heave cycle (the simulator's RPM sweep: 2.00 at 0 rpm); at the
+/// quasi-static minimum RPM (141 rpm, above the 100 rpm where the sweep stops slipping)
+/// continuous rotation gives none.
+#[test]
+fn the_concepts_section_has_the_dynamic_check() {
+    let study = stickslip::input::load(stickslip::input::Source::Default, &[]).unwrap();
+    let r = stickslip::study::run(&study, &mut |_| {}).unwrap();
+    let d = r.dynamic.expect("dynamic check");
+    assert_eq!(d.cases.len(), 3);
+    assert!((d.rpm.unwrap() - 141.0).abs() < 0.5);
+    let none = &d.cases[0];
+    assert_eq!(none.surface_rpm, 0.0);
+    assert!(
+        none.slips_per_cycle > 1.0 && none.slips_per_cycle <= 2.0,
+        "{}",
+        none.slips_per_cycle
+    );
+    let continuous = &d.cases[1];
+    assert!(continuous.concepts.contains(&"Rotating IRN".to_string()));
+    assert_eq!(continuous.axial_slips, 0);
+    assert_eq!(d.cases[2].concepts, vec!["Swivel sub".to_string()]);
+}
