@@ -5,6 +5,9 @@
 //! `StudyResult`; `study.json` is that same value, so every number the report shows can be
 //! exported and traced back to a key.
 
+pub mod motor;
+pub mod sweep;
+pub mod table9;
 pub mod validation;
 
 use serde::{Deserialize, Serialize};
@@ -13,6 +16,9 @@ use crate::input::{Study, StudyFile, WindowMethod};
 use crate::mechanics::heave::{displacement, WindowRegime};
 use crate::mechanics::string::Section;
 use crate::mechanics::{self, LengthRow, MechanicsResult, ProfileRow, WaveSweep};
+pub use motor::MotorCurves;
+pub use sweep::RpmSweep;
+pub use table9::Table9;
 pub use validation::Validation;
 
 /// Version of the `study.json` layout; bump on a breaking change of a key.
@@ -59,6 +65,12 @@ pub struct StudyResult {
     /// each concept's rotation pattern through the time-domain simulator (issue 7)
     #[serde(default)]
     pub dynamic: Option<DynamicChecks>,
+    /// the PDM tool's catalogue motor as curves with the chosen operating point (section 7.1.1)
+    #[serde(default)]
+    pub pdm_motor: Option<MotorCurves>,
+    /// thesis Table 9 beside this model (thesis Table 8 data on the embedded base case)
+    #[serde(default)]
+    pub table9: Option<Table9>,
 }
 
 /// The concepts' rotation patterns run through `stickslip simulate` at the required RPM.
@@ -71,6 +83,12 @@ pub struct DynamicChecks {
     pub cases: Vec<DynamicCheck>,
     /// why there are no cases, when there are none
     pub note: Option<String>,
+    /// each rotation pattern over top-drive speed, beside eq. 5.30 (coarser elements)
+    #[serde(default)]
+    pub sweep: Option<RpmSweep>,
+    /// why there is no sweep, when there is none
+    #[serde(default)]
+    pub sweep_note: Option<String>,
 }
 
 /// One rotation pattern, simulated (keys as `stickslip simulate --json`).
@@ -99,6 +117,8 @@ fn dynamic_checks(study: &Study, min_rpm: Option<f64>, stop_s: f64) -> DynamicCh
         duration_s: duration,
         cases: Vec::new(),
         note: Some(note),
+        sweep: None,
+        sweep_note: None,
     };
     let Some(rpm) = min_rpm else {
         return none(
@@ -155,6 +175,8 @@ fn dynamic_checks(study: &Study, min_rpm: Option<f64>, stop_s: f64) -> DynamicCh
             duration_s: duration,
             cases,
             note: None,
+            sweep: None,
+            sweep_note: None,
         },
         Err(e) => none(format!("the simulator could not run this study: {e}")),
     }
@@ -274,7 +296,7 @@ pub const STAGES: &[&str] = &[
     "vibration",
     "concepts",
     "scoring",
-    "dynamic check",
+    "dynamic check and rpm sweep",
 ];
 
 /// Run every layer for `study`. `progress(stage)` is called before each of [`STAGES`].
@@ -332,9 +354,9 @@ pub fn run_with(
         )
     };
     progress(STAGES[6]);
+    let catalogs = crate::concepts::catalog::Catalogs::embedded().map_err(|e| e.to_string())?;
     let concept_results = {
         let settings = crate::concepts::settings(study).map_err(|e| e.to_string())?;
-        let catalogs = crate::concepts::catalog::Catalogs::embedded().map_err(|e| e.to_string())?;
         crate::concepts::evaluate_with(study, &mechanics, &catalogs, &settings)
             .map_err(|e| e.to_string())?
     };
@@ -342,11 +364,24 @@ pub fn run_with(
     progress(STAGES[7]);
     let scoring = json_of("scoring", &score(study, options, &concept_results)?)?;
     progress(STAGES[8]);
-    let dynamic = dynamic_checks(
-        study,
-        mechanics.min_rpm_t1,
-        concept_results.swivel_sub.activation_stop_s,
+    // the check (3 cases) leaves a core idle on 2 cores: run the sweep beside it
+    let stop_s = concept_results.swivel_sub.activation_stop_s;
+    let (mut dynamic, swept) = rayon::join(
+        || dynamic_checks(study, mechanics.min_rpm_t1, stop_s),
+        || sweep::rpm_sweep(study, &mechanics, stop_s),
     );
+    match swept {
+        Ok(s) => dynamic.sweep = Some(s),
+        Err(e) => dynamic.sweep_note = Some(format!("no RPM sweep: {e}")),
+    }
+    let pdm_motor = {
+        let sizing = &concept_results.pdm_tool.sizing;
+        catalogs
+            .motor(&sizing.motor)
+            .ok()
+            .map(|m| motor::curves(m, sizing))
+    };
+    let table9 = table9::table9()?;
 
     let profile = decimate(full_profile, 600);
     let heave = heave_trace(study, &mechanics);
@@ -369,6 +404,8 @@ pub fn run_with(
         concepts: Some(concepts),
         scoring: Some(scoring),
         dynamic: Some(dynamic),
+        pdm_motor,
+        table9: Some(table9),
     })
 }
 

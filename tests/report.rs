@@ -70,6 +70,13 @@ const CHARTS: &[&str] = &[
     "vibration_shape",
     "modes_length",
     "pdm_operating_point",
+    "pdm_motor_torque",
+    "pdm_motor_speed",
+    "rpm_sweep_slips",
+    "rpm_sweep_velocity",
+    "weight_stability",
+    "rank_probabilities",
+    "table9",
     "validation_xcrit",
 ];
 
@@ -908,4 +915,393 @@ fn the_concepts_section_has_the_dynamic_check() {
     assert!(continuous.concepts.contains(&"Rotating IRN".to_string()));
     assert_eq!(continuous.axial_slips, 0);
     assert_eq!(d.cases[2].concepts, vec!["Swivel sub".to_string()]);
+}
+
+/// The default study's result, computed once for the chart tests below.
+fn default_result() -> &'static StudyResult {
+    static RESULT: std::sync::OnceLock<StudyResult> = std::sync::OnceLock::new();
+    RESULT.get_or_init(|| result_with(&[]))
+}
+
+/// The default study's page, rendered once.
+fn default_html() -> &'static str {
+    static HTML: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    HTML.get_or_init(|| html_of(default_result()))
+}
+
+/// The SVG of chart `id` in `html`.
+fn chart_svg<'a>(html: &'a str, id: &str) -> &'a str {
+    let open = format!("<figure id=\"fig-{id}\">");
+    let start = html
+        .find(&open)
+        .unwrap_or_else(|| panic!("chart {id} missing"));
+    let end = start + html[start..].find("</figure>").unwrap();
+    &html[start..end]
+}
+
+/// Is chart `id` inside the section `section` (between its id and the next major section)?
+fn in_section(html: &str, id: &str, section: &str) -> bool {
+    let fig = html.find(&format!("<figure id=\"fig-{id}\">"));
+    let open = html.find(&format!("<section class=\"major\" id=\"{section}\">"));
+    match (fig, open) {
+        (Some(f), Some(o)) => {
+            let close = o + html[o..].find("</section>").unwrap();
+            f > o && f < close
+        }
+        _ => false,
+    }
+}
+
+/// `text` as minijinja's HTML auto-escaping writes it.
+fn escaped(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&#x27;")
+        .replace('/', "&#x2f;")
+}
+
+/// Widths of the `<rect>`s of one fill colour, in drawing order.
+fn rect_widths(svg: &str, fill: &str) -> Vec<f64> {
+    svg.split("<rect")
+        .skip(1)
+        .filter(|r| r.contains(&format!("fill=\"{fill}\"")))
+        .filter_map(|r| {
+            let w = r.split("width=\"").nth(1)?.split('"').next()?;
+            w.parse().ok()
+        })
+        .collect()
+}
+
+/// Issue 7 in the concepts section: the RPM sweep of each concept's rotation pattern beside
+/// eq. 5.30. Independent numbers: x_crit = 1.842 m lies between A = 1.5 m and 2A = 3 m, so the
+/// quasi-static picture (section 5.2) has the BHA stick at each turning point and slip once
+/// the rig has moved x_crit: one slip each way, 2 per heave cycle; and the sweep's coarse
+/// elements must give what the 10 m elements of the time-domain check give at the same speeds.
+#[test]
+fn the_rpm_sweep_sets_the_simulator_against_eq_5_30() {
+    let r = default_result();
+    let d = r.dynamic.as_ref().expect("dynamic check");
+    let sw = d.sweep.as_ref().expect("rpm sweep");
+    let html = default_html();
+    for id in ["rpm_sweep_slips", "rpm_sweep_velocity"] {
+        assert!(
+            in_section(&html, id, "concepts"),
+            "{id} in the concepts section"
+        );
+        // eq. 5.30's T1 speed for the base case: 141.0 rpm (exact windows; the thesis's grid
+        // gives 139.6), drawn as a vertical line
+        assert!(
+            chart_svg(&html, id).contains("eq. 5.30, T1: 141 rpm"),
+            "{id}: T1 line"
+        );
+    }
+    assert!(chart_svg(&html, "rpm_sweep_slips").contains("Axial slips per heave cycle [-]"));
+    assert!(chart_svg(&html, "rpm_sweep_velocity").contains("Largest BHA axial speed [m/s]"));
+    assert_eq!(sw.quasi_static_min_rpm_t1, r.mechanics.min_rpm_t1);
+    assert!((sw.quasi_static_min_rpm_t1.unwrap() - 141.03).abs() < 0.05);
+    assert_eq!(
+        sw.quasi_static_min_rpm_t2, None,
+        "T2 is unbounded at 18,000 ft"
+    );
+    assert_eq!(sw.patterns.len(), 2);
+    assert_eq!(sw.quasi_static_slips_per_cycle, 2.0);
+    let q1 = sw.quasi_static_min_rpm_t1.unwrap();
+    let point = |k: usize, rpm: f64| {
+        *sw.patterns[k]
+            .points
+            .iter()
+            .find(|p| (p.rpm - rpm).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("pattern {k} has no point at {rpm} rpm"))
+    };
+    // without rotation: about two slips per cycle (4 or 5 in the 2.25 counted cycles)
+    let zero = point(0, 0.0);
+    assert!(
+        (1.7..=2.25).contains(&zero.slips_per_cycle),
+        "{}",
+        zero.slips_per_cycle
+    );
+    // the coarse elements against the 10 m check at 0 rpm and at eq. 5.30's speed
+    let checks = &d.cases;
+    for (k, rpm, check) in [
+        (0, 0.0, &checks[0]),
+        (0, q1, &checks[1]),
+        (1, q1, &checks[2]),
+    ] {
+        let p = point(k, rpm);
+        assert_eq!(
+            p.axial_slips, check.axial_slips,
+            "{} at {rpm}",
+            check.pattern
+        );
+        let rel = (p.max_bha_axial_velocity_m_s / check.max_bha_axial_velocity_m_s - 1.0).abs();
+        assert!(rel < 0.02, "{} at {rpm}: {rel}", check.pattern);
+    }
+    // the thresholds are bisected to the stated resolution and lie below eq. 5.30's speed
+    for p in &sw.patterns {
+        let (high, low) = (
+            p.highest_slipping_rpm.unwrap(),
+            p.simulated_min_rpm.unwrap(),
+        );
+        assert!(
+            low > high && low - high <= sw.resolution_rpm + 1e-9,
+            "{high}..{low}"
+        );
+        assert!(low < q1, "{}: {low}", p.pattern);
+        assert!(p
+            .points
+            .iter()
+            .filter(|x| x.rpm >= low)
+            .all(|x| x.axial_slips == 0));
+        assert!(p.points.iter().any(|x| x.rpm == high && x.axial_slips > 0));
+        // the finding names both numbers
+        let f = sw
+            .findings
+            .iter()
+            .find(|f| f.starts_with(&p.pattern))
+            .unwrap();
+        assert!(
+            f.contains(&format!("{low:.0} rpm")) && f.contains("141 rpm"),
+            "{f}"
+        );
+        assert!(html.contains(&escaped(f)), "finding on the page: {f}");
+    }
+    // the table beside the charts shows every swept number
+    for p in &sw.patterns {
+        for x in &p.points {
+            let row = format!(
+                "<td>{:.1}</td><td>{}</td><td>{:.2}</td><td>{:.3}</td></tr>",
+                x.rpm, x.axial_slips, x.slips_per_cycle, x.max_bha_axial_velocity_m_s
+            );
+            assert!(html.contains(&row), "table row {row}");
+        }
+    }
+    // the resolution is stated next to the chart
+    assert!(html.contains(&format!(
+        "{} elements of {:.1} m",
+        sw.elements, sw.element_length_m
+    )));
+}
+
+/// The catalogue motor (concepts/catalog/motors.ron, Ultra XL/VS DuraMax, thesis appendix E)
+/// with the concept model's operating point. Hand calculation: torque 5400 N·m at the
+/// operational 545 psi; speed 0.27 rev/gal × 315 gpm = 85.05 rpm; power 5400 × 85.05 × 2π/60
+/// = 48.09 kW. One of 5 parallel motors (gear 1:1) must give 22,442 / 5 = 4488 N·m, i.e.
+/// 545 × 4488/5400 = 453 psi, at 141.03 rpm, i.e. 141.03 / 0.27 = 522 gpm.
+#[test]
+fn the_pdm_motor_curves_mark_the_operating_point() {
+    let r = default_result();
+    let m = r.pdm_motor.as_ref().expect("motor curves");
+    assert_eq!(m.motor, "Ultra XL/VS 4 3/4 DuraMax");
+    assert_eq!(m.motors, 5);
+    let op = m.operating;
+    assert!((op.differential_pressure_psi - 545.0).abs() < 1e-6);
+    assert!((op.torque_nm - 5400.0).abs() < 1e-6);
+    assert!((op.rpm - 85.05).abs() < 0.01, "{}", op.rpm);
+    assert!((op.power_kw - 48.09).abs() < 0.01, "{}", op.power_kw);
+    let req = m.required;
+    assert!((req.torque_nm - 4488.3).abs() < 0.5, "{}", req.torque_nm);
+    assert!((req.differential_pressure_psi - 453.0).abs() < 0.5);
+    assert!((req.rpm - 141.03).abs() < 0.01);
+    assert!((req.flow_gpm - 522.3).abs() < 0.5, "{}", req.flow_gpm);
+    assert!(
+        (m.maximum_pressure_psi - 725.0).abs() < 1e-6
+            && (m.maximum_torque_nm - 7150.0).abs() < 1e-6
+    );
+    // the torque curve is linear through the operational point
+    for p in &m.curve {
+        assert!((p.torque_nm - 5400.0 * p.differential_pressure_psi / 545.0).abs() < 1e-6);
+    }
+    let html = default_html();
+    for id in ["pdm_motor_torque", "pdm_motor_speed"] {
+        assert!(in_section(&html, id, "concepts"), "{id}");
+    }
+    let torque = chart_svg(&html, "pdm_motor_torque");
+    assert!(torque.contains("Differential pressure across one motor [psi]"));
+    assert!(torque.contains("operating point = operational limit (545 psi, 5.40 kN·m)"));
+    assert!(torque.contains("required per motor (453 psi, 4.49 kN·m)"));
+    assert!(torque.contains("maximum 725 psi"));
+    let speed = chart_svg(&html, "pdm_motor_speed");
+    assert!(speed.contains("Motor speed [rpm]"));
+    assert!(
+        speed.contains("operating point (85.0 rpm)")
+            || speed.contains("operating point (85.1 rpm)")
+    );
+    assert!(speed.contains("required per motor (141.0 rpm)"));
+    assert!(html.contains("<tr><td class=\"t\">Operating point (concept model)</td><td>545</td><td>5400</td><td>85.0</td><td>48.1</td><td>315</td></tr>")
+        || html.contains("<tr><td class=\"t\">Operating point (concept model)</td><td>545</td><td>5400</td><td>85.1</td><td>48.1</td><td>315</td></tr>"));
+}
+
+/// Weight stability as bars. Hand calculation from Table 11 (equal weights): without
+/// Consequence of Failure the swivel sub has 87 points and the rotating IRN 75; with that
+/// criterion at raw weight w (scores 3 and 8) they tie at 87 + 3w = 75 + 8w, w = 2.4, i.e. a
+/// normalised weight of 2.4 / (13 + 2.4) = 0.1558. Cost never changes the winner: 0 … 1.
+#[test]
+fn the_weight_stability_bars_match_a_hand_calculation() {
+    let r = default_result();
+    let sc = r.scoring.as_ref().unwrap();
+    let rows = sc["stability"].as_array().unwrap();
+    let cof = rows
+        .iter()
+        .find(|s| s["criterion"] == "Consequence of Failure")
+        .unwrap();
+    assert!((cof["upper_weight"].as_f64().unwrap() - 2.4 / 15.4).abs() < 1e-9);
+    let html = default_html();
+    assert!(in_section(&html, "weight_stability", "scoring"));
+    let svg = chart_svg(&html, "weight_stability");
+    assert!(svg.contains("Normalised criterion weight [-]"));
+    assert!(svg.contains("Swivel sub stays first") && svg.contains("current weight"));
+    for row in rows {
+        assert!(svg.contains(row["criterion"].as_str().unwrap()));
+    }
+    // bar lengths in the SVG are the ranges: the first 14 bars (the legend swatch is last)
+    let widths = rect_widths(svg, "#0072B2");
+    assert!(widths.len() > rows.len(), "{widths:?}");
+    let full = widths[0];
+    for (row, w) in rows.iter().zip(&widths) {
+        let range = row["upper_weight"].as_f64().unwrap() - row["lower_weight"].as_f64().unwrap();
+        assert!(
+            (w / full - range).abs() < 0.01,
+            "{}: {w} of {full}",
+            row["criterion"]
+        );
+    }
+    // the table beside it: 0.156 for Consequence of Failure
+    assert!(html.contains(
+        "<tr><td class=\"t\">Consequence of Failure</td><td>0.071</td><td>0.000</td><td>0.156</td>"
+    ));
+}
+
+/// Monte-Carlo rank probabilities as stacked bars, checked against an independent Monte-Carlo
+/// of the same Table 11 scores in this test: weights uniform on the simplex (normalised
+/// exponential draws, Rubinstein 1982), 20,000 draws, a different generator; the shares must
+/// agree within 1.5 percentage points (4 standard errors at 20,000 draws).
+#[test]
+fn the_rank_probability_bars_are_the_monte_carlo_shares() {
+    let r = default_result();
+    let sc = r.scoring.as_ref().unwrap();
+    let p: Vec<Vec<f64>> = sc["rank_probabilities"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|row| {
+            row.as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect()
+        })
+        .collect();
+    let scores: Vec<Vec<f64>> = sc["criteria"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            c["scores"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect()
+        })
+        .collect();
+    let (n_concepts, n_criteria) = (p.len(), scores.len());
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut uniform = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    let draws = 20_000;
+    let mut counts = vec![vec![0usize; n_concepts]; n_concepts];
+    for _ in 0..draws {
+        let w: Vec<f64> = (0..n_criteria).map(|_| -uniform().ln()).collect();
+        let total: Vec<f64> = (0..n_concepts)
+            .map(|j| (0..n_criteria).map(|i| w[i] * scores[i][j]).sum())
+            .collect();
+        for j in 0..n_concepts {
+            let rank = total.iter().filter(|&&t| t > total[j]).count();
+            counts[j][rank] += 1;
+        }
+    }
+    for j in 0..n_concepts {
+        assert!((p[j].iter().sum::<f64>() - 1.0).abs() < 1e-9);
+        for k in 0..n_concepts {
+            let ours = counts[j][k] as f64 / draws as f64;
+            assert!(
+                (p[j][k] - ours).abs() < 0.015,
+                "concept {j} rank {}: {} vs {ours}",
+                k + 1,
+                p[j][k]
+            );
+        }
+    }
+    let html = default_html();
+    assert!(in_section(&html, "rank_probabilities", "scoring"));
+    let svg = chart_svg(&html, "rank_probabilities");
+    assert!(svg.contains("Share of the Monte-Carlo weight draws [%]"));
+    assert!(svg.contains("rank 1") && svg.contains("rank 3"));
+    // stacked bars: each concept's three segments fill the axis; rank-1 segment lengths in
+    // proportion to the shares (colour of rank 1, drawing order = concept order)
+    let first = rect_widths(svg, "#0072B2");
+    let second = rect_widths(svg, "#D55E00");
+    let third = rect_widths(svg, "#009E73");
+    let full = first[0] + second[0] + third[0];
+    for j in 0..n_concepts {
+        assert!((first[j] / full - p[j][0]).abs() < 0.01, "{j}: {first:?}");
+        assert!((second[j] / full - p[j][1]).abs() < 0.01, "{j}: {second:?}");
+    }
+    // the table beside it: the swivel sub first in 61.2 % of the draws
+    assert!(html.contains("<tr><td class=\"t\">Swivel sub</td><td>61.2 %</td>"));
+}
+
+/// Thesis Table 9 (section 6.2.2) beside this model next to Fig. 30: the thesis's RPM, read
+/// off a 1 rpm grid, within ±1 rpm; eq. 6.61 by hand: n·c/(2L)·60/f_e with c = 10,400 ft/s,
+/// L = 22,000 ft, f_e = 0.25 gives 10400/44000 × 240 = 56.73 rpm for mode 1.
+#[test]
+fn table_9_is_beside_fig_30_with_the_thesis_values() {
+    let r = default_result();
+    let t = r.table9.as_ref().expect("Table 9");
+    let thesis_22 = [57.0, 115.0, 172.0, 230.0, 287.0];
+    let thesis_30 = [42.0, 84.0, 126.0, 168.0, 210.0];
+    assert_eq!(t.rows.len(), 10);
+    for (row, want) in t.rows.iter().zip(thesis_22.iter().chain(&thesis_30)) {
+        assert_eq!(row.thesis_rpm, *want);
+        let ours = row.ours_rpm.unwrap();
+        assert!(
+            (ours - want).abs() <= 1.0,
+            "{} ft mode {}: {ours}",
+            row.length_ft,
+            row.mode
+        );
+        assert!(row.agrees);
+        assert!((row.difference_rpm.unwrap() - (ours - want)).abs() < 1e-12);
+    }
+    let analytic = t.rows[0].analytic_rpm.unwrap();
+    assert!(
+        (analytic - 10400.0 / 44000.0 * 240.0).abs() < 0.01,
+        "{analytic}"
+    );
+    let mode5_30 = t.rows[9].analytic_rpm.unwrap();
+    assert!(
+        (mode5_30 - 5.0 * 10400.0 / 60000.0 * 240.0).abs() < 0.01,
+        "{mode5_30}"
+    );
+    let html = default_html();
+    assert!(in_section(&html, "table9", "vibration"));
+    // next to Fig. 30
+    let fig30 = html.find("<figure id=\"fig-modes_length\">").unwrap();
+    let fig = html.find("<figure id=\"fig-table9\">").unwrap();
+    let table = html.find("<table id=\"table9\">").unwrap();
+    assert!(fig30 < fig && fig < table);
+    let svg = chart_svg(&html, "table9");
+    assert!(svg.contains("22000 ft: thesis Table 9") && svg.contains("analytic (eq. 6.61)"));
+    let first = &t.rows[0];
+    assert!(html.contains(&format!(
+        "<tr><td>22000</td><td>1</td><td>0.24</td><td>{:.4}</td><td>57</td><td>{:.1}</td>",
+        first.ours_hz.unwrap(),
+        first.ours_rpm.unwrap()
+    )));
 }

@@ -123,8 +123,13 @@ fn tick(v: f64) -> String {
 }
 
 impl Plot {
-    /// Draw to an SVG string.
+    /// Draw to an SVG string, the legend at the upper right.
     pub fn svg(&self) -> Result<String, String> {
+        self.svg_at(SeriesLabelPosition::UpperRight)
+    }
+
+    /// Draw to an SVG string with the legend at `legend`.
+    pub fn svg_at(&self, legend: SeriesLabelPosition) -> Result<String, String> {
         let xs = finite_range(
             self.lines
                 .iter()
@@ -253,7 +258,7 @@ impl Plot {
             if self.lines.iter().any(|l| !l.name.is_empty()) {
                 chart
                     .configure_series_labels()
-                    .position(SeriesLabelPosition::UpperRight)
+                    .position(legend)
                     .background_style(WHITE.mix(0.85))
                     .border_style(RGBColor(200, 200, 200))
                     .label_font(("sans-serif", 13))
@@ -266,8 +271,160 @@ impl Plot {
     }
 }
 
+/// A horizontal bar chart: one row per category (top to bottom in the given order), each
+/// bar a set of segments [from, to] in the palette, with optional tick marks per row.
+#[derive(Clone, Debug, Default)]
+pub struct Bars {
+    pub x_label: String,
+    pub categories: Vec<String>,
+    /// (row, from, to, colour index)
+    pub segments: Vec<(usize, f64, f64, usize)>,
+    /// legend entries (name, colour index); one per colour used
+    pub legend: Vec<(String, usize)>,
+    /// a black tick across a row at x: (row, x)
+    pub marks: Vec<(usize, f64)>,
+    /// legend entry of the marks
+    pub mark_label: String,
+    pub x_range: (f64, f64),
+}
+
+impl Bars {
+    /// Draw to an SVG string.
+    pub fn svg(&self) -> Result<String, String> {
+        use plotters::coord::ranged1d::SegmentValue;
+        let n = self.categories.len().max(1);
+        let longest = self
+            .categories
+            .iter()
+            .map(|c| c.chars().count())
+            .max()
+            .unwrap_or(4);
+        let label_width = (longest as u32 * 7 + 16).clamp(60, 260);
+        // rows of at least 26 px, the chart at least 220 px high; empty rows on top hold the
+        // legend, so it never hides a bar
+        let row_px = (26.0_f64).max(200.0 / n as f64);
+        let entries = self.legend.len() + usize::from(!self.mark_label.is_empty());
+        let extra = if entries > 0 {
+            ((entries as f64 * 19.0 + 14.0) / row_px).ceil() as usize
+        } else {
+            0
+        };
+        let slots = n + extra;
+        let height = (66.0 + row_px * slots as f64).round() as u32;
+        let (x0, x1) = self.x_range;
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, (SIZE.0, height)).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| e.to_string())?;
+            let mut chart = ChartBuilder::on(&root)
+                .margin(12)
+                .x_label_area_size(42)
+                .y_label_area_size(label_width)
+                .build_cartesian_2d(x0..x1, (0..slots - 1).into_segmented())
+                .map_err(|e| e.to_string())?;
+            let names = self.categories.clone();
+            let fy = move |v: &SegmentValue<usize>| match v {
+                SegmentValue::CenterOf(i) if *i < n => {
+                    names.get(n - 1 - *i).cloned().unwrap_or_default()
+                }
+                _ => String::new(),
+            };
+            let fx = |v: &f64| tick(*v);
+            chart
+                .configure_mesh()
+                .disable_y_mesh()
+                .y_labels(slots)
+                .x_desc(self.x_label.as_str())
+                .x_label_formatter(&fx)
+                .y_label_formatter(&fy)
+                .label_style(("sans-serif", 13))
+                .axis_desc_style(("sans-serif", 14))
+                .light_line_style(RGBColor(238, 238, 238))
+                .bold_line_style(RGBColor(215, 215, 215))
+                .draw()
+                .map_err(|e| e.to_string())?;
+            // row 0 is drawn at the top
+            let slot = |row: usize| n - 1 - row.min(n - 1);
+            let mut colours: Vec<usize> = self.segments.iter().map(|s| s.3).collect();
+            colours.sort_unstable();
+            colours.dedup();
+            for colour in colours {
+                let color = PALETTE[colour % PALETTE.len()];
+                let rects: Vec<Rectangle<(f64, SegmentValue<usize>)>> = self
+                    .segments
+                    .iter()
+                    .filter(|s| s.3 == colour && s.1.is_finite() && s.2.is_finite())
+                    .map(|&(row, from, to, _)| {
+                        let mut r = Rectangle::new(
+                            [
+                                (from.clamp(x0, x1), SegmentValue::Exact(slot(row))),
+                                (to.clamp(x0, x1), SegmentValue::Exact(slot(row) + 1)),
+                            ],
+                            color.mix(0.85).filled(),
+                        );
+                        r.set_margin(5, 5, 0, 0);
+                        r
+                    })
+                    .collect();
+                let anno = chart.draw_series(rects).map_err(|e| e.to_string())?;
+                if let Some((name, _)) = self.legend.iter().find(|l| l.1 == colour) {
+                    anno.label(name.clone()).legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 5), (x + 14, y + 5)], color.filled())
+                    });
+                }
+            }
+            if !self.marks.is_empty() {
+                let anno = chart
+                    .draw_series(self.marks.iter().map(|&(row, x)| {
+                        PathElement::new(
+                            vec![
+                                (x, SegmentValue::Exact(slot(row))),
+                                (x, SegmentValue::Exact(slot(row) + 1)),
+                            ],
+                            BLACK.stroke_width(3),
+                        )
+                    }))
+                    .map_err(|e| e.to_string())?;
+                if !self.mark_label.is_empty() {
+                    anno.label(self.mark_label.clone()).legend(|(x, y)| {
+                        PathElement::new(
+                            vec![(x + 6, y - 7), (x + 6, y + 7)],
+                            BLACK.stroke_width(3),
+                        )
+                    });
+                }
+            }
+            if !self.legend.is_empty() || !self.mark_label.is_empty() {
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::UpperRight)
+                    .background_style(WHITE.mix(0.9))
+                    .border_style(RGBColor(200, 200, 200))
+                    .label_font(("sans-serif", 13))
+                    .draw()
+                    .map_err(|e| e.to_string())?;
+            }
+            root.present().map_err(|e| e.to_string())?;
+        }
+        Ok(out)
+    }
+}
+
 fn chart(id: &str, title: &str, caption: &str, plot: Plot) -> Result<Chart, String> {
-    let svg = plot.svg().map_err(|e| format!("chart {id}: {e}"))?;
+    chart_at(id, title, caption, plot, SeriesLabelPosition::UpperRight)
+}
+
+/// [`chart`] with the legend at `legend`, where the upper right would hide the data.
+fn chart_at(
+    id: &str,
+    title: &str,
+    caption: &str,
+    plot: Plot,
+    legend: SeriesLabelPosition,
+) -> Result<Chart, String> {
+    let svg = plot
+        .svg_at(legend)
+        .map_err(|e| format!("chart {id}: {e}"))?;
     Ok(Chart {
         id: id.into(),
         title: title.into(),
@@ -543,6 +700,23 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
             charts.push(c);
         }
     }
+    if let Some(m) = &r.pdm_motor {
+        charts.extend(motor_curves(m)?);
+    }
+    if let Some(sw) = r.dynamic.as_ref().and_then(|d| d.sweep.as_ref()) {
+        charts.extend(rpm_sweep(sw, r.heave.amplitude_m, r.heave.period_s)?);
+    }
+    if let Some(sc) = &r.scoring {
+        if let Some(c) = weight_stability(sc)? {
+            charts.push(c);
+        }
+        if let Some(c) = rank_probabilities(sc)? {
+            charts.push(c);
+        }
+    }
+    if let Some(t) = &r.table9 {
+        charts.push(table9(t)?);
+    }
 
     // Validation: Table 5 x_crit, thesis points beside ours.
     let v = &r.validation.rows;
@@ -571,6 +745,382 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
         },
     )?);
     Ok(charts)
+}
+
+fn bars_chart(id: &str, title: &str, caption: &str, bars: Bars) -> Result<Chart, String> {
+    let svg = bars.svg().map_err(|e| format!("chart {id}: {e}"))?;
+    Ok(Chart {
+        id: id.into(),
+        title: title.into(),
+        caption: caption.into(),
+        svg,
+    })
+}
+
+/// The report's RPM sweep (`dynamic.sweep`): slips per heave cycle and the largest BHA
+/// speed vs top-drive speed for each rotation pattern, eq. 5.30's speeds as vertical lines.
+fn rpm_sweep(
+    sw: &crate::study::RpmSweep,
+    amplitude_m: f64,
+    period_s: f64,
+) -> Result<Vec<Chart>, String> {
+    let mut vlines = Vec::new();
+    if let Some(q) = sw.quasi_static_min_rpm_t1 {
+        vlines.push((q, format!("eq. 5.30, T1: {q:.0} rpm")));
+    }
+    if let Some(q) = sw.quasi_static_min_rpm_t2 {
+        vlines.push((q, format!("eq. 5.30, T2: {q:.0} rpm")));
+    }
+    let t2 = if sw.quasi_static_min_rpm_t2.is_none() {
+        " Eq. 5.30 sets no T2 requirement (unbounded window), so only T1 is drawn."
+    } else {
+        ""
+    };
+    let name = |p: &crate::study::sweep::SweepPattern| {
+        format!("{} ({})", p.pattern, p.concepts.join(", "))
+    };
+    let resolution = format!(
+        "{} elements of {:.0} m, time step {:.1} ms, {:.0} s per case ({:.2} heave cycles counted), every {:.0} rpm to {:.0} rpm plus the eq. 5.30 speeds, the no-slip threshold bisected to {:.0} rpm; {} runs.",
+        sw.elements,
+        sw.element_length_m,
+        sw.time_step_s * 1e3,
+        sw.duration_s,
+        sw.heave_cycles,
+        sw.rpm_step,
+        sw.max_rpm,
+        sw.resolution_rpm,
+        sw.runs
+    );
+    let slips = Plot {
+        x_label: "Top-drive speed [rpm]".into(),
+        y_label: "Axial slips per heave cycle [-]".into(),
+        lines: sw
+            .patterns
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                let line = Line::new(
+                    name(p),
+                    p.points
+                        .iter()
+                        .map(|r| (r.rpm, r.slips_per_cycle))
+                        .collect(),
+                    k,
+                )
+                .markers();
+                if k > 0 {
+                    line.dashed()
+                } else {
+                    line
+                }
+            })
+            .collect(),
+        vlines: vlines.clone(),
+        hlines: vec![(
+            sw.quasi_static_slips_per_cycle,
+            format!(
+                " quasi-static, no rotation: {:.0}",
+                sw.quasi_static_slips_per_cycle
+            ),
+        )],
+        y_from_zero: true,
+        y_max: None,
+    };
+    let peak_heave = 2.0 * std::f64::consts::PI * amplitude_m / period_s;
+    let velocity = Plot {
+        x_label: "Top-drive speed [rpm]".into(),
+        y_label: "Largest BHA axial speed [m/s]".into(),
+        lines: sw
+            .patterns
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                let line = Line::new(
+                    name(p),
+                    p.points
+                        .iter()
+                        .map(|r| (r.rpm, r.max_bha_axial_velocity_m_s))
+                        .collect(),
+                    k,
+                )
+                .markers();
+                if k > 0 {
+                    line.dashed()
+                } else {
+                    line
+                }
+            })
+            .collect(),
+        vlines,
+        hlines: vec![(peak_heave, format!(" peak heave speed {peak_heave:.3} m/s"))],
+        y_from_zero: true,
+        y_max: None,
+    };
+    Ok(vec![
+        chart_at(
+            "rpm_sweep_slips",
+            "Simulated axial slips vs top-drive speed",
+            &format!("Axial slips of the BHA per heave cycle from the time-domain simulator for each concept's rotation pattern, against the quasi-static minimum speed of eq. 5.30 (vertical).{t2} Sweep: {resolution}"),
+            slips,
+            SeriesLabelPosition::MiddleRight,
+        )?,
+        chart_at(
+            "rpm_sweep_velocity",
+            "Largest BHA axial speed vs top-drive speed",
+            &format!("Largest axial speed of the BHA after the start-up, per rotation pattern, with eq. 5.30's minimum speed (vertical) and the rig's peak heave speed (horizontal).{t2} Same runs as the slips chart."),
+            velocity,
+            SeriesLabelPosition::LowerRight,
+        )?,
+    ])
+}
+
+/// The PDM tool's catalogue motor (`pdm_motor`): torque vs differential pressure, and speed
+/// vs torque at the chosen flow with the rated power, operating point and requirement marked.
+fn motor_curves(m: &crate::study::MotorCurves) -> Result<Vec<Chart>, String> {
+    let knm = 1e-3;
+    let op = m.operating;
+    let req = m.required;
+    let torque = Plot {
+        x_label: "Differential pressure across one motor [psi]".into(),
+        y_label: "Motor torque [kN·m]".into(),
+        lines: vec![
+            Line::new(
+                "torque T = T_op·dp/dp_op",
+                m.curve
+                    .iter()
+                    .map(|p| (p.differential_pressure_psi, p.torque_nm * knm))
+                    .collect(),
+                0,
+            ),
+            Line::new(
+                format!(
+                    "operating point = operational limit ({:.0} psi, {:.2} kN·m)",
+                    op.differential_pressure_psi,
+                    op.torque_nm * knm
+                ),
+                vec![(op.differential_pressure_psi, op.torque_nm * knm)],
+                2,
+            )
+            .width(0),
+            Line::new(
+                format!(
+                    "required per motor ({:.0} psi, {:.2} kN·m)",
+                    req.differential_pressure_psi,
+                    req.torque_nm * knm
+                ),
+                vec![(req.differential_pressure_psi, req.torque_nm * knm)],
+                1,
+            )
+            .width(0),
+        ],
+        // the operating point sits on the operational limit; the maximum is the line
+        vlines: vec![(
+            m.maximum_pressure_psi,
+            format!("maximum {:.0} psi", m.maximum_pressure_psi),
+        )],
+        hlines: vec![(
+            m.maximum_torque_nm * knm,
+            format!(" maximum torque {:.2} kN·m", m.maximum_torque_nm * knm),
+        )],
+        y_from_zero: true,
+        y_max: None,
+    };
+    let omega_rpm = 60.0 / (2.0 * std::f64::consts::PI);
+    let top_rpm = 1.3 * req.rpm.max(op.rpm);
+    let power_curve: Vec<(f64, f64)> = (1..=40)
+        .map(|k| m.maximum_torque_nm * k as f64 / 40.0)
+        .map(|t| (t * knm, m.operational_power_kw * 1e3 / t * omega_rpm))
+        .filter(|p| p.1 <= top_rpm)
+        .collect();
+    let speed = Plot {
+        x_label: "Motor torque [kN·m]".into(),
+        y_label: "Motor speed [rpm]".into(),
+        lines: vec![
+            Line::new(
+                format!("speed at {:.0} gpm", op.flow_gpm),
+                m.curve.iter().map(|p| (p.torque_nm * knm, p.rpm)).collect(),
+                0,
+            ),
+            Line::new(
+                format!("rated power {:.0} kW (n = P/T)", m.operational_power_kw),
+                power_curve,
+                6,
+            )
+            .dashed()
+            .width(1),
+            Line::new(
+                format!("operating point ({:.1} rpm)", op.rpm),
+                vec![(op.torque_nm * knm, op.rpm)],
+                2,
+            )
+            .width(0),
+            Line::new(
+                format!("required per motor ({:.1} rpm)", req.rpm),
+                vec![(req.torque_nm * knm, req.rpm)],
+                1,
+            )
+            .width(0),
+        ],
+        vlines: vec![(
+            m.maximum_torque_nm * knm,
+            format!("maximum {:.2} kN·m", m.maximum_torque_nm * knm),
+        )],
+        hlines: vec![],
+        y_from_zero: true,
+        y_max: Some(top_rpm),
+    };
+    let stack = format!(
+        "{} x {} ({}, gear {:.2}:1)",
+        m.motors, m.motor, m.arrangement, m.gear_ratio
+    );
+    Ok(vec![
+        chart_at(
+            "pdm_motor_torque",
+            "PDM motor: torque vs differential pressure",
+            &format!("One motor of the sized stack, {stack}: torque proportional to differential pressure through the catalogue's operational point, with the maximum limits, the operating point the concept model chose (the operational limit) and one motor's share of the string's requirement (section 7.1.1, appendix E)."),
+            torque,
+            SeriesLabelPosition::LowerRight,
+        )?,
+        chart_at(
+            "pdm_motor_speed",
+            "PDM motor: speed vs torque at the chosen flow",
+            &format!("One motor of {stack} at {:.0} gpm ({:.2} rev/gal, range {:.0}-{:.0} gpm): speed, the rated power as n = P/T, the operating point and the speed one motor would need (section 7.1.1).", op.flow_gpm, m.speed_per_flow_rev_per_gal, m.flow_min_gpm, m.flow_max_gpm),
+            speed,
+            SeriesLabelPosition::LowerLeft,
+        )?,
+    ])
+}
+
+/// Weight stability (`scoring.stability`): per criterion the normalised-weight range over
+/// which the recommendation stays, the current weight marked.
+fn weight_stability(sc: &serde_json::Value) -> Result<Option<Chart>, String> {
+    let Some(rows) = sc["stability"].as_array().filter(|r| !r.is_empty()) else {
+        return Ok(None);
+    };
+    let mut bars = Bars {
+        x_label: "Normalised criterion weight [-]".into(),
+        x_range: (0.0, 1.0),
+        mark_label: "current weight".into(),
+        ..Bars::default()
+    };
+    for (i, row) in rows.iter().enumerate() {
+        bars.categories
+            .push(row["criterion"].as_str().unwrap_or("?").to_string());
+        let lo = row["lower_weight"].as_f64().unwrap_or(0.0);
+        let hi = row["upper_weight"].as_f64().unwrap_or(1.0);
+        bars.segments.push((i, lo, hi, 0));
+        if let Some(w) = row["weight"].as_f64() {
+            bars.marks.push((i, w));
+        }
+    }
+    let winner = sc["recommendation"].as_str().unwrap_or("the winner");
+    bars.legend.push((format!("{winner} stays first"), 0));
+    bars_chart(
+        "weight_stability",
+        "Weight stability",
+        &format!("For each criterion, the range of its normalised weight (the others keeping their ratios) over which {winner} stays the recommendation; the black tick is the current weight (section 7.4)."),
+        bars,
+    )
+    .map(Some)
+}
+
+/// Monte-Carlo rank probabilities (`scoring.rank_probabilities[concept][rank]`) as stacked bars.
+fn rank_probabilities(sc: &serde_json::Value) -> Result<Option<Chart>, String> {
+    let (Some(p), Some(concepts)) = (
+        sc["rank_probabilities"]
+            .as_array()
+            .filter(|p| !p.is_empty()),
+        sc["concepts"].as_array(),
+    ) else {
+        return Ok(None);
+    };
+    let mut bars = Bars {
+        x_label: "Share of the Monte-Carlo weight draws [%]".into(),
+        x_range: (0.0, 100.0),
+        ..Bars::default()
+    };
+    let ranks = p
+        .iter()
+        .filter_map(|r| r.as_array())
+        .map(|r| r.len())
+        .max()
+        .unwrap_or(0);
+    for (i, (row, name)) in p.iter().zip(concepts).enumerate() {
+        bars.categories
+            .push(name.as_str().unwrap_or("?").to_string());
+        let mut from = 0.0;
+        for (k, x) in row.as_array().into_iter().flatten().enumerate() {
+            let share = x.as_f64().unwrap_or(0.0) * 100.0;
+            bars.segments.push((i, from, from + share, k));
+            from += share;
+        }
+    }
+    for k in 0..ranks {
+        bars.legend.push((format!("rank {}", k + 1), k));
+    }
+    let samples = sc["monte_carlo"]["samples"].as_u64().unwrap_or(0);
+    bars_chart(
+        "rank_probabilities",
+        "Rank probabilities",
+        &format!("Share of {samples} Monte-Carlo weight draws in which each concept ranks 1st, 2nd, 3rd (stacked; the same numbers as the table)."),
+        bars,
+    )
+    .map(Some)
+}
+
+/// Thesis Table 9 beside this model and eq. 6.61, mode by mode.
+fn table9(t: &crate::study::Table9) -> Result<Chart, String> {
+    let mut lengths: Vec<f64> = t.rows.iter().map(|r| r.length_ft).collect();
+    lengths.dedup();
+    let mut lines = Vec::new();
+    for (k, &l) in lengths.iter().enumerate() {
+        let rows: Vec<&crate::study::table9::Table9Row> =
+            t.rows.iter().filter(|r| r.length_ft == l).collect();
+        lines.push(
+            Line::new(
+                format!("{l:.0} ft: this model"),
+                rows.iter()
+                    .filter_map(|r| Some((r.mode as f64, r.ours_rpm?)))
+                    .collect(),
+                k,
+            )
+            .markers(),
+        );
+        lines.push(
+            Line::new(
+                format!("{l:.0} ft: thesis Table 9"),
+                rows.iter().map(|r| (r.mode as f64, r.thesis_rpm)).collect(),
+                3 + k,
+            )
+            .width(0),
+        );
+        lines.push(
+            Line::new(
+                if k == 0 { "analytic (eq. 6.61)" } else { "" },
+                rows.iter()
+                    .filter_map(|r| Some((r.mode as f64, r.analytic_rpm?)))
+                    .collect(),
+                6,
+            )
+            .dashed()
+            .width(1),
+        );
+    }
+    chart_at(
+        "table9",
+        "Table 9 reproduced",
+        "The first five torsional modes as top-drive speed for 22,000 and 30,000 ft (f_e = 0.25): the thesis's Table 9 (points), this model (line) and eq. 6.61 (dashed), with the thesis's Table 8 G and c.",
+        Plot {
+            x_label: "Mode [-]".into(),
+            y_label: "Speed [rpm]".into(),
+            lines,
+            vlines: vec![],
+            hlines: vec![],
+            y_from_zero: true,
+            y_max: None,
+        },
+        SeriesLabelPosition::UpperLeft,
+    )
 }
 
 /// The PDM stack's output envelope (its torque at stall-free flow, its speed, its power

@@ -1,0 +1,116 @@
+//! The PDM tool's catalogue motor as curves (thesis section 7.1.1, appendix E): torque vs
+//! differential pressure and speed vs torque at the flow the concept model chose, with the
+//! operating point and what one motor would have to give for the string's requirement.
+
+use serde::{Deserialize, Serialize};
+
+use crate::concepts::catalog::Motor;
+use crate::concepts::pdm_tool::{motor_speed, motor_torque, Sizing};
+use crate::units::{M3_PER_GAL, PA_PER_PSI};
+
+const RPM: f64 = 2.0 * std::f64::consts::PI / 60.0;
+const GPM: f64 = M3_PER_GAL / 60.0;
+
+/// One motor at one differential pressure and flow.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub struct MotorPoint {
+    pub differential_pressure_psi: f64,
+    pub torque_nm: f64,
+    pub rpm: f64,
+    /// torque × speed [kW]
+    pub power_kw: f64,
+    /// flow through the motor [gpm]
+    pub flow_gpm: f64,
+}
+
+/// The catalogue motor of the sized PDM stack, as one motor's curves.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct MotorCurves {
+    pub motor: String,
+    pub source: String,
+    pub motors: u32,
+    pub arrangement: String,
+    pub gear_ratio: f64,
+    pub gear_efficiency: f64,
+    pub flow_min_gpm: f64,
+    pub flow_max_gpm: f64,
+    /// no-load speed per flow [rev/gal]
+    pub speed_per_flow_rev_per_gal: f64,
+    pub speed_droop: f64,
+    pub no_load_pressure_drop_psi: f64,
+    /// continuous limit
+    pub operational_pressure_psi: f64,
+    pub operational_torque_nm: f64,
+    pub operational_power_kw: f64,
+    /// short-time limit
+    pub maximum_pressure_psi: f64,
+    pub maximum_torque_nm: f64,
+    /// the operating point of the concept model: operational Δp at the chosen flow
+    pub operating: MotorPoint,
+    /// what one motor must give for the string's requirement (torque ÷ (N·i·η), speed × i)
+    pub required: MotorPoint,
+    /// 0 … maximum Δp at the chosen flow, 21 points: T = T_op·Δp/Δp_op,
+    /// n = k·Q·(1 − droop·Δp/Δp_op)
+    pub curve: Vec<MotorPoint>,
+}
+
+fn point(motor: &Motor, flow: f64, dp: f64) -> MotorPoint {
+    let torque = motor_torque(motor, dp);
+    let speed = motor_speed(motor, flow, dp);
+    MotorPoint {
+        differential_pressure_psi: dp / PA_PER_PSI,
+        torque_nm: torque,
+        rpm: speed / RPM,
+        power_kw: torque * speed / 1e3,
+        flow_gpm: flow / GPM,
+    }
+}
+
+/// Curves of `motor` at the flow per motor of `sizing` (the concept layer's result).
+pub fn curves(motor: &Motor, sizing: &Sizing) -> MotorCurves {
+    let flow = sizing.motor_flow_gpm * GPM;
+    let n = sizing.motors.max(1) as f64;
+    let stage = sizing.gear_ratio * sizing.gear_efficiency;
+    let curve = (0..=20)
+        .map(|k| point(motor, flow, motor.maximum_pressure * k as f64 / 20.0))
+        .collect();
+    // one motor's share of the requirement: T_req / (N·i·η) at n_req·i
+    let required_torque = sizing.required_torque_nm / (n * stage);
+    let required_dp = required_torque / motor.operational_torque * motor.operational_pressure;
+    let required_speed = sizing.required_rpm * RPM * sizing.gear_ratio;
+    let per_flow_speed =
+        motor.speed_per_flow * (1.0 - motor.speed_droop * required_dp / motor.operational_pressure);
+    let required_flow = if per_flow_speed > 0.0 {
+        required_speed / per_flow_speed
+    } else {
+        f64::INFINITY
+    };
+    MotorCurves {
+        motor: motor.name.clone(),
+        source: motor.source.clone(),
+        motors: sizing.motors,
+        arrangement: sizing.arrangement.as_str().to_string(),
+        gear_ratio: sizing.gear_ratio,
+        gear_efficiency: sizing.gear_efficiency,
+        flow_min_gpm: motor.flow_min / GPM,
+        flow_max_gpm: motor.flow_max / GPM,
+        speed_per_flow_rev_per_gal: motor.speed_per_flow / (2.0 * std::f64::consts::PI)
+            * M3_PER_GAL,
+        speed_droop: motor.speed_droop,
+        no_load_pressure_drop_psi: motor.no_load_pressure_drop / PA_PER_PSI,
+        operational_pressure_psi: motor.operational_pressure / PA_PER_PSI,
+        operational_torque_nm: motor.operational_torque,
+        operational_power_kw: motor.operational_power / 1e3,
+        maximum_pressure_psi: motor.maximum_pressure / PA_PER_PSI,
+        maximum_torque_nm: motor.maximum_torque,
+        operating: point(motor, flow, motor.operational_pressure),
+        required: MotorPoint {
+            differential_pressure_psi: required_dp / PA_PER_PSI,
+            torque_nm: required_torque,
+            rpm: required_speed / RPM,
+            power_kw: required_torque * required_speed / 1e3,
+            flow_gpm: required_flow / GPM,
+        },
+        curve,
+    }
+}
