@@ -309,22 +309,29 @@ fn findings(s: &RpmSweep, m: &MechanicsResult) -> Vec<String> {
     }
     match s.quasi_static_min_rpm_t2 {
         Some(q2) => {
-            let above: Vec<String> = s
+            let against: Vec<String> = s
                 .patterns
                 .iter()
                 .filter_map(|p| {
                     let low = p.simulated_min_rpm?;
-                    Some(format!(
-                        "{} for {}",
-                        if q2 >= low { "above" } else { "below" },
-                        p.pattern
-                    ))
+                    let side = if q2 + res < low {
+                        "below"
+                    } else if q2 > low + res {
+                        "above"
+                    } else {
+                        "within the resolution of"
+                    };
+                    Some(format!("{side} the {low:.0} rpm from which {} stops slipping", p.pattern))
                 })
                 .collect();
             out.push(format!(
-                "Over a crest (T2 = {:.2} s) eq. 5.30 asks for {q2:.0} rpm, {} the simulated threshold.",
+                "Over a crest (T2 = {:.2} s) eq. 5.30 asks for {q2:.0} rpm: {}.",
                 m.t2_s.unwrap_or(f64::NAN),
-                if above.is_empty() { "with no simulated threshold to set against".to_string() } else { above.join(", ") }
+                if against.is_empty() {
+                    "no simulated threshold to set it against".to_string()
+                } else {
+                    against.join("; ")
+                }
             ));
         }
         None if m.window_regime == WindowRegime::T2Unbounded => out.push(format!(
