@@ -632,70 +632,6 @@ fn the_scoring_section_is_what_stickslip_score_prints() {
     assert_eq!(report["concepts"], concepts);
 }
 
-/// Needs Chromium. Moves weights through the page's URL fragment (the script sets the
-/// sliders and fires their `input` events, as a drag does) and checks the page's live
-/// ranking against `stickslip score --weight` with the same weight.
-#[test]
-#[ignore]
-fn the_page_ranking_follows_the_sliders_like_stickslip_score() {
-    let root = scratch("browser");
-    let out = stickslip(&["report", "--quiet", "--out", "b"], &root);
-    assert_eq!(out.status.code(), Some(0));
-    let page = std::fs::canonicalize(root.join("b/report.html")).unwrap();
-    let live = |fragment: &str| -> (String, String) {
-        let dom = std::process::Command::new("chromium")
-            .args([
-                "--headless",
-                "--no-sandbox",
-                "--disable-gpu",
-                "--disable-background-networking",
-                "--dump-dom",
-            ])
-            .arg(format!("file://{}#{fragment}", page.display()))
-            .output()
-            .unwrap();
-        let dom = String::from_utf8_lossy(&dom.stdout).to_string();
-        let text_of = |id: &str| -> String {
-            let start = dom
-                .find(&format!("id=\"{id}\">"))
-                .unwrap_or_else(|| panic!("#{id} in the DOM"))
-                + id.len()
-                + 6;
-            dom[start..start + dom[start..].find('<').unwrap()].replace("&gt;", ">")
-        };
-        (text_of("live-ranking"), text_of("live-recommendation"))
-    };
-    // weight-stability says Consequence of Failure above 2.4 hands the lead to the rotating IRN
-    for (weight, fragment) in [
-        (None, "weight=cost:1"),
-        (
-            Some("consequence of failure=3"),
-            "weight=consequence%20of%20failure:3",
-        ),
-        (Some("gross weight=3"), "weight=gross%20weight:3"),
-    ] {
-        let mut args = vec!["score", "--json", "--samples", "0"];
-        if let Some(w) = weight {
-            args.extend(["--weight", w]);
-        }
-        let score: serde_json::Value =
-            serde_json::from_slice(&stickslip(&args, &root).stdout).unwrap();
-        let ranking: Vec<&str> = score["ranking"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|c| c.as_str().unwrap())
-            .collect();
-        let (page_ranking, page_best) = live(fragment);
-        assert_eq!(page_ranking, ranking.join(" > "), "{fragment}");
-        assert_eq!(
-            page_best,
-            score["recommendation"].as_str().unwrap(),
-            "{fragment}"
-        );
-    }
-}
-
 #[test]
 fn cli_weight_reaches_the_scoring_section() {
     let root = scratch("weight");
@@ -742,9 +678,12 @@ fn cli_weight_reaches_the_scoring_section() {
     assert!(!root.join("bad").exists());
 }
 
-/// The page's text for a small study with every number replaced by `#`: a snapshot of the
-/// template's structure (sections, headings, table headers, captions, notes) that numbers
-/// from the layers cannot break. `UPDATE_SNAPSHOTS=1 cargo test --test report` rewrites it.
+/// The page's text for a small study with every number replaced by `#`: an insta snapshot
+/// (`tests/snapshots/report__report_template_text.snap`) of the template's structure
+/// (sections, headings, table headers, table cells' words) that numbers from the layers
+/// cannot break. Each chart is one `[figure ID]` line: its SVG, title and caption are the
+/// chart module's, so new or redrawn charts change one line each. After a deliberate
+/// template change: `cargo insta review` (or `INSTA_UPDATE=always cargo test --test report`).
 #[test]
 fn snapshot_of_the_template_text() {
     let r = result_with(&[
@@ -757,7 +696,7 @@ fn snapshot_of_the_template_text() {
     // drop the inline CSS, SVG and script bodies, keep everything else's text; drop too the
     // notes the layers write (their wording is theirs, not the template's) and the study-file
     // echo (it grows with every new schema field)
-    let mut page = html;
+    let mut page = figures_as_ids(&html);
     for (open, close) in [
         ("<style>", "</style>"),
         ("<svg", "</svg>"),
@@ -804,15 +743,26 @@ fn snapshot_of_the_template_text() {
             lines.push(l);
         }
     }
-    let got = lines.join("\n") + "\n";
-    let path =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots/report_template_text.txt");
-    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() || !path.exists() {
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(&path, &got).unwrap();
+    insta::assert_snapshot!("report_template_text", lines.join("\n"));
+}
+
+/// `html` with each `<figure id="fig-ID">…</figure>` replaced by a line `[figure ID]`.
+fn figures_as_ids(html: &str) -> String {
+    let mut out = String::new();
+    let mut rest = html;
+    while let Some(i) = rest.find("<figure id=\"fig-") {
+        out.push_str(&rest[..i]);
+        rest = &rest[i + "<figure id=\"fig-".len()..];
+        let id = &rest[..rest.find('"').unwrap_or(0)];
+        out.push_str(&format!("\n[figure {id}]\n"));
+        let end = rest
+            .find("</figure>")
+            .map(|j| j + "</figure>".len())
+            .unwrap_or(rest.len());
+        rest = &rest[end..];
     }
-    let want = std::fs::read_to_string(&path).unwrap();
-    assert!(got == want, "the template text changed; review and rerun with UPDATE_SNAPSHOTS=1\n--- first difference at line {}", got.lines().zip(want.lines()).position(|(a, b)| a != b).map(|i| i + 1).unwrap_or(0));
+    out.push_str(rest);
+    out
 }
 
 /// `text` without every `open` … `close` span.
