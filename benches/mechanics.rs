@@ -63,8 +63,17 @@ fn full_mechanics(bencher: divan::Bencher) {
     bencher.bench(|| mechanics::analyse(divan::black_box(&s)).unwrap());
 }
 
+/// The product's sweep (`stickslip sweep lengths`): 8,000–22,000 ft, the lengths in
+/// parallel.
 #[divan::bench]
 fn appendix_k_length_sweep(bencher: divan::Bencher) {
+    let s = base();
+    bencher.bench(|| mechanics::sweep_lengths(divan::black_box(&s)).unwrap());
+}
+
+/// The same eight lengths one after another on one thread, for the per-length cost.
+#[divan::bench]
+fn appendix_k_length_sweep_one_thread(bencher: divan::Bencher) {
     let s = base();
     let lengths: Vec<f64> = (4..=11).map(|k| 2000.0 * k as f64 * 0.3048).collect();
     bencher.bench(|| {

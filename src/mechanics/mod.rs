@@ -446,9 +446,12 @@ fn lengths_of(study: &Study) -> Vec<f64> {
 }
 
 /// Sweep over string length (section 5.3.2: vertical and build fixed, tangent varies).
+/// The lengths are independent studies, evaluated in parallel (rayon); the rows keep the
+/// order of the lengths.
 pub fn sweep_lengths(study: &Study) -> Result<Vec<LengthRow>, String> {
+    use rayon::prelude::*;
     lengths_of(study)
-        .into_iter()
+        .into_par_iter()
         .map(|l| Ok(length_row(&analyse(&study.with_total_depth(l)?)?)))
         .collect()
 }
@@ -470,8 +473,9 @@ pub fn sweep_waves(study: &Study) -> Result<Vec<WaveSweep>, String> {
     } else {
         study.sweep_waves.clone()
     };
+    use rayon::prelude::*;
     waves
-        .into_iter()
+        .into_par_iter()
         .map(|w| {
             let s = study.with_wave(w);
             Ok(WaveSweep {
