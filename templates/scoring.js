@@ -2,7 +2,8 @@
 // scoring::score for the weighted-sum method: weights normalised to sum 1, score of a
 // concept = sum of w_i * s_ij, ranking best first with ties (relative 1e-12) keeping the
 // file order and sharing the better rank. A URL fragment #weight=NAME:W,NAME:W moves the
-// sliders on load (used by the browser test; names as in the table, case-insensitive).
+// sliders on load (a link that shares weights; names as in the table, case-insensitive,
+// or their start).
 (function () {
   var data = JSON.parse(document.getElementById("scoring-data").textContent);
   var sliders = Array.prototype.slice.call(document.querySelectorAll("input.weight"));

@@ -388,6 +388,13 @@ fn assert_shown(shown: &str, value: f64, what: &str) {
 
 /// The page against `stickslip score` to the decimals the page shows (3).
 fn assert_page_is_score(page: &Page, score: &Value, what: &str) {
+    println!(
+        "{what}: page shows scores {}, ranks {}, {}; recommendation {}",
+        page.scores.join(" "),
+        page.ranks.join(" "),
+        page.ranking,
+        page.recommendation
+    );
     let criteria = score["criteria"].as_array().unwrap();
     for (i, c) in criteria.iter().enumerate() {
         assert_eq!(page.weights[i].0, c["name"].as_str().unwrap(), "{what}");
