@@ -937,18 +937,18 @@ fn the_rpm_sweep_sets_the_simulator_against_eq_5_30() {
     let html = default_html();
     for id in ["rpm_sweep_slips", "rpm_sweep_velocity"] {
         assert!(
-            in_section(&html, id, "concepts"),
+            in_section(html, id, "concepts"),
             "{id} in the concepts section"
         );
         // eq. 5.30's T1 speed for the base case: 141.0 rpm (exact windows; the thesis's grid
         // gives 139.6), drawn as a vertical line
         assert!(
-            chart_svg(&html, id).contains("eq. 5.30, T1: 141 rpm"),
+            chart_svg(html, id).contains("eq. 5.30, T1: 141 rpm"),
             "{id}: T1 line"
         );
     }
-    assert!(chart_svg(&html, "rpm_sweep_slips").contains("Axial slips per heave cycle [-]"));
-    assert!(chart_svg(&html, "rpm_sweep_velocity").contains("Largest BHA axial speed [m/s]"));
+    assert!(chart_svg(html, "rpm_sweep_slips").contains("Axial slips per heave cycle [-]"));
+    assert!(chart_svg(html, "rpm_sweep_velocity").contains("Largest BHA axial speed [m/s]"));
     assert_eq!(sw.quasi_static_min_rpm_t1, r.mechanics.min_rpm_t1);
     assert!((sw.quasi_static_min_rpm_t1.unwrap() - 141.03).abs() < 0.05);
     assert_eq!(
@@ -1065,14 +1065,14 @@ fn the_pdm_motor_curves_mark_the_operating_point() {
     }
     let html = default_html();
     for id in ["pdm_motor_torque", "pdm_motor_speed"] {
-        assert!(in_section(&html, id, "concepts"), "{id}");
+        assert!(in_section(html, id, "concepts"), "{id}");
     }
-    let torque = chart_svg(&html, "pdm_motor_torque");
+    let torque = chart_svg(html, "pdm_motor_torque");
     assert!(torque.contains("Differential pressure across one motor [psi]"));
     assert!(torque.contains("operating point = operational limit (545 psi, 5.40 kN·m)"));
     assert!(torque.contains("required per motor (453 psi, 4.49 kN·m)"));
     assert!(torque.contains("maximum 725 psi"));
-    let speed = chart_svg(&html, "pdm_motor_speed");
+    let speed = chart_svg(html, "pdm_motor_speed");
     assert!(speed.contains("Motor speed [rpm]"));
     assert!(
         speed.contains("operating point (85.0 rpm)")
@@ -1098,8 +1098,8 @@ fn the_weight_stability_bars_match_a_hand_calculation() {
         .unwrap();
     assert!((cof["upper_weight"].as_f64().unwrap() - 2.4 / 15.4).abs() < 1e-9);
     let html = default_html();
-    assert!(in_section(&html, "weight_stability", "scoring"));
-    let svg = chart_svg(&html, "weight_stability");
+    assert!(in_section(html, "weight_stability", "scoring"));
+    let svg = chart_svg(html, "weight_stability");
     assert!(svg.contains("Normalised criterion weight [-]"));
     assert!(svg.contains("Swivel sub stays first") && svg.contains("current weight"));
     for row in rows {
@@ -1189,8 +1189,8 @@ fn the_rank_probability_bars_are_the_monte_carlo_shares() {
         }
     }
     let html = default_html();
-    assert!(in_section(&html, "rank_probabilities", "scoring"));
-    let svg = chart_svg(&html, "rank_probabilities");
+    assert!(in_section(html, "rank_probabilities", "scoring"));
+    let svg = chart_svg(html, "rank_probabilities");
     assert!(svg.contains("Share of the Monte-Carlo weight draws [%]"));
     assert!(svg.contains("rank 1") && svg.contains("rank 3"));
     // stacked bars: each concept's three segments fill the axis; rank-1 segment lengths in
@@ -1240,13 +1240,13 @@ fn table_9_is_beside_fig_30_with_the_thesis_values() {
         "{mode5_30}"
     );
     let html = default_html();
-    assert!(in_section(&html, "table9", "vibration"));
+    assert!(in_section(html, "table9", "vibration"));
     // next to Fig. 30
     let fig30 = html.find("<figure id=\"fig-modes_length\">").unwrap();
     let fig = html.find("<figure id=\"fig-table9\">").unwrap();
     let table = html.find("<table id=\"table9\">").unwrap();
     assert!(fig30 < fig && fig < table);
-    let svg = chart_svg(&html, "table9");
+    let svg = chart_svg(html, "table9");
     assert!(svg.contains("22000 ft: thesis Table 9") && svg.contains("analytic (eq. 6.61)"));
     let first = &t.rows[0];
     assert!(html.contains(&format!(
