@@ -9,8 +9,8 @@
 //!   elements of the time-domain check and the largest BHA speed is within 0.2 % of it
 //!   (measured with continuous rotation at 20–220 rpm), at about 1/20 of the cost;
 //! * three heave periods per case (the first one is start-up and not counted), as the check;
-//! * speeds every [`RPM_STEP`] rpm from 0 to at least [`MIN_TOP_RPM`], plus the exact eq. 5.30
-//!   speeds, then the speed at which slipping stops is bisected down to [`RESOLUTION_RPM`].
+//! * speeds every [`RPM_STEP`] rpm from 0 to at least [`MIN_TOP_RPM`] (1.25 × the eq. 5.30
+//!   speeds, at most [`MAX_TOP_RPM`]), plus the exact eq. 5.30 speeds, then the speed at which slipping stops is bisected down to [`RESOLUTION_RPM`].
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -26,6 +26,8 @@ pub const SWEEP_ELEMENT_LENGTH: f64 = 60.0;
 pub const RPM_STEP: f64 = 20.0;
 /// The sweep runs to at least this speed, and to 1.25 × the eq. 5.30 speeds [rpm].
 pub const MIN_TOP_RPM: f64 = 240.0;
+/// The sweep never runs above this speed [rpm].
+pub const MAX_TOP_RPM: f64 = 400.0;
 /// The speed at which the simulated BHA stops slipping is bisected to this width [rpm].
 pub const RESOLUTION_RPM: f64 = 5.0;
 /// Simulated heave periods per case.
@@ -112,7 +114,8 @@ pub fn rpm_sweep(study: &Study, m: &MechanicsResult, stop_s: f64) -> Result<RpmS
         .flatten()
         .map(|q| 1.25 * q)
         .fold(MIN_TOP_RPM, f64::max);
-    let max_rpm = (top / RPM_STEP).ceil() * RPM_STEP;
+    // capped, so a short string's high eq. 5.30 speed cannot make the sweep expensive
+    let max_rpm = ((top / RPM_STEP).ceil() * RPM_STEP).min(MAX_TOP_RPM);
     let patterns: [(String, Vec<String>, Option<f64>); 2] = [
         (
             "continuous rotation".into(),
@@ -160,7 +163,12 @@ pub fn rpm_sweep(study: &Study, m: &MechanicsResult, stop_s: f64) -> Result<RpmS
         .map(|k| k as f64 * RPM_STEP)
         .take_while(|r| *r <= max_rpm + 1e-9)
         .collect();
-    ladder.extend([q1, q2].into_iter().flatten().filter(|q| *q > 0.0));
+    ladder.extend(
+        [q1, q2]
+            .into_iter()
+            .flatten()
+            .filter(|q| *q > 0.0 && *q <= max_rpm),
+    );
     let mut jobs: Vec<(Option<usize>, f64)> = vec![(None, 0.0)];
     for k in 0..patterns.len() {
         jobs.extend(ladder.iter().map(|&r| (Some(k), r)));
