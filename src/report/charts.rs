@@ -1351,6 +1351,24 @@ mod tests {
     }
 
     #[test]
+    fn bars_escape_their_names_and_survive_no_rows() {
+        let bars = Bars {
+            x_label: "share [%]".into(),
+            categories: vec!["<b>tool</b>".into(), "other".into()],
+            segments: vec![(0, 0.0, 40.0, 0), (0, 40.0, 100.0, 1), (1, 0.0, 100.0, 0)],
+            legend: vec![("rank 1".into(), 0), ("rank 2".into(), 1)],
+            marks: vec![(1, 50.0)],
+            mark_label: "now".into(),
+            x_range: (0.0, 100.0),
+        };
+        let svg = bars.svg().unwrap();
+        assert!(svg.starts_with("<svg"));
+        assert!(!svg.contains("<b>") && svg.contains("&lt;b&gt;tool&lt;/b&gt;"));
+        assert!(svg.contains("rank 2") && svg.contains("now"));
+        assert!(Bars::default().svg().unwrap().starts_with("<svg"));
+    }
+
+    #[test]
     fn a_plot_escapes_its_labels() {
         let plot = Plot {
             x_label: "x <b>".into(),

@@ -351,3 +351,37 @@ fn findings(s: &RpmSweep, m: &MechanicsResult) -> Vec<String> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rows(slips: &[(f64, usize)]) -> Vec<SweepRow> {
+        slips
+            .iter()
+            .map(|&(rpm, axial_slips)| SweepRow {
+                rpm,
+                axial_slips,
+                slips_per_cycle: axial_slips as f64 / 2.0,
+                max_bha_axial_velocity_m_s: 1.0,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_threshold_is_where_the_slip_free_tail_starts() {
+        // a slip-free speed below a slipping one does not count: the tail starts above 60
+        let p = rows(&[
+            (0.0, 4),
+            (20.0, 4),
+            (40.0, 0),
+            (60.0, 1),
+            (80.0, 0),
+            (100.0, 0),
+        ]);
+        assert_eq!(threshold(&p), (Some(60.0), Some(80.0)));
+        assert_eq!(threshold(&rows(&[(0.0, 0), (20.0, 0)])), (None, Some(0.0)));
+        assert_eq!(threshold(&rows(&[(0.0, 3), (20.0, 1)])), (Some(20.0), None));
+        assert_eq!(at(&p, 58.0).map(|r| r.rpm), Some(60.0));
+    }
+}
