@@ -4,10 +4,11 @@
 //!
 //! Resolution, chosen for cost (the whole report has a 1.5 s budget in release on 2 cores):
 //!
-//! * elements of [`SWEEP_ELEMENT_LENGTH`] (or the shortest section, or the study's own length
-//!   when that is coarser): for the base case the slips per cycle are identical to the 10 m
-//!   elements of the time-domain check and the largest BHA speed is within 0.2 % of it
-//!   (measured with continuous rotation at 20–220 rpm), at about 1/20 of the cost;
+//! * elements of [`SWEEP_ELEMENT_LENGTH`] or the shortest section if that is shorter (or the
+//!   study's own length when that is coarser): the shortest element sets the time step. For the
+//!   base case (the 91.44 m collars as one element, 60 elements, 16.3 ms) the slips per cycle
+//!   are those of the 10 m elements of the time-domain check and the largest BHA speed is within
+//!   0.2 % of it (measured with continuous rotation at 20–220 rpm), at about 1/40 of the cost;
 //! * three heave periods per case (the first one is start-up and not counted), as the check;
 //! * speeds every [`RPM_STEP`] rpm from 0 to at least [`MIN_TOP_RPM`] (1.25 × the eq. 5.30
 //!   speeds, at most [`MAX_TOP_RPM`]), plus the exact eq. 5.30 speeds, then the speed at which slipping stops is bisected down to [`RESOLUTION_RPM`].
@@ -21,7 +22,7 @@ use crate::mechanics::MechanicsResult;
 use crate::simulation::{self, Rotation, RunSpec, Sea, StopPhase};
 
 /// Element length of the sweep [m] (the time-domain check uses the study's, default 10 m).
-pub const SWEEP_ELEMENT_LENGTH: f64 = 60.0;
+pub const SWEEP_ELEMENT_LENGTH: f64 = 100.0;
 /// Coarse speed step [rpm].
 pub const RPM_STEP: f64 = 20.0;
 /// The sweep runs to at least this speed, and to 1.25 × the eq. 5.30 speeds [rpm].
