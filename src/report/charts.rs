@@ -34,6 +34,19 @@ pub struct Chart {
     pub svg: String,
 }
 
+/// The charts with their text set in `family` instead of the viewer's `sans-serif` (the PDF
+/// uses a face its typesetter embeds; the HTML keeps `sans-serif`).
+pub fn with_font_family(charts: &[Chart], family: &str) -> Vec<Chart> {
+    let attribute = format!("font-family=\"{family}\"");
+    charts
+        .iter()
+        .map(|c| Chart {
+            svg: c.svg.replace("font-family=\"sans-serif\"", &attribute),
+            ..c.clone()
+        })
+        .collect()
+}
+
 /// A curve of an XY chart.
 #[derive(Clone, Debug)]
 pub struct Line {
