@@ -19,9 +19,9 @@ pub struct ReportArgs {
     /// whole). Default: reports/<study file stem>, reports/thesis-base for the default.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Formats besides study.json and tables/*.csv, comma-separated. `pdf` prints the HTML
-    /// with a headless Chromium found on PATH (or $STICKSLIP_CHROMIUM). Default: html, plus
-    /// pdf when a Chromium is there (otherwise a note says how to get the PDF).
+    /// Formats besides study.json and tables/*.csv, comma-separated. `pdf` is typeset by the
+    /// embedded Typst (A4, contents with page numbers, equations). Default: html,pdf (html
+    /// only in a build without the `pdf` feature).
     #[arg(long, value_enum, value_delimiter = ',')]
     pub format: Option<Vec<Format>>,
     /// Set a criterion's relative weight for the scoring section (repeatable), as
@@ -61,14 +61,12 @@ pub fn run_report(a: &ReportArgs) -> Result<(), CliError> {
     let study = a.study.load()?;
     let formats: Vec<Format> = match &a.format {
         Some(f) => f.clone(),
-        None if report::pdf::find_browser().is_some() => vec![Format::Html, Format::Pdf],
-        None => {
-            if !a.quiet {
-                eprintln!("note: no Chromium on PATH, so no report.pdf (Debian: apt-get install chromium, or set STICKSLIP_CHROMIUM); writing the HTML report");
-            }
-            vec![Format::Html]
-        }
+        None if cfg!(feature = "pdf") => vec![Format::Html, Format::Pdf],
+        None => vec![Format::Html],
     };
+    if !cfg!(feature = "pdf") && formats.contains(&Format::Pdf) {
+        return Err(ReportError::User(report::pdf::NO_PDF.into()).into());
+    }
     let show_progress = !a.quiet && std::io::stderr().is_terminal();
     let total = (study::STAGES.len() + 2) as u64;
     let bar = if show_progress {

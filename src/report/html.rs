@@ -16,7 +16,7 @@ pub const SCORING_JS: &str = include_str!("../../templates/scoring.js");
 
 /// `value|u(unit, digits)`: an SI value shown in `unit` with `digits` decimals; null is
 /// "no limit" (an unbounded window or an absent requirement).
-fn unit_filter(value: Value, unit: &str, digits: usize) -> Result<String, Error> {
+pub(crate) fn unit_filter(value: Value, unit: &str, digits: usize) -> Result<String, Error> {
     if value.is_none() || value.is_undefined() {
         return Ok("no limit".to_string());
     }

@@ -1,5 +1,5 @@
-//! Renderers over the one [`StudyResult`]: HTML (inline SVG + CSS), `study.json`, CSV
-//! tables. Rendering happens in memory; [`write_report`] then writes every file into a
+//! Renderers over the one [`StudyResult`]: HTML (inline SVG + CSS), PDF (Typst, feature
+//! `pdf`), `study.json`, CSV tables. Rendering happens in memory; [`write_report`] then writes every file into a
 //! temporary directory beside the target and renames it into place, so a failed run never
 //! leaves a half-written report or touches the previous one.
 
@@ -52,14 +52,8 @@ pub fn render(result: &StudyResult, formats: &[Format]) -> Result<Rendered, Repo
         out.html_time = t.elapsed();
         if formats.contains(&Format::Pdf) {
             let t = Instant::now();
-            let scratch = std::env::temp_dir().join(format!(
-                "stickslip-pdf-{}-{}",
-                std::process::id(),
-                unique()
-            ));
-            let printed = pdf::render(&page, &scratch);
-            let _ = std::fs::remove_dir_all(&scratch);
-            out.files.push(("report.pdf".into(), printed?));
+            out.files
+                .push(("report.pdf".into(), pdf::render(result, &charts)?));
             out.pdf_time = t.elapsed();
         }
         if formats.contains(&Format::Html) {
