@@ -196,7 +196,7 @@ fn names_from_the_study_render_as_text() {
             || html.contains("<h1>&lt;script&gt;alert(1)&lt;/script&gt;</h1>"),
         "escaped title"
     );
-    // and in the PDF source, which is this same page; the JSON keeps the name as given
+    // the JSON keeps the name as given (the PDF: names_with_markup_render_as_text_in_the_pdf)
     assert_eq!(r.inputs.name, "<script>alert(1)</script>");
 }
 
@@ -376,18 +376,14 @@ fn the_output_path_must_be_a_report_directory() {
 
 // ---- the command line ----
 
-/// Run the binary. Unless the command asks for a PDF, it runs without a PATH, so it finds
-/// no Chromium whatever the machine has installed (the default report is then HTML only,
-/// as on a fresh machine).
+/// Run the binary with an empty PATH: the report needs no other program, the PDF included.
 fn stickslip(args: &[&str], cwd: &Path) -> std::process::Output {
-    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"));
-    c.args(args)
+    std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"))
+        .args(args)
         .current_dir(cwd)
-        .env_remove("STICKSLIP_CHROMIUM");
-    if !args.iter().any(|a| a.contains("pdf")) {
-        c.env("PATH", "");
-    }
-    c.output().unwrap()
+        .env("PATH", "")
+        .output()
+        .unwrap()
 }
 
 #[test]
@@ -406,31 +402,26 @@ fn cli_report_writes_the_default_report_quietly_when_piped() {
         String::from_utf8_lossy(&out.stdout).trim(),
         "reports/thesis-base"
     );
+    // the default formats are html and pdf
     for f in [
         "report.html",
+        "report.pdf",
         "study.json",
         "tables/table2_key_points.csv",
         "tables/length_sweep.csv",
     ] {
         assert!(dir.join(f).is_file(), "{f}");
     }
-    // no progress bar on a pipe: stderr has the note that there is no Chromium for the PDF
-    // and the one summary line
+    assert!(std::fs::read(dir.join("report.pdf"))
+        .unwrap()
+        .starts_with(b"%PDF-"));
+    // no progress bar on a pipe: stderr has the one summary line, with the PDF's time
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!dir.join("report.pdf").exists());
-    assert_eq!(stderr.lines().count(), 2, "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
     assert!(
-        stderr
-            .lines()
-            .next()
-            .is_some_and(|l| l.starts_with("note: no Chromium")),
-        "{stderr}"
-    );
-    assert!(
-        stderr
-            .lines()
-            .nth(1)
-            .is_some_and(|l| l.starts_with("wrote reports/thesis-base")),
+        stderr.starts_with(
+            "wrote reports/thesis-base (report.pdf, report.html, study.json, tables/)"
+        ) && stderr.contains(" ms, pdf "),
         "{stderr}"
     );
     assert!(
@@ -520,95 +511,211 @@ fn cli_bad_input_writes_nothing_and_exits_1() {
     assert!(!root.join("reports").exists());
 }
 
-#[test]
-#[ignore] // needs Chromium: .ci/run installs it
-fn default_report_includes_the_pdf_when_a_chromium_is_there() {
-    let root = scratch("default-pdf");
-    // the PATH as the machine has it: Chromium found, so the default is html + pdf
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_stickslip"))
-        .args(["report", "--quiet", "--out", "d"])
-        .current_dir(&root)
-        .env_remove("STICKSLIP_CHROMIUM")
-        .output()
+// ---- the PDF (Typst) ----
+
+#[cfg(feature = "pdf")]
+fn pdf_of(result: &StudyResult) -> Vec<u8> {
+    let r = report::render(result, &[Format::Pdf]).unwrap();
+    let (_, bytes) = r
+        .files
+        .into_iter()
+        .find(|(p, _)| p == Path::new("report.pdf"))
         .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let pdf = std::fs::read(root.join("d/report.pdf")).unwrap();
-    assert!(pdf.starts_with(b"%PDF"));
-    assert!(root.join("d/report.html").is_file());
+    bytes
 }
 
-/// Needs Chromium (the PDF printer) and poppler-utils' `pdftotext`; `.ci/run` installs both.
+#[cfg(feature = "pdf")]
+/// The text of every page of `pdf`, in page order (lopdf reads Typst's ToUnicode maps).
+fn pdf_pages(pdf: &[u8]) -> (lopdf::Document, Vec<String>) {
+    let doc = lopdf::Document::load_mem(pdf).expect("the PDF parses");
+    let pages = doc.get_pages();
+    let text = pages
+        .keys()
+        .map(|n| doc.extract_text(&[*n]).unwrap_or_default())
+        .collect();
+    (doc, text)
+}
+
+#[cfg(feature = "pdf")]
+/// Text without any whitespace, so that line breaks of the layout do not matter.
+fn squeezed(text: &str) -> String {
+    text.chars().filter(|c| !c.is_whitespace()).collect()
+}
+
+#[cfg(feature = "pdf")]
+fn number(object: &lopdf::Object) -> f64 {
+    match object {
+        lopdf::Object::Integer(i) => *i as f64,
+        lopdf::Object::Real(r) => *r as f64,
+        other => panic!("not a number: {other:?}"),
+    }
+}
+
+#[cfg(feature = "pdf")]
 #[test]
-#[ignore]
-fn pdf_has_a4_pages_and_the_numbers_of_the_report() {
-    let root = scratch("pdf");
-    let out = stickslip(
-        &["report", "--quiet", "--format", "html,pdf", "--out", "p"],
-        &root,
-    );
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let pdf = std::fs::read(root.join("p/report.pdf")).unwrap();
+fn the_pdf_is_a4_with_numbered_pages_contents_equations_and_embedded_fonts() {
+    let r = result_with(&[]);
+    let pdf = pdf_of(&r);
     assert!(pdf.starts_with(b"%PDF-"));
-    let pages = report::pdf::page_count(&pdf);
-    assert!((10..=30).contains(&pages), "{pages} pages");
-    // A4: 595 x 842 pt
-    let text = String::from_utf8_lossy(&pdf);
+    let (doc, pages) = pdf_pages(&pdf);
+    let count = pages.len();
+    assert!((10..=40).contains(&count), "{count} pages");
+    // A4 is 210 x 297 mm = 595.28 x 841.89 pt, on every page
+    for (n, id) in doc.get_pages() {
+        let page = doc.get_dictionary(id).unwrap();
+        let media = page.get(b"MediaBox").unwrap().as_array().unwrap();
+        let size: Vec<f64> = media.iter().map(number).collect();
+        assert!(
+            (size[2] - size[0] - 595.28).abs() < 1.0 && (size[3] - size[1] - 841.89).abs() < 1.0,
+            "page {n}: MediaBox {size:?}"
+        );
+    }
+    // "page N of M" on every page, M the page count
+    for (i, text) in pages.iter().enumerate() {
+        assert!(
+            squeezed(text).contains(&format!("page{}of{count}", i + 1)),
+            "footer of page {}: {text}",
+            i + 1
+        );
+    }
+    let all = pages.join("\n");
+    let flat = squeezed(&all);
+    // the recommendation (as study.json has it) and Table 2's surface hook load, 904.1 kN
+    // in the thesis, 904.2 here
     assert!(
-        text.contains("/MediaBox [0 0 594.95996 841.91998]"),
-        "A4 media box (210 x 297 mm)"
-    );
-    assert!(
-        text.contains("/FontFile2") || text.contains("/FontFile3"),
-        "fonts embedded"
-    );
-    let extracted = std::process::Command::new("pdftotext")
-        .args(["-layout", "p/report.pdf", "-"])
-        .current_dir(&root)
-        .output()
-        .unwrap();
-    let extracted = String::from_utf8_lossy(&extracted.stdout);
-    assert!(
-        extracted.contains("The trade study ranks Swivel sub first"),
+        flat.contains(&squeezed(&r.summary.recommendation)),
         "the recommendation"
     );
-    // Table 2: 904.1 kN at the surface (ours 904.2)
-    assert!(extracted.contains("904.2"), "Table 2's hook load");
     assert!(
-        extracted.contains(&format!("page 1 of {pages}")),
-        "numbered pages"
+        flat.contains("Surface0904.2203.322.416.6"),
+        "Table 2's surface row"
     );
-    // a name with markup stays text in the PDF too
-    let out = stickslip(
-        &[
-            "report",
-            "--quiet",
-            "--format",
-            "pdf",
-            "--out",
-            "e",
-            "--set",
-            "name=\"<b>x</b> & y\"",
-        ],
-        &root,
+    // the contents (page 1) list the sections with the page each starts on: the outline's
+    // entries carry page numbers that grow, the last (section 8) within the document, and
+    // section 8's heading is on exactly that page
+    let contents = squeezed(&pages[0]);
+    let sections = [
+        "1Summary",
+        "2Inputs",
+        "3Torque&drag",
+        "4Axialstick-slip",
+        "5Torsionalvibration",
+        "6Concepts",
+        "7Scoring",
+        "8Validationagainstthethesis",
+    ];
+    let mut previous = 0;
+    for name in sections {
+        let at = contents
+            .find(name)
+            .unwrap_or_else(|| panic!("{name} in the contents: {contents}"));
+        // the entry is followed by dot leaders and its page number
+        let after = contents[at + name.len()..].trim_start_matches(['.', ' ']);
+        let digits: String = after.chars().take_while(|c| c.is_ascii_digit()).collect();
+        let page: usize = digits
+            .parse()
+            .unwrap_or_else(|_| panic!("page number of {name}: {after:.40}"));
+        assert!(page > previous && page <= count, "{name} on page {page}");
+        assert!(
+            squeezed(&pages[page - 1]).contains(name),
+            "{name} starts on page {page}"
+        );
+        previous = page;
+    }
+    // equations typeset in Typst math: eq. 5.17's fraction x_crit = ... = 1.842 m is laid
+    // out from math glyphs (italic x, the summation sign), not written as plain text
+    let eq = all
+        .lines()
+        .position(|l| l.contains("(eq. 5.17)"))
+        .expect("eq. 5.17 is numbered");
+    let around: String = all.lines().skip(eq.saturating_sub(6)).take(12).collect();
+    assert!(around.contains('\u{1D465}'), "math italic x: {around}"); // 𝑥
+    assert!(around.contains('∑') && around.contains("1.842"), "{around}");
+    assert!(!flat.contains("x_crit="), "no plain-text formula");
+    // every font is embedded: each font descriptor carries its font program
+    let mut descriptors = 0;
+    for object in doc.objects.values() {
+        let Ok(dict) = object.as_dict() else { continue };
+        if dict.get(b"Type").and_then(|t| t.as_name()).ok() == Some(b"FontDescriptor") {
+            descriptors += 1;
+            assert!(
+                [&b"FontFile"[..], b"FontFile2", b"FontFile3"]
+                    .iter()
+                    .any(|k| dict.has(k)),
+                "font not embedded: {dict:?}"
+            );
+        }
+        if dict.get(b"Type").and_then(|t| t.as_name()).ok() == Some(b"Font") {
+            let subtype = dict.get(b"Subtype").and_then(|t| t.as_name()).unwrap();
+            assert!(
+                subtype == b"Type0" || subtype == b"Type3" || dict.has(b"FontDescriptor"),
+                "a font without a descriptor: {dict:?}"
+            );
+        }
+    }
+    assert!(
+        descriptors >= 3,
+        "text, math and chart fonts: {descriptors}"
     );
-    assert_eq!(out.status.code(), Some(0));
-    let extracted = std::process::Command::new("pdftotext")
-        .args(["e/report.pdf", "-"])
-        .current_dir(&root)
-        .output()
-        .unwrap();
-    assert!(String::from_utf8_lossy(&extracted.stdout).contains("<b>x</b> & y"));
-    assert!(!root.join("e/report.html").exists(), "pdf only");
+}
+
+#[cfg(feature = "pdf")]
+/// The study's name and a criterion's name, full of HTML and Typst markup, come out of
+/// the PDF as the same characters.
+#[test]
+fn names_with_markup_render_as_text_in_the_pdf() {
+    let root = scratch("pdf-names");
+    let evil =
+        r"<script>alert(1)</script> #set page(width: 1cm) $x^2$ *b* _i_ @fig <l> `r` \ [a] = // c";
+    let criterion = "Cost #pagebreak() $y$ = // z";
+    let criteria = input::EMBEDDED_FILES
+        .iter()
+        .find(|(name, _)| name.ends_with("criteria.ron"))
+        .map(|(_, text)| text.to_string())
+        .unwrap()
+        .replacen("name: \"Cost\"", &format!("name: \"{criterion}\""), 1);
+    std::fs::write(root.join("criteria.ron"), criteria).unwrap();
+    let ron_string = |s: &str| s.replace('\\', "\\\\").replace('"', "\\\"");
+    let r = result_with(&[
+        &format!("name=\"{}\"", ron_string(evil)),
+        &format!(
+            "scoring=(criteria: \"{}\")",
+            ron_string(&root.join("criteria.ron").display().to_string())
+        ),
+    ]);
+    assert_eq!(r.inputs.name, evil);
+    let (doc, pages) = pdf_pages(&pdf_of(&r));
+    let flat = squeezed(&pages.join(""));
+    assert!(flat.contains(&squeezed(evil)), "the study name as text");
+    assert!(
+        flat.contains(&squeezed(criterion)),
+        "the criterion name as text"
+    );
+    // the markup did not act: `#set page(width: 1cm)` left every page A4
+    for (_, id) in doc.get_pages() {
+        let media = doc.get_dictionary(id).unwrap().get(b"MediaBox").unwrap();
+        assert!((number(&media.as_array().unwrap()[2]) - 595.28).abs() < 1.0);
+    }
+}
+
+#[cfg(feature = "pdf")]
+/// A Typst error is an internal error naming the message and the generated line.
+#[test]
+fn a_typst_error_is_an_internal_error_with_its_line() {
+    let source = report::pdf::Source {
+        markup: "= Title\nfine\n#no-such-function(1)\n".into(),
+        values: vec![],
+    };
+    match report::pdf::typeset(&source, "t", Default::default()) {
+        Err(report::ReportError::Internal(m)) => {
+            assert!(m.contains("unknown variable: no-such-function"), "{m}");
+            assert!(m.contains("line 3"), "{m}");
+        }
+        other => panic!(
+            "expected an internal error, got {:?}",
+            other.map(|b| b.len())
+        ),
+    }
 }
 
 #[test]
