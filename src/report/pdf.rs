@@ -17,7 +17,6 @@
 
 #[cfg(feature = "pdf")]
 use std::collections::BTreeMap;
-use std::fmt::Write;
 use std::sync::{Arc, Mutex};
 
 use minijinja::{Environment, Value};
