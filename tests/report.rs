@@ -596,7 +596,7 @@ fn pdf_pages(pdf: &[u8]) -> (lopdf::Document, Vec<String>) {
         let mut show = |bytes: &[u8], font: &[u8], text: &mut String| {
             let Some(map) = maps.get(font) else { return };
             for pair in bytes.chunks(2) {
-                let code = pair.iter().fold(0u32, |a, b| a << 8 | *b as u32);
+                let code = pair.iter().fold(0u32, |a, b| (a << 8) | u32::from(*b));
                 text.push_str(map.get(&code).map(String::as_str).unwrap_or(""));
             }
         };
@@ -727,7 +727,8 @@ fn the_pdf_is_a4_with_numbered_pages_contents_equations_and_embedded_fonts() {
     // out from math glyphs (italic x, the summation sign), not written as plain text
     let around = pages
         .iter()
-        .map(|p| squeezed(p))
+        .map(String::as_str)
+        .map(squeezed)
         .find(|p| p.contains("(eq.5.17)") && p.contains("(eq.5.21)"))
         .expect("eq. 5.17 is numbered");
     assert!(around.contains('\u{1D465}'), "math italic x: {around}"); // 𝑥
