@@ -593,7 +593,7 @@ fn pdf_pages(pdf: &[u8]) -> (lopdf::Document, Vec<String>) {
         let content = lopdf::content::Content::decode(&doc.get_page_content(id).unwrap()).unwrap();
         let mut text = String::new();
         let mut font: Vec<u8> = Vec::new();
-        let mut show = |bytes: &[u8], font: &[u8], text: &mut String| {
+        let show = |bytes: &[u8], font: &[u8], text: &mut String| {
             let Some(map) = maps.get(font) else { return };
             for pair in bytes.chunks(2) {
                 let code = pair.iter().fold(0u32, |a, b| (a << 8) | u32::from(*b));
@@ -693,8 +693,7 @@ fn the_pdf_is_a4_with_numbered_pages_contents_equations_and_embedded_fonts() {
         "8Validationagainstthethesis",
     ];
     let mut previous = 0;
-    let mut previous_section = 0;
-    for name in sections {
+    for (previous_section, name) in sections.into_iter().enumerate() {
         let at = contents
             .find(name)
             .unwrap_or_else(|| panic!("{name} in the contents: {contents}"));
@@ -712,7 +711,6 @@ fn the_pdf_is_a4_with_numbered_pages_contents_equations_and_embedded_fonts() {
             }
             _ => digits,
         };
-        previous_section += 1;
         let page: usize = digits
             .parse()
             .unwrap_or_else(|_| panic!("page number of {name}: {after:.40}"));
