@@ -129,7 +129,7 @@ fn dynamic_checks(study: &Study, min_rpm: Option<f64>, stop_s: f64) -> DynamicCh
         Ok(s) => s,
         Err(e) => return none(format!("simulation settings: {e}")),
     };
-    let speed = rpm * 2.0 * std::f64::consts::PI / 60.0;
+    let speed = rpm * crate::units::RAD_PER_S_PER_RPM;
     let cases: Vec<(&str, Vec<String>, Rotation)> = vec![
         ("no rotation", Vec::new(), Rotation::None),
         (

@@ -159,6 +159,8 @@ pub const N_PER_LBF: f64 = KG_PER_LB * STANDARD_GRAVITY;
 pub const PA_PER_PSI: f64 = N_PER_LBF / (M_PER_IN * M_PER_IN);
 pub const M3_PER_GAL: f64 = 3.785_411_784e-3;
 pub const NM_PER_FTLBF: f64 = N_PER_LBF * M_PER_FT;
+/// One revolution per minute in rad/s (2π/60).
+pub const RAD_PER_S_PER_RPM: f64 = 2.0 * std::f64::consts::PI / 60.0;
 pub const W_PER_HP: f64 = 745.699_871_582_270_2;
 pub const KG_M3_PER_PPG: f64 = KG_PER_LB / M3_PER_GAL;
 
@@ -207,7 +209,7 @@ fn unit_table(name: &str) -> Option<(f64, Dim, bool)> {
         "rad" => (1.0, Dim::NONE, true),
         "deg" | "°" => (PI / 180.0, Dim::NONE, true),
         "rev" => (2.0 * PI, Dim::NONE, true),
-        "rpm" => (2.0 * PI / 60.0, Dim(0, 0, -1), true),
+        "rpm" => (RAD_PER_S_PER_RPM, Dim(0, 0, -1), true),
         "W" => (1.0, power, false),
         "kW" => (1e3, power, false),
         "MW" => (1e6, power, false),

@@ -23,7 +23,7 @@ use pdm_tool::{
 use rotating_irn::{IrnSettings, RotatingIrnResult};
 use swivel_sub::{SlipInterval, SwivelSettings, SwivelSubResult};
 
-const RPM: f64 = 2.0 * std::f64::consts::PI / 60.0;
+use crate::units::RAD_PER_S_PER_RPM as RPM;
 
 /// One requirement-against-capacity check; margin = capacity / requirement − 1.
 #[derive(Clone, Debug, Serialize, PartialEq)]

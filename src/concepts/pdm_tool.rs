@@ -12,7 +12,7 @@ use super::catalog::{Liner, Motor, Pump};
 use super::Check;
 use crate::units::{M3_PER_GAL, M_PER_IN, PA_PER_PSI};
 
-const RPM: f64 = 2.0 * std::f64::consts::PI / 60.0;
+use crate::units::RAD_PER_S_PER_RPM as RPM;
 const GPM: f64 = M3_PER_GAL / 60.0;
 
 /// How the motors share the mud (section 7.1.1).
@@ -40,6 +40,12 @@ impl Arrangement {
 /// proportional to Δp through the catalogue's operational point (section 7.1.1, first bullet).
 pub fn motor_torque(motor: &Motor, differential_pressure: f64) -> f64 {
     motor.operational_torque * differential_pressure / motor.operational_pressure
+}
+
+/// Differential pressure [Pa] at which one motor gives `torque` [N·m]: the inverse of
+/// [`motor_torque`] (section 7.1.1, torque proportional to Δp).
+pub fn differential_pressure_for_torque(motor: &Motor, torque: f64) -> f64 {
+    torque / motor.operational_torque * motor.operational_pressure
 }
 
 /// Speed of one motor [rad/s] at flow `flow` [m³/s] and differential pressure

@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use super::Check;
 
-const RPM: f64 = 2.0 * std::f64::consts::PI / 60.0;
+use crate::units::RAD_PER_S_PER_RPM as RPM;
 
 /// Settings of the rotating IRN (SI).
 #[derive(Clone, Debug, Serialize, PartialEq)]

@@ -58,7 +58,7 @@ pub fn drag_reduction(drags: &[f64], radii: &[f64], axial_velocity: f64, rpm: f6
     if total <= 0.0 {
         return 0.0;
     }
-    let omega = rpm * 2.0 * std::f64::consts::PI / 60.0;
+    let omega = rpm * crate::units::RAD_PER_S_PER_RPM;
     let remaining: f64 = drags
         .iter()
         .zip(radii)

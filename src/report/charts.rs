@@ -1153,7 +1153,7 @@ fn pdm_operating_point(sizing: &serde_json::Value) -> Result<Option<Chart>, Stri
     let top = (req_rpm.max(speed) * 1.3).max(1.0);
     let to_knm = 1e-3;
     // power capacity: T = P / omega, from where it meets the torque limit
-    let omega = |rpm: f64| rpm * 2.0 * std::f64::consts::PI / 60.0;
+    let omega = |rpm: f64| rpm * crate::units::RAD_PER_S_PER_RPM;
     let power_curve: Vec<(f64, f64)> = (1..=60)
         .map(|k| top * k as f64 / 60.0)
         .map(|rpm| (rpm, (power_kw * 1e3 / omega(rpm)).min(torque) * to_knm))

@@ -365,7 +365,7 @@ pub fn run_model(
     let stick_threshold = if speed > 0.0 {
         0.01 * speed
     } else {
-        0.1 * 2.0 * std::f64::consts::PI / 60.0
+        0.1 * crate::units::RAD_PER_S_PER_RPM
     };
     let mut stick_steps = 0u64;
     let mut max_bit_omega: f64 = 0.0;
@@ -588,7 +588,7 @@ pub fn sweep_rpm(
     let results: Vec<Result<RunResult, SimulationError>> = rpms
         .par_iter()
         .map(|&rpm| {
-            let speed = rpm * 2.0 * std::f64::consts::PI / 60.0;
+            let speed = rpm * crate::units::RAD_PER_S_PER_RPM;
             let rotation = match spec.rotation {
                 Rotation::Stop { length, phase, .. } if rpm > 0.0 => Rotation::Stop {
                     speed,

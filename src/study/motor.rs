@@ -5,10 +5,11 @@
 use serde::{Deserialize, Serialize};
 
 use crate::concepts::catalog::Motor;
-use crate::concepts::pdm_tool::{motor_speed, motor_torque, Sizing};
-use crate::units::{M3_PER_GAL, PA_PER_PSI};
+use crate::concepts::pdm_tool::{
+    differential_pressure_for_torque, motor_speed, motor_torque, Sizing,
+};
+use crate::units::{M3_PER_GAL, PA_PER_PSI, RAD_PER_S_PER_RPM as RPM};
 
-const RPM: f64 = 2.0 * std::f64::consts::PI / 60.0;
 const GPM: f64 = M3_PER_GAL / 60.0;
 
 /// One motor at one differential pressure and flow.
@@ -76,10 +77,10 @@ pub fn curves(motor: &Motor, sizing: &Sizing) -> MotorCurves {
         .collect();
     // one motor's share of the requirement: T_req / (N·i·η) at n_req·i
     let required_torque = sizing.required_torque_nm / (n * stage);
-    let required_dp = required_torque / motor.operational_torque * motor.operational_pressure;
+    let required_dp = differential_pressure_for_torque(motor, required_torque);
     let required_speed = sizing.required_rpm * RPM * sizing.gear_ratio;
-    let per_flow_speed =
-        motor.speed_per_flow * (1.0 - motor.speed_droop * required_dp / motor.operational_pressure);
+    // the speed law is linear in flow: speed per m³/s at the required Δp
+    let per_flow_speed = motor_speed(motor, 1.0, required_dp);
     let required_flow = if per_flow_speed > 0.0 {
         required_speed / per_flow_speed
     } else {

@@ -130,7 +130,7 @@ pub fn rpm_sweep(study: &Study, m: &MechanicsResult, stop_s: f64) -> Result<RpmS
         ),
     ];
     let rotation = |stop: Option<f64>, rpm: f64| {
-        let speed = rpm * 2.0 * std::f64::consts::PI / 60.0;
+        let speed = rpm * crate::units::RAD_PER_S_PER_RPM;
         match stop {
             _ if rpm <= 0.0 => Rotation::None,
             None => Rotation::Constant { speed },
