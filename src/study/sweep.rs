@@ -141,7 +141,8 @@ pub fn rpm_sweep(study: &Study, m: &MechanicsResult, stop_s: f64) -> Result<RpmS
             },
         }
     };
-    let run = |stop: Option<f64>, rpm: f64| -> Result<SweepRow, String> {
+    // each row with the heave cycles the simulator counted (the same for every run)
+    let run = |stop: Option<f64>, rpm: f64| -> Result<(SweepRow, f64), String> {
         let spec = RunSpec {
             duration,
             rotation: rotation(stop, rpm),
@@ -149,15 +150,15 @@ pub fn rpm_sweep(study: &Study, m: &MechanicsResult, stop_s: f64) -> Result<RpmS
         };
         let r = simulation::run_model(&model, &settings, &spec, dt, &study.name, &study.origin)
             .map_err(|e| e.to_string())?;
-        Ok(SweepRow {
+        let row = SweepRow {
             rpm,
             axial_slips: r.axial_slips,
             slips_per_cycle: r.slips_per_cycle,
             max_bha_axial_velocity_m_s: r.max_bha_axial_velocity_m_s,
-        })
+        };
+        Ok((row, r.heave_cycles))
     };
-    // as the simulator counts them: the first period (at most a quarter of the run) is start-up
-    let heave_cycles = (duration - study.heave.period.min(0.25 * duration)) / study.heave.period;
+    let mut heave_cycles = 0.0;
     let mut runs = 0;
     // round 0: the coarse ladder and the exact eq. 5.30 speeds, 0 rpm once for both patterns
     let mut ladder: Vec<f64> = (1..)
@@ -179,13 +180,13 @@ pub fn rpm_sweep(study: &Study, m: &MechanicsResult, stop_s: f64) -> Result<RpmS
         if jobs.is_empty() {
             break;
         }
-        let done: Vec<Result<(Option<usize>, SweepRow), String>> = jobs
+        let done: Result<Vec<_>, String> = jobs
             .par_iter()
             .map(|&(k, rpm)| run(k.and_then(|k| patterns[k].2), rpm).map(|row| (k, row)))
             .collect();
         runs += jobs.len();
-        for d in done {
-            let (k, row) = d?;
+        for (k, (row, cycles)) in done? {
+            heave_cycles = cycles;
             match k {
                 None => points.iter_mut().for_each(|p| p.push(row)),
                 Some(k) => points[k].push(row),
