@@ -11,9 +11,9 @@
 //! SVGs and their captions are files of the compiler's virtual file system.
 //!
 //! Why Typst rather than a browser's print-to-PDF (the previous path): it typesets math
-//! and page-numbered outlines, which print-to-PDF cannot, runs in-process in ~0.2 s instead
-//! of 2.7 s, and needs no 290 MB browser on every machine; the cost is build time (see
-//! `docs/readme/pdf.md`), which `--no-default-features` avoids.
+//! and page-numbered outlines, which print-to-PDF cannot, runs in-process in about 0.5 s
+//! (23 pages, release) instead of 2.7 s, and needs no 290 MB browser on every machine; the
+//! cost is build time (the README's PDF paragraph), which `--no-default-features` avoids.
 
 #[cfg(feature = "pdf")]
 use std::collections::BTreeMap;
