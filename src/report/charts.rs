@@ -717,7 +717,7 @@ pub fn all(r: &StudyResult) -> Result<Vec<Chart>, String> {
         charts.extend(motor_curves(m)?);
     }
     if let Some(sw) = r.dynamic.as_ref().and_then(|d| d.sweep.as_ref()) {
-        charts.extend(rpm_sweep(sw, r.heave.amplitude_m, r.heave.period_s)?);
+        charts.extend(rpm_sweep(sw, r.mechanics.peak_heave_velocity_m_s)?);
     }
     if let Some(sc) = &r.scoring {
         if let Some(c) = weight_stability(sc)? {
@@ -772,11 +772,8 @@ fn bars_chart(id: &str, title: &str, caption: &str, bars: Bars) -> Result<Chart,
 
 /// The report's RPM sweep (`dynamic.sweep`): slips per heave cycle and the largest BHA
 /// speed vs top-drive speed for each rotation pattern, eq. 5.30's speeds as vertical lines.
-fn rpm_sweep(
-    sw: &crate::study::RpmSweep,
-    amplitude_m: f64,
-    period_s: f64,
-) -> Result<Vec<Chart>, String> {
+/// `peak_heave` is the rig's peak heave speed Aω [m/s] from the mechanics result.
+fn rpm_sweep(sw: &crate::study::RpmSweep, peak_heave: f64) -> Result<Vec<Chart>, String> {
     let mut vlines = Vec::new();
     if let Some(q) = sw.quasi_static_min_rpm_t1 {
         vlines.push((q, format!("eq. 5.30, T1: {q:.0} rpm")));
@@ -789,8 +786,25 @@ fn rpm_sweep(
     } else {
         ""
     };
-    let name = |p: &crate::study::sweep::SweepPattern| {
-        format!("{} ({})", p.pattern, p.concepts.join(", "))
+    // one line per rotation pattern (the first solid, the others dashed) of `value` vs rpm
+    let lines = |value: fn(&crate::study::sweep::SweepRow) -> f64| -> Vec<Line> {
+        sw.patterns
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                let line = Line::new(
+                    format!("{} ({})", p.pattern, p.concepts.join(", ")),
+                    p.points.iter().map(|r| (r.rpm, value(r))).collect(),
+                    k,
+                )
+                .markers();
+                if k > 0 {
+                    line.dashed()
+                } else {
+                    line
+                }
+            })
+            .collect()
     };
     let resolution = format!(
         "{} elements of {:.0} m, time step {:.1} ms, {:.0} s per case ({:.2} heave cycles counted), every {:.0} rpm to {:.0} rpm plus the eq. 5.30 speeds, the no-slip threshold bisected to {:.0} rpm; {} runs.",
@@ -807,27 +821,7 @@ fn rpm_sweep(
     let slips = Plot {
         x_label: "Top-drive speed [rpm]".into(),
         y_label: "Axial slips per heave cycle [-]".into(),
-        lines: sw
-            .patterns
-            .iter()
-            .enumerate()
-            .map(|(k, p)| {
-                let line = Line::new(
-                    name(p),
-                    p.points
-                        .iter()
-                        .map(|r| (r.rpm, r.slips_per_cycle))
-                        .collect(),
-                    k,
-                )
-                .markers();
-                if k > 0 {
-                    line.dashed()
-                } else {
-                    line
-                }
-            })
-            .collect(),
+        lines: lines(|r| r.slips_per_cycle),
         vlines: vlines.clone(),
         hlines: vec![(
             sw.quasi_static_slips_per_cycle,
@@ -839,31 +833,10 @@ fn rpm_sweep(
         y_from_zero: true,
         y_max: None,
     };
-    let peak_heave = 2.0 * std::f64::consts::PI * amplitude_m / period_s;
     let velocity = Plot {
         x_label: "Top-drive speed [rpm]".into(),
         y_label: "Largest BHA axial speed [m/s]".into(),
-        lines: sw
-            .patterns
-            .iter()
-            .enumerate()
-            .map(|(k, p)| {
-                let line = Line::new(
-                    name(p),
-                    p.points
-                        .iter()
-                        .map(|r| (r.rpm, r.max_bha_axial_velocity_m_s))
-                        .collect(),
-                    k,
-                )
-                .markers();
-                if k > 0 {
-                    line.dashed()
-                } else {
-                    line
-                }
-            })
-            .collect(),
+        lines: lines(|r| r.max_bha_axial_velocity_m_s),
         vlines,
         hlines: vec![(peak_heave, format!(" peak heave speed {peak_heave:.3} m/s"))],
         y_from_zero: true,
