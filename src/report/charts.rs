@@ -911,7 +911,7 @@ fn motor_curves(m: &crate::study::MotorCurves) -> Result<Vec<Chart>, String> {
         y_from_zero: true,
         y_max: None,
     };
-    let omega_rpm = 60.0 / (2.0 * std::f64::consts::PI);
+    let omega_rpm = 1.0 / crate::units::RAD_PER_S_PER_RPM;
     let top_rpm = 1.3 * req.rpm.max(op.rpm);
     let power_curve: Vec<(f64, f64)> = (1..=40)
         .map(|k| m.maximum_torque_nm * k as f64 / 40.0)
