@@ -11,8 +11,9 @@
 //! sub's activation budget, section 7.2).
 
 use super::model::{
-    Answer, Capacity, ConceptDetail, ConceptModel, ConnectionStep, Context, CustomDetail,
-    Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference, StepName,
+    Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep,
+    Context, CustomDetail, Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference,
+    StepName,
 };
 use super::{torque_at_depth, Check, CheckKind, ConceptError};
 use crate::domain::concepts::{ConceptSettings, CustomConcept, RotationPattern};
@@ -97,9 +98,13 @@ impl ConceptModel for CustomConcept {
                 })
                 .collect(),
             installation_s_per_trip: self.installation_per_trip,
-            capex_usd: Some(self.capex_usd),
+            capital: Capital {
+                items: vec![CapexLine::new(CapexItem::Claimed, self.capex_usd, 1)],
+                development_usd: self.development_usd,
+            },
             mass_kg: self.mass,
             reliability_per_connection: Some(self.reliability_per_connection),
+            failure_recovery_s: self.failure_recovery,
             review: vec![ReviewQuestion::ClaimedNumbers {
                 source: self.source.clone(),
                 answer: Answer::Open,

@@ -26,8 +26,9 @@ use crate::domain::{GeometryError, Study};
 use crate::mechanics::{MechanicsError, MechanicsResult};
 pub use model::{
     built_in_names, pattern_groups, patterns, registry, series_reliability, Answer, Capacity,
-    ConceptDetail, ConceptModel, ConnectionStep, Context, CustomDetail, Deliverable, Evaluation,
-    PatternGroup, ReviewQuestion, SpeedLimit, SpeedReference, StepName, BOP_BORE_M, BUILT_IN,
+    CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep, Context,
+    CustomDetail, Deliverable, Evaluation, PatternGroup, ReviewQuestion, SpeedLimit,
+    SpeedReference, StepName, BOP_BORE_M, BUILT_IN,
 };
 pub use pdm_tool::size_pdm_tool;
 use pdm_tool::{PdmToolResult, Requirement};
@@ -286,11 +287,18 @@ pub struct Concept {
     /// installation time per trip (PDM: each run; IRN: one-off, not per trip) [h]
     pub installation_hours_per_trip: f64,
     pub gross_weight_kg: f64,
-    /// purchase and fit-out [USD]; `None` where the concept gives none
-    pub capex_usd: Option<f64>,
+    /// purchase and fit-out: the sum of `capex` [USD]
+    pub capex_usd: f64,
+    /// what is bought, line by line
+    pub capex: Vec<CapexLine>,
+    /// development and certification before the first well [USD]; `None`: not given
+    pub development_usd: Option<f64>,
     /// probability that one connection runs without a failure of the concept [-]; `None`
     /// where the concept gives none
     pub reliability_per_connection: Option<f64>,
+    /// rig time to recover from one failure of the concept [s]; `None` where the concept
+    /// gives none
+    pub failure_recovery_s: Option<f64>,
     /// the questions a pilot review asks of it, with what the model says
     pub review: Vec<ReviewQuestion>,
     /// its own numbers behind its report section (the PDM sizing, the subs, the IRN's
@@ -714,8 +722,11 @@ fn concept(
         added_cost_per_trip_usd: t.added_cost_per_trip_usd,
         installation_hours_per_trip: installation_hours,
         gross_weight_kg: e.mass_kg,
-        capex_usd: e.capex_usd,
+        capex_usd: e.capital.capex_usd(),
+        capex: e.capital.items,
+        development_usd: e.capital.development_usd,
         reliability_per_connection: e.reliability_per_connection,
+        failure_recovery_s: e.failure_recovery_s,
         review: e.review,
         detail: e.detail,
     }

@@ -86,15 +86,72 @@ pub struct Evaluation {
     pub sequence: Vec<ConnectionStep>,
     /// installation per trip [s]
     pub installation_s_per_trip: f64,
-    /// [USD]; `None` where the concept gives none
-    pub capex_usd: Option<f64>,
+    /// what it costs before it turns a string: purchase and development
+    pub capital: Capital,
     /// gross weight [kg]
     pub mass_kg: f64,
     /// probability that one connection runs without a failure of the concept [-]; `None`
     /// where the concept gives none
     pub reliability_per_connection: Option<f64>,
+    /// rig time to recover from one failure of the concept [s]; `None` where the concept
+    /// gives none
+    pub failure_recovery_s: Option<f64>,
     pub review: Vec<ReviewQuestion>,
     pub detail: ConceptDetail,
+}
+
+/// What is bought: one line of a concept's capital cost.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum CapexItem {
+    /// one swivel sub per stand whose connection falls in the slip interval
+    SwivelSubs,
+    /// the rotating kelly bushing with its barrel slips and the rotating tong
+    RotatingKellyBushing,
+    /// the PDM tool: its motors, planetary gear and housing
+    PdmTool,
+    /// what a concept defined from data says it costs
+    Claimed,
+}
+
+/// One line of a concept's capital cost: `units` × `unit_usd`.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub struct CapexLine {
+    pub item: CapexItem,
+    /// [USD]
+    pub unit_usd: f64,
+    pub units: u32,
+    /// `units` × `unit_usd` [USD]
+    pub total_usd: f64,
+}
+
+impl CapexLine {
+    /// `units` of `item` at `unit_usd` [USD] each.
+    pub fn new(item: CapexItem, unit_usd: f64, units: u32) -> CapexLine {
+        CapexLine {
+            item,
+            unit_usd,
+            units,
+            total_usd: unit_usd * units as f64,
+        }
+    }
+}
+
+/// What a concept costs before it turns a string.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Capital {
+    /// what is bought, line by line
+    pub items: Vec<CapexLine>,
+    /// development and certification before the first well [USD]; `None`: not given (a
+    /// concept defined from data without it), costed as none
+    pub development_usd: Option<f64>,
+}
+
+impl Capital {
+    /// The purchase: the sum of the lines [USD].
+    pub fn capex_usd(&self) -> f64 {
+        self.items.iter().map(|l| l.total_usd).sum()
+    }
 }
 
 /// The largest speed, torque and power a concept turns the string with, as sized.

@@ -9,9 +9,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::{
-    Answer, Capacity, ConceptDetail, ConceptModel, ConnectionStep, Context, Deliverable,
-    Evaluation as ConceptEvaluation, ReviewQuestion, SpeedLimit, SpeedReference, StepName,
-    BOP_BORE_M,
+    Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep,
+    Context, Deliverable, Evaluation as ConceptEvaluation, ReviewQuestion, SpeedLimit,
+    SpeedReference, StepName, BOP_BORE_M,
 };
 use super::{Check, CheckKind, ConceptError};
 use crate::domain::catalog::{CatalogError, Catalogs};
@@ -870,9 +870,13 @@ impl ConceptModel for PdmTool {
                 added_s: s.connection.transition,
             }],
             installation_s_per_trip: runs as f64 * s.pdm.installation_per_run,
-            capex_usd: None,
+            capital: Capital {
+                items: vec![CapexLine::new(CapexItem::PdmTool, s.pdm.capex_usd, 1)],
+                development_usd: Some(s.pdm.development_usd),
+            },
             mass_kg: s.pdm.mass,
-            reliability_per_connection: None,
+            reliability_per_connection: Some(1.0 - s.pdm.failure_probability),
+            failure_recovery_s: Some(s.pdm.failure_recovery),
             review,
             detail: ConceptDetail::PdmTool(Box::new(PdmToolResult {
                 sizing,

@@ -5,8 +5,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::{
-    Answer, Capacity, ConceptDetail, ConceptModel, ConnectionStep, Context, Deliverable,
-    Evaluation, ReviewQuestion, SpeedLimit, SpeedReference, StepName,
+    Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep,
+    Context, Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference, StepName,
 };
 use super::{Check, CheckKind, ConceptError};
 pub use crate::domain::concepts::IrnSettings;
@@ -147,9 +147,11 @@ pub fn evaluate(
     let power = surface_torque * speed;
     let checks = vec![
         Check::new(CheckKind::RkbSpeed, speed, settings.rkb_max_speed),
+        // the tong makes up against the barrel slips: the RKB reacts the make-up torque on
+        // top of the string's own torque (section 7.3)
         Check::new(
             CheckKind::RkbTorque,
-            surface_torque,
+            make_up_torque + surface_torque,
             settings.rkb_max_torque,
         ),
         Check::new(CheckKind::RkbPower, power, settings.rkb_power),
@@ -246,9 +248,17 @@ impl ConceptModel for RotatingIrn {
             sequence,
             // installed once on the drill floor: not per trip
             installation_s_per_trip: 0.0,
-            capex_usd: None,
+            capital: Capital {
+                items: vec![CapexLine::new(
+                    CapexItem::RotatingKellyBushing,
+                    irn.capex_usd,
+                    1,
+                )],
+                development_usd: Some(irn.development_usd),
+            },
             mass_kg: r.mass_kg,
-            reliability_per_connection: None,
+            reliability_per_connection: Some(1.0 - irn.failure_probability),
+            failure_recovery_s: Some(irn.failure_recovery),
             review: vec![
                 ReviewQuestion::IrnMakeUpReaction {
                     make_up_torque_nm: make_up,

@@ -5,8 +5,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::{
-    Answer, Capacity, ConceptDetail, ConceptModel, ConnectionStep, Context, Deliverable,
-    Evaluation, ReviewQuestion, SpeedLimit, SpeedReference, StepName,
+    Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep,
+    Context, Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference, StepName,
 };
 use super::{Check, CheckKind, ConceptError};
 pub use crate::domain::concepts::SwivelSettings;
@@ -281,10 +281,18 @@ impl ConceptModel for SwivelSub {
                 },
             ],
             installation_s_per_trip: 0.0,
-            capex_usd: Some(r.total_cost_usd),
+            capital: Capital {
+                items: vec![CapexLine::new(
+                    CapexItem::SwivelSubs,
+                    s.swivel.unit_cost_usd,
+                    r.subs,
+                )],
+                development_usd: Some(s.swivel.development_usd),
+            },
             mass_kg: r.total_mass_kg,
             // each sub is used at one connection per trip
             reliability_per_connection: Some(1.0 - p),
+            failure_recovery_s: Some(s.swivel.failure_recovery),
             review: vec![ReviewQuestion::SwivelLeakPoints {
                 answer: Answer::from_pass(
                     reliability.string_reliability >= STRING_RELIABILITY_TO_PILOT,

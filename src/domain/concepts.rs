@@ -46,9 +46,17 @@ pub struct ConnectionSettings {
     pub swivel_activation: f64,
     /// [s]
     pub irn_make_up: f64,
-    /// rig time lost to one axial stick-slip event in the slips [s] (an assumption the
-    /// user should set from their own non-productive-time records)
-    pub lost_time_per_event: f64,
+    /// rig time lost to one axial stick-slip event in the slips [s]: only the user's
+    /// non-productive-time records know it, so there is no default; `None`: the answer is
+    /// given as the break-even lost time per event
+    pub lost_time_per_event: Option<f64>,
+}
+
+/// How the capital is spread: the wells a tool serves before it is written off.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct EconomicsSettings {
+    /// wells over which capital and development are amortised [-]
+    pub wells: f64,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -79,6 +87,14 @@ pub struct PdmSettings {
     pub installation_per_run: f64,
     /// [kg]
     pub mass: f64,
+    /// what it costs to buy, when developed [USD]
+    pub capex_usd: f64,
+    /// what it costs to develop and certify before the first well [USD]
+    pub development_usd: f64,
+    /// probability that the tool fails at one connection [-]
+    pub failure_probability: f64,
+    /// rig time to recover from one failure of the tool [s]
+    pub failure_recovery: f64,
 }
 
 /// All concept settings, checked, SI.
@@ -97,6 +113,8 @@ pub struct ConceptSettings {
     /// [m]
     pub interval_bottom: Option<f64>,
     pub connection: ConnectionSettings,
+    /// how capital and development are amortised (`concepts.economics`)
+    pub economics: EconomicsSettings,
     pub pdm: PdmSettings,
     pub swivel: SwivelSettings,
     pub irn: IrnSettings,
@@ -172,8 +190,12 @@ pub struct CustomConcept {
     pub installation_per_trip: f64,
     /// purchase and fit-out [USD]
     pub capex_usd: f64,
+    /// development and certification before the first well [USD]; `None`: not given
+    pub development_usd: Option<f64>,
     /// probability that one connection runs without a failure of the concept [-]
     pub reliability_per_connection: f64,
+    /// rig time to recover from one failure of the concept [s]; `None`: not given
+    pub failure_recovery: Option<f64>,
     /// [kg]
     pub mass: f64,
     /// where the numbers come from, as the study gives it
@@ -203,6 +225,10 @@ pub struct SwivelSettings {
     pub unit_cost_usd: f64,
     /// probability that one sub fails (leaks or stops swivelling) during one trip [-]
     pub failure_probability: f64,
+    /// what it costs to develop and certify the sub before the first well [USD]
+    pub development_usd: f64,
+    /// rig time to recover from one failed sub [s]
+    pub failure_recovery: f64,
 }
 
 /// Settings of the rotating IRN (SI).
@@ -231,4 +257,12 @@ pub struct IrnSettings {
     pub mass: f64,
     /// one-off installation on the drill floor [s]
     pub installation: f64,
+    /// what the rotating kelly bushing and the rotating tong cost to buy, when developed [USD]
+    pub capex_usd: f64,
+    /// what they cost to develop and certify before the first well [USD]
+    pub development_usd: f64,
+    /// probability that the RKB or the rotating tong fails at one connection [-]
+    pub failure_probability: f64,
+    /// rig time to recover from one failure (back to conventional slips) [s]
+    pub failure_recovery: f64,
 }

@@ -7,8 +7,9 @@ use serde::{Deserialize, Serialize};
 use super::check::Checker;
 use crate::domain::catalog::Catalogs;
 use crate::domain::concepts::{
-    Arrangement, ConceptSettings, ConnectionSettings, CustomConcept, CustomStep, IrnSettings,
-    PdmSettings, RequirementBasis, RotationPattern, SwivelSettings, DEFAULT_GEAR_RATIOS,
+    Arrangement, ConceptSettings, ConnectionSettings, CustomConcept, CustomStep, EconomicsSettings,
+    IrnSettings, PdmSettings, RequirementBasis, RotationPattern, SwivelSettings,
+    DEFAULT_GEAR_RATIOS,
 };
 use crate::domain::scoring::{concept_slug, name_key};
 use crate::domain::Study;
@@ -43,6 +44,9 @@ pub struct ConceptsFile {
     pub interval_bottom: Option<String>,
     #[serde(default)]
     pub connection: ConnectionFile,
+    /// how capital and development are amortised
+    #[serde(default)]
+    pub economics: EconomicsFile,
     #[serde(default)]
     pub pdm_tool: PdmToolFile,
     #[serde(default)]
@@ -92,8 +96,16 @@ pub struct CustomConceptFile {
     pub sequence: Vec<StepFile>,
     pub installation_per_trip: String,
     pub capex_usd: f64,
+    /// development and certification before the first well (default: not given, costed as
+    /// none)
+    #[serde(default)]
+    pub development_usd: Option<f64>,
     /// probability that one connection runs without a failure of the concept
     pub reliability_per_connection: f64,
+    /// rig time to recover from one failure of the concept (default: not given, costed as
+    /// none)
+    #[serde(default)]
+    pub failure_recovery: Option<String>,
     pub mass: String,
     /// depth of a downhole concept (default: the PDM tool's `install_depth`)
     #[serde(default)]
@@ -125,9 +137,19 @@ pub struct ConnectionFile {
     /// Table 10: rotating-IRN make-up, 10 s each stand
     #[serde(default)]
     pub irn_make_up: Option<String>,
-    /// default 0.5 h (an assumption: checking the string and the slips after a jolt)
+    /// rig time lost to one axial stick-slip event in the slips, from your own records; no
+    /// default: without it the answer is the break-even lost time per event
     #[serde(default)]
     pub lost_time_per_event: Option<String>,
+}
+
+/// `concepts.economics: (...)`.
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct EconomicsFile {
+    /// wells over which capital and development are amortised (default 10, an assumption)
+    #[serde(default)]
+    pub wells: Option<f64>,
 }
 
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
@@ -180,6 +202,18 @@ pub struct PdmToolFile {
     /// Table 10: downhole motor, 200 kg
     #[serde(default)]
     pub mass: Option<String>,
+    /// purchase of one tool once developed (default 500,000 USD, an assumption)
+    #[serde(default)]
+    pub capex_usd: Option<f64>,
+    /// development and certification (default 5,000,000 USD, an assumption)
+    #[serde(default)]
+    pub development_usd: Option<f64>,
+    /// probability that the tool fails at one connection (default 0.001, an assumption)
+    #[serde(default)]
+    pub failure_probability: Option<f64>,
+    /// rig time to recover from one failure (default 4 h, an assumption)
+    #[serde(default)]
+    pub failure_recovery: Option<String>,
 }
 
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
@@ -206,6 +240,12 @@ pub struct SwivelSubFile {
     /// default 0.001 per sub and trip (an assumption)
     #[serde(default)]
     pub failure_probability: Option<f64>,
+    /// development and certification (default 1,000,000 USD, an assumption)
+    #[serde(default)]
+    pub development_usd: Option<f64>,
+    /// rig time to recover from one failed sub (default 6 h, an assumption)
+    #[serde(default)]
+    pub failure_recovery: Option<String>,
 }
 
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
@@ -237,7 +277,25 @@ pub struct RotatingIrnFile {
     /// Table 10: 4 hours
     #[serde(default)]
     pub installation: Option<String>,
+    /// purchase of the rotating kelly bushing and the rotating tong once developed (default
+    /// 3,000,000 USD, an assumption)
+    #[serde(default)]
+    pub capex_usd: Option<f64>,
+    /// development and certification (default 5,000,000 USD, an assumption)
+    #[serde(default)]
+    pub development_usd: Option<f64>,
+    /// probability that the RKB or the tong fails at one connection (default 0.001, an
+    /// assumption)
+    #[serde(default)]
+    pub failure_probability: Option<f64>,
+    /// rig time to recover from one failure (default 1 h, an assumption)
+    #[serde(default)]
+    pub failure_recovery: Option<String>,
 }
+
+/// Wells over which capital and development are amortised when the study does not say
+/// (`concepts.economics.wells`): an assumption, a rig's campaign of about two years.
+pub const DEFAULT_WELLS: f64 = 10.0;
 
 /// A quantity with a default, checked against its envelope.
 fn q(c: &Checker, field: &str, v: &Option<String>, kind: Kind, default: &str) -> Option<f64> {
@@ -314,12 +372,11 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
             Kind::Time,
             "10 s",
         );
-        let lost_time_per_event = q(
+        let lost_time_per_event = opt(
             c,
             "concepts.connection.lost_time_per_event",
             &cf.lost_time_per_event,
             Kind::Time,
-            "0.5 h",
         );
         Some(ConnectionSettings {
             lost_time_per_event: lost_time_per_event?,
@@ -330,6 +387,14 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
             irn_make_up: irn_make_up?,
         })
     })();
+
+    let economics = num(
+        c,
+        "concepts.economics.wells",
+        file.economics.wells,
+        DEFAULT_WELLS,
+    )
+    .map(|wells| EconomicsSettings { wells });
 
     let pf = &file.pdm_tool;
     let pdm = (|| {
@@ -398,6 +463,26 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
             "10 min",
         );
         let mass = q(c, "concepts.pdm_tool.mass", &pf.mass, Kind::Mass, "200 kg");
+        let capex_usd = num(c, "concepts.pdm_tool.capex_usd", pf.capex_usd, 500_000.0);
+        let development_usd = num(
+            c,
+            "concepts.pdm_tool.development_usd",
+            pf.development_usd,
+            5_000_000.0,
+        );
+        let failure_probability = num(
+            c,
+            "concepts.pdm_tool.failure_probability",
+            pf.failure_probability,
+            1e-3,
+        );
+        let failure_recovery = q(
+            c,
+            "concepts.pdm_tool.failure_recovery",
+            &pf.failure_recovery,
+            Kind::Time,
+            "4 h",
+        );
         if pf.motors.is_some() != pf.gear_ratio.is_some() {
             c.invalid::<()>("a fixed PDM stack needs both `concepts.pdm_tool.motors` and `concepts.pdm_tool.gear_ratio` (--motors N --ratio I); give neither to search the design space");
         }
@@ -421,6 +506,10 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
             spm_step: spm_step?,
             installation_per_run: installation_per_run?,
             mass: mass?,
+            capex_usd: capex_usd?,
+            development_usd: development_usd?,
+            failure_probability: failure_probability?,
+            failure_recovery: failure_recovery?,
         })
     })();
 
@@ -469,7 +558,22 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
             sf.failure_probability,
             1e-3,
         );
+        let development_usd = num(
+            c,
+            "concepts.swivel_sub.development_usd",
+            sf.development_usd,
+            1_000_000.0,
+        );
+        let failure_recovery = q(
+            c,
+            "concepts.swivel_sub.failure_recovery",
+            &sf.failure_recovery,
+            Kind::Time,
+            "6 h",
+        );
         Some(SwivelSettings {
+            development_usd: development_usd?,
+            failure_recovery: failure_recovery?,
             failure_probability: failure_probability?,
             locked_torque_rating: locked_torque_rating?,
             activation_stop: activation_stop?,
@@ -537,6 +641,16 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
         );
         let mass = q(c, &f("mass"), &rf.mass, Kind::Mass, "1000 kg");
         let installation = q(c, &f("installation"), &rf.installation, Kind::Time, "4 h");
+        let capex_usd = num(c, &f("capex_usd"), rf.capex_usd, 3_000_000.0);
+        let development_usd = num(c, &f("development_usd"), rf.development_usd, 5_000_000.0);
+        let failure_probability = num(c, &f("failure_probability"), rf.failure_probability, 1e-3);
+        let failure_recovery = q(
+            c,
+            &f("failure_recovery"),
+            &rf.failure_recovery,
+            Kind::Time,
+            "1 h",
+        );
         Some(IrnSettings {
             rkb_max_speed: rkb_max_speed?,
             rkb_max_torque: rkb_max_torque?,
@@ -549,6 +663,10 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
             top_drive_max_speed: top_drive_max_speed?,
             mass: mass?,
             installation: installation?,
+            capex_usd: capex_usd?,
+            development_usd: development_usd?,
+            failure_probability: failure_probability?,
+            failure_recovery: failure_recovery?,
         })
     })();
 
@@ -590,6 +708,7 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
         interval_top: interval_top?,
         interval_bottom: interval_bottom?,
         connection: connection?,
+        economics: economics?,
         pdm: pdm?,
         swivel: swivel?,
         irn: irn?,
@@ -693,6 +812,11 @@ fn check_custom(
                 &f("reliability_per_connection"),
                 cf.reliability_per_connection,
             );
+            let development = match cf.development_usd {
+                Some(v) => c.number(&f("development_usd"), v).map(Some),
+                None => Some(None),
+            };
+            let recovery = opt(c, &f("failure_recovery"), &cf.failure_recovery, Kind::Time);
             let mass = c.measure(&f("mass"), &cf.mass, Kind::Mass);
             if !name_ok {
                 return None;
@@ -706,7 +830,9 @@ fn check_custom(
                 sequence: sequence.into_iter().collect::<Option<Vec<_>>>()?,
                 installation_per_trip: installation?,
                 capex_usd: capex?,
+                development_usd: development?,
                 reliability_per_connection: reliability?,
+                failure_recovery: recovery?,
                 mass: mass?,
                 source: cf.source.clone().filter(|s| !s.trim().is_empty()),
             })

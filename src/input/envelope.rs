@@ -205,6 +205,9 @@ const RIG: &str = "IADC Drilling Manual (2015) and rig data sheets: top drives 0
 const ASSUMPTION: &str =
     "a stated assumption of this program, not a published number: set it for your rig";
 const CONCEPTS: &str = "thesis sections 7.1–7.3 and Table 10, and the tool data sheets they cite";
+const ECONOMICS: &str = "an assumption: the wells one rig drills in a campaign of about two years; set the wells your tool will serve";
+const CAPITAL: &str = "an assumption of this program (order of magnitude, no vendor quote exists for a tool not yet built): set your vendor's estimate";
+const RECOVERY: &str = "an assumption from the thesis's Table 10 consequence-of-failure notes (PDM tool: tripping required; swivel sub: the string below a failed sub stops turning; rotating IRN: maintenance on the rig floor, no trip)";
 const SIM: &str = "numerical settings of the connection simulator; the ranges keep the model meaningful (elements shorter than the string, damping ratios of structures 0.1–20 %, Chopra 2012)";
 const VIB: &str = "thesis chapter 6 and Table 8; Dareing & Livesay (1968)";
 const SCORING: &str = "thesis section 7.4, Figure 35 (scores 0–10)";
@@ -252,7 +255,8 @@ pub const ENVELOPE: &[Range] = &[
     r("concepts.connection.transition", S, Closed(0.0), Closed(3600.0), (0.0, 120.0), CONCEPTS, ""),
     r("concepts.connection.swivel_activation", S, Closed(0.0), Closed(3600.0), (0.0, 120.0), CONCEPTS, ""),
     r("concepts.connection.irn_make_up", S, Closed(0.0), Closed(3600.0), (0.0, 120.0), CONCEPTS, ""),
-    r("concepts.connection.lost_time_per_event", H, Closed(0.0), Closed(100.0), (0.0, 12.0), ASSUMPTION, "rig time lost to one stick-slip event in the slips; set it from your own NPT records"),
+    r("concepts.connection.lost_time_per_event", H, Closed(0.0), Closed(100.0), (0.0, 12.0), "no default: only your own records know it (daily drilling reports, rig sensor data); 12 h is about a trip to change a BHA tool a jolt damaged", "rig time lost to one stick-slip event in the slips"),
+    r("concepts.economics.wells", NONE, Open(0.0), Closed(1000.0), (1.0, 50.0), ECONOMICS, "wells over which capital and development are amortised"),
     r("concepts.pdm_tool.install_depth", M, Closed(0.0), Closed(25000.0), (0.0, 1000.0), "thesis 7.1.2: the tool sits in the riser, about 100 m below the rig floor", ""),
     r("concepts.pdm_tool.circulating_loss", PSI, Closed(0.0), Closed(20000.0), (0.0, 5000.0), "Bourgoyne et al. (1986) ch. 4: circulating system losses of 1000–4000 psi", ""),
     r("concepts.pdm_tool.gear_efficiency", NONE, Open(0.0), Closed(1.0), (0.9, 1.0), "planetary stages run at 0.95–0.98 each (Müller 1982, Die Umlaufgetriebe)", ""),
@@ -269,6 +273,10 @@ pub const ENVELOPE: &[Range] = &[
     r("concepts.pdm_tool.spm_step", NONE, Open(0.0), Closed(50.0), (0.1, 10.0), CONCEPTS, "strokes per minute"),
     r("concepts.pdm_tool.installation_per_run", H, Closed(0.0), Closed(48.0), (0.0, 2.0), CONCEPTS, ""),
     r("concepts.pdm_tool.mass", KG, Closed(0.0), Closed(1.0e5), (50.0, 5000.0), CONCEPTS, ""),
+    r("concepts.pdm_tool.capex_usd", USD, Closed(0.0), Closed(1.0e9), (1.0e4, 1.0e7), CAPITAL, "purchase of one tool once developed"),
+    r("concepts.pdm_tool.development_usd", USD, Closed(0.0), Closed(1.0e10), (1.0e5, 5.0e7), CAPITAL, "development and certification before the first well"),
+    r("concepts.pdm_tool.failure_probability", NONE, Closed(0.0), Closed(1.0), (0.0, 0.01), ASSUMPTION, "per connection: the tool stops turning the string"),
+    r("concepts.pdm_tool.failure_recovery", H, Closed(0.0), Closed(1000.0), (0.0, 72.0), RECOVERY, "rig time to recover from one failure of the tool"),
     r("concepts.swivel_sub.locked_torque_rating", KNM, Open(0.0), Closed(1000.0), (5.0, 150.0), CONCEPTS, ""),
     r("concepts.swivel_sub.activation_stop", S, Closed(0.0), Closed(60.0), (0.0, 5.0), "thesis 7.2: \"a matter of seconds\"", ""),
     r("concepts.swivel_sub.bearing_friction", NONE, Closed(0.0), Closed(1.0), (0.001, 0.2), "SKF rolling bearing catalogue: 0.001–0.005 rolling; plain bearings 0.05–0.2", ""),
@@ -276,6 +284,8 @@ pub const ENVELOPE: &[Range] = &[
     r("concepts.swivel_sub.unit_mass", KG, Closed(0.0), Closed(1.0e4), (5.0, 200.0), CONCEPTS, ""),
     r("concepts.swivel_sub.unit_cost_usd", USD, Closed(0.0), Closed(1.0e7), (500.0, 100000.0), CONCEPTS, ""),
     r("concepts.swivel_sub.failure_probability", NONE, Closed(0.0), Closed(1.0), (0.0, 0.01), ASSUMPTION, "per sub and trip: a leak or a sub that stops swivelling"),
+    r("concepts.swivel_sub.development_usd", USD, Closed(0.0), Closed(1.0e10), (1.0e5, 5.0e7), CAPITAL, "development and certification before the first well"),
+    r("concepts.swivel_sub.failure_recovery", H, Closed(0.0), Closed(1000.0), (0.0, 72.0), RECOVERY, "rig time to recover from one failed sub"),
     r("concepts.rotating_irn.rkb_max_speed", RPM, Open(0.0), Closed(1000.0), (10.0, 300.0), CONCEPTS, ""),
     r("concepts.rotating_irn.rkb_max_torque", KFTLBF, Open(0.0), Closed(1000.0), (5.0, 150.0), CONCEPTS, ""),
     r("concepts.rotating_irn.rkb_power", KW, Open(0.0), Closed(10000.0), (50.0, 2500.0), CONCEPTS, ""),
@@ -287,6 +297,10 @@ pub const ENVELOPE: &[Range] = &[
     r("concepts.rotating_irn.top_drive_max_speed", RPM, Open(0.0), Closed(1000.0), (100.0, 300.0), RIG, ""),
     r("concepts.rotating_irn.mass", KG, Closed(0.0), Closed(1.0e5), (100.0, 20000.0), CONCEPTS, ""),
     r("concepts.rotating_irn.installation", H, Closed(0.0), Closed(1000.0), (0.0, 48.0), CONCEPTS, ""),
+    r("concepts.rotating_irn.capex_usd", USD, Closed(0.0), Closed(1.0e9), (1.0e5, 2.0e7), CAPITAL, "purchase of the rotating kelly bushing and the rotating tong once developed"),
+    r("concepts.rotating_irn.development_usd", USD, Closed(0.0), Closed(1.0e10), (1.0e5, 5.0e7), CAPITAL, "development and certification before the first well"),
+    r("concepts.rotating_irn.failure_probability", NONE, Closed(0.0), Closed(1.0), (0.0, 0.01), ASSUMPTION, "per connection: the RKB or the rotating tong fails"),
+    r("concepts.rotating_irn.failure_recovery", H, Closed(0.0), Closed(1000.0), (0.0, 72.0), RECOVERY, "rig time to recover from one failure"),
     r("concepts.custom.*.max_rpm", RPM, Open(0.0), Closed(1000.0), (10.0, 300.0), CUSTOM, "the fastest the concept turns the string"),
     r("concepts.custom.*.max_torque", KFTLBF, Open(0.0), Closed(1000.0), (5.0, 150.0), CUSTOM, "the largest torque the concept turns the string against"),
     r("concepts.custom.*.power", KW, Open(0.0), Closed(10000.0), (50.0, 2500.0), CUSTOM, "the power the concept delivers to the string"),
@@ -296,6 +310,8 @@ pub const ENVELOPE: &[Range] = &[
     r("concepts.custom.*.installation_per_trip", H, Closed(0.0), Closed(1000.0), (0.0, 48.0), CUSTOM, "installation and removal per trip"),
     r("concepts.custom.*.capex_usd", USD, Closed(0.0), Closed(1.0e9), (1.0e3, 5.0e7), CUSTOM, "purchase and fit-out"),
     r("concepts.custom.*.reliability_per_connection", NONE, Closed(0.0), Closed(1.0), (0.99, 1.0), CUSTOM, "probability that one connection runs without a failure of the concept"),
+    r("concepts.custom.*.development_usd", USD, Closed(0.0), Closed(1.0e10), (0.0, 5.0e7), CUSTOM, "development and certification before the first well"),
+    r("concepts.custom.*.failure_recovery", H, Closed(0.0), Closed(1000.0), (0.0, 72.0), CUSTOM, "rig time to recover from one failure of the concept"),
     r("concepts.custom.*.mass", KG, Closed(0.0), Closed(1.0e5), (10.0, 20000.0), CUSTOM, ""),
     r("concepts.custom.*.scores.*", NONE, Closed(0.0), Closed(10.0), (0.0, 10.0), SCORING, "a score from 0 (catastrophic) to 10 (optimal), thesis Figure 35"),
     // surge and swab

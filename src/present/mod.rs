@@ -3,6 +3,7 @@
 //! the CSV layouts ([`csv`]) — used alike by the command line and the report.
 
 pub mod csv;
+pub mod decision;
 pub mod document;
 pub mod reference;
 pub mod text;

@@ -750,9 +750,10 @@ pub fn concept_details(
             if !steps.is_empty() {
                 out.push(format!("Added per connection: {}.", steps.join(" + ")));
             }
-            if let Some(k) = c.capex_usd {
-                out.push(format!("Capital cost {}.", show(k, Q::Usd, units)));
-            }
+            out.push(format!(
+                "Capital cost {}.",
+                show(c.capex_usd, Q::Usd, units)
+            ));
             if let Some(rel) = c.reliability_per_connection {
                 out.push(format!(
                     "Reliability per connection {rel}: {:.3} over the {} connections of the slip interval.",

@@ -317,7 +317,7 @@ fn executive_summary(x: &Ctx) -> Section {
                 x.prose(m.windows.t1.duration_s.unwrap_or(f64::NAN), Q::Time)
             );
             let v = &r.vibration.min_rpm;
-            if v.in_resonance_band && r.assessment.decision.band.is_none() {
+            if v.in_resonance_band && r.assessment.speed_band.recommended.is_none() {
                 s.push_str(&format!(
                     " That speed makes the string resonate in torsion; the lowest speed above it that does not is {}.",
                     x.opt(v.lowest_resonance_free_rpm, Q::Rpm)
@@ -330,31 +330,27 @@ fn executive_summary(x: &Ctx) -> Section {
     // the concept
     let concepts = &r.concepts;
     let by_name = |n: &str| concepts.concept(n);
-    let pilot: Option<&Concept> = match sum.ranked_first.as_deref().and_then(by_name) {
-        Some(best) if best.feasible => Some(best),
-        _ => r
-            .scoring
-            .ranking
-            .iter()
-            .filter_map(|n| by_name(n))
-            .find(|c| c.feasible)
-            .or_else(|| concepts.concepts.iter().find(|c| c.feasible)),
-    };
+    // the concept the decision names, when it passes every check
+    let decision = &r.assessment.decision;
+    let pilot: Option<&Concept> = decision
+        .verdict
+        .concept()
+        .filter(|n| decision.feasible.iter().any(|f| f == n))
+        .and_then(by_name);
     let mut answer = vec![t(speed), t(" ")];
     match (pilot, sum.ranked_first.as_deref()) {
         (Some(p), Some(best)) if p.name.eq_ignore_ascii_case(best) => answer.push(t(format!(
-            "{} is worth a pilot: the trade study ranks it first and, as sized, it passes every check.",
+            "{} is the concept the decision names: the trade study ranks it first and it passes every check.",
             p.name
         ))),
         (Some(p), best) => {
-            let others = sum.feasible.len().saturating_sub(1);
             answer.push(t(format!(
-                "{} is worth a pilot: {}.",
+                "{} is the concept the decision names: {}.",
                 p.name,
-                if others == 0 {
-                    "it is the only concept that passes every check as sized".to_string()
+                if decision.only_feasible {
+                    "it is the only concept that passes every check".to_string()
                 } else {
-                    "it passes every check as sized and ranks highest of those that do".to_string()
+                    "it passes every check and pays for itself at the lowest lost time per event of those that do".to_string()
                 }
             )));
             if let Some(best) = best.and_then(by_name) {
@@ -365,9 +361,10 @@ fn executive_summary(x: &Ctx) -> Section {
                 )));
             }
         }
-        (None, _) => answer.push(t(
+        (None, _) if decision.feasible.is_empty() => answer.push(t(
             "No concept passes every check as sized, so none is ready for a pilot as it stands.",
         )),
+        (None, _) => {}
     }
     let decision = decision_sentences(x);
     let mut blocks = Vec::new();
@@ -435,16 +432,25 @@ fn executive_summary(x: &Ctx) -> Section {
             x.prose(t1, Q::Time),
         ));
     }
-    if let Some(b) = &r.assessment.decision.band {
+    if let Some(b) = &r.assessment.speed_band.recommended {
         rows.push((
-            "Speed band over the whole slip interval",
+            "Speed band over the whole slip interval (eq. 5.30, the thesis's criterion)",
             format!("{}–{} rpm", units::sig3(b.low_rpm), units::sig3(b.high_rpm)),
         ));
     }
-    if let Some(n) = r.assessment.decision.net_per_trip_usd {
+    if let Some(n) = r.assessment.decision.net_usd_per_well {
         rows.push((
-            "Net saving per trip against today's practice",
-            x.prose(n, Q::Usd),
+            "Net saving per well against today's practice",
+            crate::present::decision::money(n),
+        ));
+    }
+    if let (Some(b), None) = (
+        r.assessment.decision.break_even_lost_time_h,
+        r.assessment.decision.lost_time_per_event_h,
+    ) {
+        rows.push((
+            "Break-even rig time per stick-slip event",
+            crate::present::decision::lost_time(b),
         ));
     }
     if let Some(p) = pilot {
@@ -3050,52 +3056,10 @@ fn review_block(x: &Ctx, s: &mut Section, concept: &str) {
     ));
 }
 
-/// The decision in plain words, for the top of the executive summary.
+/// The decision in plain words, for the top of the executive summary: the presentation
+/// layer's sentences of the one typed decision.
 fn decision_sentences(x: &Ctx) -> Vec<String> {
-    use crate::results::assessment::Verdict;
-    let d = &x.r.assessment.decision;
-    let mut out = Vec::new();
-    let band = d
-        .band
-        .as_ref()
-        .map(|b| format!("{}–{} rpm", units::sig3(b.low_rpm), units::sig3(b.high_rpm)));
-    match &d.verdict {
-        Verdict::NotNeeded => out.push(
-            "Decision: no rotation is needed; the design heave never breaks the bottom of the string loose.".into(),
-        ),
-        Verdict::Pilot { concept } => out.push(format!(
-            "Decision: {concept} is worth a pilot{}{}.",
-            band.as_ref()
-                .map_or(String::new(), |b| format!(", turning the string at {b} over the whole slip interval")),
-            d.net_per_trip_usd.map_or(String::new(), |n| format!(
-                ", for a net saving of {} per trip against today's practice",
-                x.prose(n, Q::Usd)
-            ))
-        )),
-        Verdict::FeasibleButCostly { concept } => out.push(format!(
-            "Decision: {concept} passes every check but costs more per trip than it saves{}; no concept is worth a pilot on cost.",
-            d.net_per_trip_usd.map_or(String::new(), |n| format!(" (net {})", x.prose(n, Q::Usd)))
-        )),
-        Verdict::NoneFeasible => out.push(
-            "Decision: no concept passes every check as sized, so none is worth a pilot until it is fixed.".into(),
-        ),
-    }
-    if let Some(op) = d.operability {
-        out.push(format!(
-            "It connects without stick-slip in {} of the year's sea states, against {} for today's practice (no rotation in the slips).",
-            x.prose(op, Q::Fraction),
-            x.prose(d.baseline_operability, Q::Fraction)
-        ));
-    }
-    if let Some(sf) = &d.speed_shortfall {
-        out.push(format!(
-            "Condition: {} delivers {} rpm as rated, below the {} rpm where the band clear of torsional resonance starts; it needs that speed, or the pilot runs inside a resonance band.",
-            sf.concept,
-            units::sig3(sf.deliverable_rpm),
-            units::sig3(sf.needed_rpm)
-        ));
-    }
-    out
+    crate::present::decision::sentences(&x.r.assessment.decision, x.u)
 }
 
 /// One recommended speed band: the requirement, the resonance bands, the clear ranges, the
@@ -3157,12 +3121,18 @@ fn cost_benefit(x: &Ctx) -> Section {
     let bl = &a.baseline;
     let mut s = Section::new("cost-benefit", "Cost against benefit, per trip");
     s.para(vec![t(format!(
-        "Today's practice leaves {} of the {} connections of the slip interval to stick-slip ({} of the year's sea states are free of it): {} h lost per trip, {} at the rig rate. Each concept's benefit is the stick-slip events it avoids (or, with a hindcast, the waiting on weather it saves), at the same rate; the break-even lost time is the time per event at which the benefit equals the added cost, so it says how wrong the lost time per event may be before the answer turns.",
+        "Today's practice leaves {} of the {} connections of the slip interval to stick-slip ({} of the year's sea states are free of it){}. Each concept's benefit is the stick-slip events it avoids (or, with a hindcast, the waiting on weather it saves) times the rig time one event costs; its cost is its added connection time, its own failures and its capital per well. The break-even lost time is the time per event at which benefit equals cost, capital included.",
         units::sig3(bl.events_per_trip),
         bl.interval_connections,
         x.prose(bl.operability, Q::Fraction),
-        units::sig3(bl.lost_hours_per_trip),
-        x.prose(bl.lost_usd_per_trip, Q::Usd),
+        match (bl.lost_hours_per_trip, bl.lost_usd_per_trip) {
+            (Some(h), Some(usd)) => format!(
+                ": {} h lost per trip, {} at the rig rate",
+                units::sig3(h),
+                crate::present::decision::money(usd)
+            ),
+            _ => "; what that costs depends on the rig time an event costs, which this study does not give".into(),
+        },
     ))]);
     let mut tb = Table::new(
         "cost-benefit-table",
@@ -3187,7 +3157,8 @@ fn cost_benefit(x: &Ctx) -> Section {
         c("0"),
         c("0"),
         c("0"),
-        c(format!("-{}", units::sig3(bl.lost_usd_per_trip))),
+        c(bl.lost_usd_per_trip
+            .map_or("–".into(), |v| format!("-{}", units::sig3(v)))),
         c("–"),
     ]);
     for cb in &a.cost_benefit {
@@ -3204,13 +3175,21 @@ fn cost_benefit(x: &Ctx) -> Section {
             verdict(cb.feasible),
             c(units::sig3(cb.operability * 100.0)),
             c(units::sig3(cb.events_avoided_per_trip)),
-            c(units::sig3(cb.benefit_per_trip_usd)),
-            c(units::sig3(cb.added_cost_per_trip_usd)),
-            c(units::sig3(cb.net_per_trip_usd)),
+            c(cb.benefit_per_trip_usd.map_or("–".into(), units::sig3)),
+            c(units::sig3(
+                cb.added_cost_per_trip_usd + cb.failure_cost_usd_per_trip,
+            )),
+            c(cb.net_per_trip_usd.map_or("–".into(), units::sig3)),
             c(cb.break_even_lost_time_h.map_or("–".into(), units::sig3)),
         ]);
     }
     s.push(Block::Table(tb));
+    s.push(Block::List(
+        a.cost_benefit
+            .iter()
+            .map(|cb| vec![t(crate::present::decision::cost_line(cb))])
+            .collect(),
+    ));
     for rel in &a.reliability {
         s.para(vec![t(format!(
             "{}: {} connections of the interval, each failing with probability {} per trip, give a reliability over the trip (1 − p)ⁿ of {} and {} failures expected per trip.",

@@ -486,10 +486,7 @@ pub fn run(
     let scoring_models = scored(scoring::score_study(
         &model_based(&study.scoring, operability.no_rotation_operability),
         Ok(numbers),
-        &ScoringExtras {
-            force_derived: true,
-            ..ScoringExtras::default()
-        },
+        &ScoringExtras::default(),
         &|_| {},
     ))?;
     progress(STAGES[10]);
@@ -519,6 +516,7 @@ pub fn run(
         vibration: &vibration,
         concepts: &concepts,
         operability: &operability,
+        scoring: &scoring,
         scoring_models: &scoring_models,
         sensitivity: &sensitivity,
         dynamic: &dynamic,
@@ -701,11 +699,21 @@ fn summary(m: &MechanicsResult, scoring: &ScoreResult, concepts: &ConceptResults
     }
 }
 
-/// The study's criteria with the criteria only the models can score added: feasibility
+/// The name of the criterion that carries a model's number beside the user's criterion
+/// `criterion`, from the derived input `input`: "Safety (model: window_margin_bar)".
+pub fn twin_name(criterion: &str, input: &str) -> String {
+    format!("{criterion} (model: {input})")
+}
+
+/// The study's criteria with what only the models can score added beside them. A criterion
+/// the user scored keeps the user's scores; where the criteria file says a model number can
+/// score it (`derived`), that number becomes a criterion of its own beside it
+/// ([`twin_name`]), and the two share the criterion's weight half and half, so the model's
+/// number neither replaces the user's score nor counts twice. Feasibility
 /// (`feasible.<c>`: 0 → 0, 1 → 10) and operability at the site (`operability.<c>`: today's
 /// no-rotation share `no_rotation` → 0, a whole year → 10 — a linear scale, so a concept
-/// scores by how much of the weather it wins back). Each added criterion has weight 1, like
-/// the thesis's.
+/// scores by how much of the weather it wins back) are added with weight 1, like the
+/// thesis's criteria.
 pub fn model_based(
     settings: &crate::domain::scoring::ScoringSettings,
     no_rotation: f64,
@@ -713,6 +721,27 @@ pub fn model_based(
     use crate::domain::scoring::{Criterion, Derived, LinearScale};
     let mut s = settings.clone();
     let m = s.criteria.concepts.len();
+    let mut twins: Vec<(Criterion, f64)> = Vec::new();
+    for (cr, w) in s.criteria.criteria.iter_mut().zip(s.weights.iter_mut()) {
+        if let Some(d) = cr.derived.take() {
+            *w /= 2.0;
+            cr.weight /= 2.0;
+            twins.push((
+                Criterion {
+                    name: twin_name(&cr.name, &d.input),
+                    weight: cr.weight,
+                    scores: cr.scores.clone(),
+                    comments: vec![String::new(); m],
+                    derived: Some(Derived { enabled: true, ..d }),
+                },
+                *w,
+            ));
+        }
+    }
+    for (c, w) in twins {
+        s.criteria.criteria.push(c);
+        s.weights.push(w);
+    }
     for (name, input, scale) in [
         (
             "Feasibility (model)",

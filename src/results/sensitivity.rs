@@ -50,6 +50,9 @@ pub struct ConceptOutcome {
     pub operability: f64,
     /// added cost per trip against no mitigation [USD]
     pub added_cost_per_trip_usd: f64,
+    /// the lost time per event at which it pays for itself per well, capital included [h]
+    #[serde(default)]
+    pub break_even_lost_time_h: Option<f64>,
 }
 
 /// One check's margin in one case.
@@ -69,6 +72,8 @@ pub struct Outcome {
     pub concepts: Vec<ConceptOutcome>,
     /// the model-based ranking, best first
     pub ranking: Vec<String>,
+    /// the verdict in this case, on the quasi-static basis
+    pub verdict: super::assessment::Verdict,
 }
 
 /// One input at its two ends.
@@ -133,14 +138,15 @@ pub fn outcome(study: &Study, basis: TorqueBasis) -> Result<Outcome, String> {
     let ranking = scoring::score_study(
         &super::model_based(&study.scoring, op.no_rotation_operability),
         Ok(numbers),
-        &ScoringExtras {
-            force_derived: true,
-            ..ScoringExtras::default()
-        },
+        &ScoringExtras::default(),
         &|_| {},
     )
     .map_err(|e| e.to_string())?
     .ranking;
+    let basis = super::assessment::basis::quasi_static(&mech, &results, &op);
+    let economics = super::assessment::economics(study, op.trips_per_well);
+    let costs = super::assessment::costs(&results, &op, &basis, &economics);
+    let verdict = super::assessment::decision::verdict(&basis, &costs);
     let concepts = results
         .concepts
         .iter()
@@ -160,6 +166,10 @@ pub fn outcome(study: &Study, basis: TorqueBasis) -> Result<Outcome, String> {
                     })
                     .collect(),
                 added_cost_per_trip_usd: c.added_cost_per_trip_usd,
+                break_even_lost_time_h: costs
+                    .iter()
+                    .find(|k| k.name == c.name)
+                    .and_then(|k| k.break_even_lost_time_h),
                 operability: op
                     .concepts
                     .iter()
@@ -173,6 +183,7 @@ pub fn outcome(study: &Study, basis: TorqueBasis) -> Result<Outcome, String> {
         min_rpm_t1_at_td: mech.windows.t1.min_rpm,
         concepts,
         ranking,
+        verdict,
     })
 }
 
