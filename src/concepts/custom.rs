@@ -11,9 +11,9 @@
 //! sub's activation budget, section 7.2).
 
 use super::model::{
-    Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep,
-    Context, CustomDetail, Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference,
-    StepName,
+    floor_hazards, Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel,
+    ConnectionStep, Context, CustomDetail, Deliverable, Evaluation, ReviewQuestion, SpeedLimit,
+    SpeedReference, StepName,
 };
 use super::{torque_at_depth, Check, CheckKind, ConceptError};
 use crate::domain::concepts::{ConceptSettings, CustomConcept, RotationPattern};
@@ -105,10 +105,12 @@ impl ConceptModel for CustomConcept {
             mass_kg: self.mass,
             reliability_per_connection: Some(self.reliability_per_connection),
             failure_recovery_s: self.failure_recovery,
-            review: vec![ReviewQuestion::ClaimedNumbers {
+            review: std::iter::once(ReviewQuestion::ClaimedNumbers {
                 source: self.source.clone(),
                 answer: Answer::Open,
-            }],
+            })
+            .chain(floor_hazards(self.pattern, false, speed / RPM, torque))
+            .collect(),
             detail: ConceptDetail::Custom(CustomDetail {
                 source: self.source.clone(),
                 torque_nm: torque,

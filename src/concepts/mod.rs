@@ -25,9 +25,9 @@ pub use crate::domain::concepts::{
 use crate::domain::{GeometryError, Study};
 use crate::mechanics::{MechanicsError, MechanicsResult};
 pub use model::{
-    built_in_names, pattern_groups, patterns, registry, series_reliability, Answer, Capacity,
-    CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep, Context,
-    CustomDetail, Deliverable, Evaluation, PatternGroup, ReviewQuestion, SpeedLimit,
+    built_in_names, floor_hazards, pattern_groups, patterns, registry, series_reliability, Answer,
+    Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep, Context,
+    CustomDetail, Deliverable, Evaluation, FloorHazard, PatternGroup, ReviewQuestion, SpeedLimit,
     SpeedReference, StepName, BOP_BORE_M, BUILT_IN,
 };
 pub use pdm_tool::size_pdm_tool;

@@ -308,14 +308,76 @@ pub enum ReviewQuestion {
         rkb_max_torque_nm: f64,
         answer: Answer,
     },
-    /// a rotating string in the slips with people near the rotary: red-zone exposure
-    IrnRedZone { answer: Answer },
+    /// a drill-floor hazard of turning the string in the slips at `rpm` [rpm] with the slips
+    /// carrying `torque_nm` [N·m]: a question for the pilot's hazard review, which no model
+    /// answers
+    DrillFloorHazard {
+        hazard: FloorHazard,
+        rpm: f64,
+        torque_nm: f64,
+        answer: Answer,
+    },
     /// a concept defined from data: its capacities, times, cost and reliability are the
     /// study's claims, which no model checks
     ClaimedNumbers {
         source: Option<String>,
         answer: Answer,
     },
+}
+
+/// What a turning string in the slips exposes the drill crew and the pipe to.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum FloorHazard {
+    /// a string turning in the rotary next to the crew (red-zone exposure)
+    TurningStringInSlips,
+    /// setting and pulling the slips on rotating pipe
+    SlipsOnRotatingPipe,
+    /// stabbing a stand onto a turning box
+    StabbingOntoTurningBox,
+    /// slip dies carrying torque and hook load on a turning string: die marks, crushing
+    SlipDieDamage,
+    /// making up to torque on a string that turns: the torque the tong reads against what
+    /// the connection gets
+    MakeUpTorqueAccuracy,
+}
+
+/// The drill-floor hazards of a concept that turns the string in the slips from the rig
+/// floor (`pattern` continuous or stop-and-restore; downhole rotation leaves the string at
+/// the floor still), `makes_up_on_turning_string`: the stand is stabbed and made up while
+/// the string below turns (the rotating IRN), not onto a part held still (the swivel sub's
+/// locked top). Each is a question at `rpm` [rpm] with the slips carrying `torque_nm` [N·m].
+pub fn floor_hazards(
+    pattern: RotationPattern,
+    makes_up_on_turning_string: bool,
+    rpm: f64,
+    torque_nm: f64,
+) -> Vec<ReviewQuestion> {
+    let at_floor = matches!(
+        pattern,
+        RotationPattern::Continuous | RotationPattern::Stop { .. }
+    );
+    if !at_floor {
+        return Vec::new();
+    }
+    let mut hazards = vec![
+        FloorHazard::TurningStringInSlips,
+        FloorHazard::SlipsOnRotatingPipe,
+        FloorHazard::SlipDieDamage,
+    ];
+    if makes_up_on_turning_string {
+        hazards.push(FloorHazard::StabbingOntoTurningBox);
+        hazards.push(FloorHazard::MakeUpTorqueAccuracy);
+    }
+    hazards
+        .into_iter()
+        .map(|hazard| ReviewQuestion::DrillFloorHazard {
+            hazard,
+            rpm,
+            torque_nm,
+            answer: Answer::Open,
+        })
+        .collect()
 }
 
 /// A concept's own numbers behind its report section.

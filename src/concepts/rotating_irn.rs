@@ -5,8 +5,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::{
-    Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep,
-    Context, Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference, StepName,
+    floor_hazards, Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel,
+    ConnectionStep, Context, Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference,
+    StepName,
 };
 use super::{Check, CheckKind, ConceptError};
 pub use crate::domain::concepts::IrnSettings;
@@ -259,17 +260,19 @@ impl ConceptModel for RotatingIrn {
             mass_kg: r.mass_kg,
             reliability_per_connection: Some(1.0 - irn.failure_probability),
             failure_recovery_s: Some(irn.failure_recovery),
-            review: vec![
-                ReviewQuestion::IrnMakeUpReaction {
-                    make_up_torque_nm: make_up,
-                    string_torque_nm: surface_torque,
-                    rkb_max_torque_nm: irn.rkb_max_torque,
-                    answer: Answer::from_pass(make_up + surface_torque <= irn.rkb_max_torque),
-                },
-                ReviewQuestion::IrnRedZone {
-                    answer: Answer::Open,
-                },
-            ],
+            review: std::iter::once(ReviewQuestion::IrnMakeUpReaction {
+                make_up_torque_nm: make_up,
+                string_torque_nm: surface_torque,
+                rkb_max_torque_nm: irn.rkb_max_torque,
+                answer: Answer::from_pass(make_up + surface_torque <= irn.rkb_max_torque),
+            })
+            .chain(floor_hazards(
+                RotationPattern::Continuous,
+                true,
+                x.requirement.speed / RPM,
+                surface_torque,
+            ))
+            .collect(),
             detail: ConceptDetail::RotatingIrn(r),
         })
     }

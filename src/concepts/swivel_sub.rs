@@ -5,8 +5,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::{
-    Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel, ConnectionStep,
-    Context, Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference, StepName,
+    floor_hazards, Answer, Capacity, CapexItem, CapexLine, Capital, ConceptDetail, ConceptModel,
+    ConnectionStep, Context, Deliverable, Evaluation, ReviewQuestion, SpeedLimit, SpeedReference,
+    StepName,
 };
 use super::{Check, CheckKind, ConceptError};
 pub use crate::domain::concepts::SwivelSettings;
@@ -293,12 +294,19 @@ impl ConceptModel for SwivelSub {
             // each sub is used at one connection per trip
             reliability_per_connection: Some(1.0 - p),
             failure_recovery_s: Some(s.swivel.failure_recovery),
-            review: vec![ReviewQuestion::SwivelLeakPoints {
+            review: std::iter::once(ReviewQuestion::SwivelLeakPoints {
                 answer: Answer::from_pass(
                     reliability.string_reliability >= STRING_RELIABILITY_TO_PILOT,
                 ),
                 reliability,
-            }],
+            })
+            .chain(floor_hazards(
+                self.pattern(s),
+                false,
+                operating_speed / RPM,
+                x.requirements.surface_torque_nm,
+            ))
+            .collect(),
             detail: ConceptDetail::SwivelSub(r),
         })
     }

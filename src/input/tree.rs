@@ -508,7 +508,7 @@ fn is_optional_section(parent: &str, seg: &str) -> bool {
         ) | ("simulation", "jonswap")
             | (
                 "concepts",
-                "connection" | "pdm_tool" | "swivel_sub" | "rotating_irn"
+                "connection" | "economics" | "pdm_tool" | "swivel_sub" | "rotating_irn"
             )
     )
 }

@@ -5,7 +5,7 @@
 //! Money is shown as the decision can back it: two significant figures in kUSD or MUSD,
 //! lost time per event in minutes below an hour.
 
-use crate::concepts::CheckKind;
+use crate::concepts::{CheckKind, FloorHazard};
 use crate::results::assessment::{
     CostBenefit, Decision, Measurement, MeasurementMethod, NotWorthReason, Remedy, Verdict,
 };
@@ -263,6 +263,29 @@ pub fn cost_line(c: &CostBenefit) -> String {
     }
     s.push('.');
     s
+}
+
+/// A drill-floor hazard as a question for the pilot's hazard review.
+pub fn hazard(h: FloorHazard, rpm: f64, torque_nm: f64, u: UnitSystem) -> String {
+    let at = units::prose(rpm, Q::Rpm, u);
+    let torque = units::prose(torque_nm, Q::Torque, u);
+    match h {
+        FloorHazard::TurningStringInSlips => format!(
+            "The string turns in the rotary at {at} while the crew works beside it: how is the red zone kept clear, and what stops the rotation if someone is caught?"
+        ),
+        FloorHazard::SlipsOnRotatingPipe => format!(
+            "The slips are set and pulled on pipe turning at {at}: can they be set without shock loading, and what holds the string if they slip on it?"
+        ),
+        FloorHazard::StabbingOntoTurningBox => format!(
+            "The stand is stabbed onto a box turning at {at}: how is a cross-threaded or damaged stab seen and prevented?"
+        ),
+        FloorHazard::SlipDieDamage => format!(
+            "The slip dies carry the hook load and {torque} of torque on a turning string: how deep do the die marks go, and how often must the pipe body be inspected?"
+        ),
+        FloorHazard::MakeUpTorqueAccuracy => format!(
+            "The connection is made up while the string turns at {at}: how does the tong tell the make-up torque the joint gets from the torque it reacts through the string?"
+        ),
+    }
 }
 
 #[cfg(test)]

@@ -3027,8 +3027,14 @@ fn review_sentence(x: &Ctx, q: &crate::results::assessment::ReviewQuestion) -> S
             x.prose(*rkb_max_torque_nm, Q::Torque),
             answer_word(*answer)
         ),
-        R::IrnRedZone { answer } => format!(
-            "A string turning in the slips with people near the rotary table: how is the red zone kept clear ({})?",
+        R::DrillFloorHazard {
+            hazard,
+            rpm,
+            torque_nm,
+            answer,
+        } => format!(
+            "{} ({})",
+            crate::present::decision::hazard(*hazard, *rpm, *torque_nm, x.u),
             answer_word(*answer)
         ),
         R::ClaimedNumbers { source, answer } => format!(

@@ -95,8 +95,17 @@ fn swivel_string_reliability_is_the_series_product() {
         s.trip_reliability
     );
     assert!((s.expected_failures_per_trip - 0.491).abs() < 1e-12);
-    // the PDM tool and the rotating IRN give no reliability per connection
-    assert_eq!(r.assessment.reliability.len(), 1);
+    // the PDM tool and the rotating IRN give one too: 0.001 per connection (an assumption)
+    assert_eq!(r.assessment.reliability.len(), 3);
+    for name in ["PDM tool", "Rotating IRN"] {
+        let c = r
+            .assessment
+            .reliability
+            .iter()
+            .find(|c| c.name == name)
+            .unwrap();
+        assert!((c.per_connection - 0.999).abs() < 1e-15, "{name}");
+    }
     assert!((series_reliability(1, 0.25) - 0.75).abs() < 1e-15);
     let swivel = r
         .assessment
@@ -167,47 +176,47 @@ fn cost_benefit_by_hand_and_the_decision() {
     let a = &r.assessment;
     let none = r.operability.no_rotation_operability;
     assert_eq!(a.baseline.operability, none);
+    let trips = r.operability.trips_per_well;
     for c in &a.cost_benefit {
         let concept = r.concepts.concept(&c.name).unwrap();
         // events avoided = connections with the tool × (its operability − today's)
         let avoided = concept.connections_with_tool as f64 * (c.operability - none);
         assert!((c.events_avoided_per_trip - avoided).abs() < 1e-9);
+        assert!((c.events_avoided_per_well - avoided * trips).abs() < 1e-9);
         assert!(c.operability >= none);
-        // 0.5 h per event (the default) at 500,000 USD/day
-        let benefit = avoided * 0.5 * RIG_RATE_PER_H;
+        // the thesis base gives no lost time per event: no benefit and no net, only the
+        // break-even
         assert_eq!(c.basis, BenefitBasis::StickSlipEvents);
-        assert!((c.benefit_per_trip_usd - benefit).abs() < 1e-6 * benefit.max(1.0));
-        assert!((c.net_per_trip_usd - (benefit - concept.added_cost_per_trip_usd)).abs() < 1e-6);
-        if avoided > 0.0 {
-            let even = c.break_even_lost_time_h.unwrap();
-            assert!(
-                (even * avoided * RIG_RATE_PER_H - concept.added_cost_per_trip_usd).abs() < 1e-6
-            );
+        assert_eq!(c.benefit_per_trip_usd, None);
+        assert_eq!(c.net_usd_per_well, None);
+        // failures: connections × 0.001 × recovery at 500,000 USD/day
+        let recovery_h = match c.name.as_str() {
+            "PDM tool" => 4.0,
+            "Swivel sub" => 6.0,
+            _ => 1.0,
+        };
+        let failures = concept.connections_with_tool as f64 * 1e-3;
+        assert!(
+            (c.failure_cost_usd_per_trip - failures * recovery_h * RIG_RATE_PER_H).abs() < 1e-6
+        );
+        // capital over 10 wells (the default)
+        let capital = (c.capex_usd + c.development_usd) / 10.0;
+        let per_well =
+            (concept.added_cost_per_trip_usd + c.failure_cost_usd_per_trip) * trips + capital;
+        assert!((c.cost_usd_per_well - per_well).abs() < 1e-6 * per_well);
+        match c.break_even_lost_time_h {
+            Some(even) => assert!(
+                (even * avoided * trips * RIG_RATE_PER_H - per_well).abs() < 1e-6 * per_well
+            ),
+            None => assert_eq!(avoided, 0.0),
         }
     }
-    // the PDM tool fails its power check and the swivel sub its activation time (thesis
-    // base, both checked in the concepts tests): neither is recommended, and each is named
-    // with the check it fails
-    match &a.decision.verdict {
-        Verdict::Pilot { concept } | Verdict::FeasibleButCostly { concept } => {
-            assert!(r.concepts.concept(concept).unwrap().feasible, "{concept}");
-            assert_eq!(concept, "Rotating IRN");
-        }
-        other => panic!("{other:?}"),
-    }
-    // the IRN's 230 rpm falls short of the band's lower end (the top of the resonance band
-    // around the interval's requirement): the verdict carries that design change
-    let band = a.speed_band.recommended.unwrap();
-    match &a.decision.speed_shortfall {
-        Some(s) => {
-            assert_eq!(s.concept, "Rotating IRN");
-            assert_eq!(s.deliverable_rpm, 230.0);
-            assert_eq!(s.needed_rpm, band.low_rpm);
-            assert!(s.deliverable_rpm < s.needed_rpm);
-        }
-        None => assert!(band.low_rpm <= 230.0),
-    }
-    for name in ["PDM tool", "Swivel sub"] {
+    // with the RKB reacting make-up plus string torque the IRN fails too; the PDM tool fails
+    // its power and the swivel sub its activation time (checked in the concepts tests):
+    // none is feasible, and each is named with the check it fails
+    assert_eq!(a.decision.verdict, Verdict::NoConceptFeasible);
+    assert!(a.decision.checks_at_recommended_speed.is_empty());
+    for name in ["PDM tool", "Swivel sub", "Rotating IRN"] {
         assert!(
             a.decision.fixes.iter().any(|f| f.concept == name),
             "{name} without its fix"
@@ -220,17 +229,22 @@ fn assumptions_say_where_each_value_comes_from() {
     let r = base();
     let rows = &r.assessment.assumptions;
     let row = |f: &str| rows.iter().find(|a| a.field == f).unwrap();
-    // the thesis base sets friction 0.18 (Table 1) and the 30 ft stand; lost time is a
-    // default
+    // the thesis base sets friction 0.18 (Table 1) and the 30 ft stand; it gives no lost
+    // time per event, which has no default; capital is a flagged default
     assert_eq!(row("friction").source, AssumptionSource::Study);
     assert_eq!(row("friction").value, 0.18);
     assert_eq!(
         row("concepts.connection.stand_length").source,
         AssumptionSource::Study
     );
-    let lost = row("concepts.connection.lost_time_per_event");
-    assert_eq!(lost.value, 1800.0);
-    assert!(matches!(lost.source, AssumptionSource::Default { ref source } if !source.is_empty()));
+    assert!(rows
+        .iter()
+        .all(|a| a.field != "concepts.connection.lost_time_per_event"));
+    let wells = row("concepts.economics.wells");
+    assert_eq!(wells.value, 10.0);
+    assert!(
+        matches!(wells.source, AssumptionSource::Default { ref source } if source.contains("assumption"))
+    );
     // Table 9 uses the thesis's G = 11.2e6 psi = 77.22 GPa against the inputs' steel
     let g = row("steel.shear_modulus");
     match g.note {

@@ -1539,6 +1539,172 @@ const CASES: &[Case] = &[
         Cli(none, &["simulate", "--connections", "3"]),
         &["--connections", "--sea jonswap"],
     ),
+    // ------------------------------------------------------------------ money
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "set-wells-zero",
+        Cli(none, &["concepts", "--set", "concepts.economics.wells=0"]),
+        &["--set concepts.economics.wells=0", "greater than zero"],
+    ),
+    case(
+        I::Set,
+        NotFinite,
+        "set-wells-nan",
+        Cli(none, &["concepts", "--set", "concepts.economics.wells=NaN"]),
+        &["concepts.economics.wells", "NaN"],
+    ),
+    case(
+        I::Set,
+        Plausible,
+        "set-wells-many",
+        Cli(none, &["concepts", "--set", "concepts.economics.wells=500"]),
+        &["concepts.economics.wells", "500", "unusual"],
+    ),
+    case(
+        I::Set,
+        UnknownField,
+        "set-economics-field",
+        Cli(none, &["concepts", "--set", "concepts.economics.well=3"]),
+        &["`well`", "expected `wells`"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "set-lost-time-negative",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.connection.lost_time_per_event=-1 h"],
+        ),
+        &["concepts.connection.lost_time_per_event", "-1 h", "not negative"],
+    ),
+    case(
+        I::Set,
+        WrongUnit,
+        "set-lost-time-unit",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.connection.lost_time_per_event=2 m"],
+        ),
+        &["concepts.connection.lost_time_per_event", "2 m", "time"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "set-pdm-capex-negative",
+        Cli(none, &["concepts", "--set", "concepts.pdm_tool.capex_usd=-1"]),
+        &["concepts.pdm_tool.capex_usd", "-1", "not negative"],
+    ),
+    case(
+        I::Set,
+        NotFinite,
+        "set-pdm-development-nan",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.pdm_tool.development_usd=NaN"],
+        ),
+        &["concepts.pdm_tool.development_usd", "NaN"],
+    ),
+    case(
+        I::Set,
+        HardRange,
+        "set-pdm-failure-probability",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.pdm_tool.failure_probability=1.5"],
+        ),
+        &["concepts.pdm_tool.failure_probability", "1.5", "[0, 1]"],
+    ),
+    case(
+        I::Set,
+        WrongUnit,
+        "set-pdm-recovery-unit",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.pdm_tool.failure_recovery=4 kg"],
+        ),
+        &["concepts.pdm_tool.failure_recovery", "4 kg", "time"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "set-swivel-development-negative",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.swivel_sub.development_usd=-5"],
+        ),
+        &["concepts.swivel_sub.development_usd", "-5", "not negative"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "set-swivel-recovery-negative",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.swivel_sub.failure_recovery=-1 h"],
+        ),
+        &["concepts.swivel_sub.failure_recovery", "-1 h", "not negative"],
+    ),
+    case(
+        I::Set,
+        HardRange,
+        "set-irn-capex-huge",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.rotating_irn.capex_usd=2e9"],
+        ),
+        &["concepts.rotating_irn.capex_usd", "2000000000", "[0, 1000000000] USD"],
+    ),
+    case(
+        I::Set,
+        NotFinite,
+        "set-irn-development-inf",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.rotating_irn.development_usd=inf"],
+        ),
+        &["concepts.rotating_irn.development_usd", "inf"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "set-irn-failure-probability",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.rotating_irn.failure_probability=-0.1"],
+        ),
+        &["concepts.rotating_irn.failure_probability", "-0.1"],
+    ),
+    case(
+        I::Set,
+        HardRange,
+        "set-irn-recovery-long",
+        Cli(
+            none,
+            &["concepts", "--set", "concepts.rotating_irn.failure_recovery=2000 h"],
+        ),
+        &["concepts.rotating_irn.failure_recovery", "2000 h", "[0, 1000] h"],
+    ),
+    case(
+        I::CustomConcept,
+        ZeroOrNegative,
+        "custom-development-negative",
+        Cli(
+            || slips("development_usd: 2000000,", "development_usd: -1,"),
+            &["mechanics", "s.ron"],
+        ),
+        &["concepts.custom.0.development_usd", "-1", "not negative"],
+    ),
+    case(
+        I::CustomConcept,
+        WrongUnit,
+        "custom-recovery-unit",
+        Cli(
+            || slips("failure_recovery: \"1 h\",", "failure_recovery: \"1 kg\","),
+            &["mechanics", "s.ron"],
+        ),
+        &["concepts.custom.0.failure_recovery", "1 kg", "time"],
+    ),
 ];
 
 /// Files in `dir`, relative, sorted.

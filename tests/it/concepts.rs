@@ -348,7 +348,22 @@ fn base_case_concepts_swivel_count_and_costs() {
         mech.surface_torque_nm * mech.windows.t1.min_rpm.unwrap() * RPM / 1e3,
         1e-12
     ));
-    assert!(r.concept("Rotating IRN").unwrap().feasible);
+    // Rotating IRN: the tong makes up against the barrel slips, so the RKB reacts the
+    // make-up torque on top of the string's: 59,090 + 22,440 N·m = 81.5 kN·m against its
+    // 40,000 ft·lbf = 54.23 kN·m — it fails that one check
+    let irn = r.concept("Rotating IRN").unwrap();
+    let rkb = irn.check(CheckKind::RkbTorque).unwrap();
+    assert!(close(
+        rkb.requirement,
+        59_090.0 + mech.surface_torque_nm,
+        1e-12
+    ));
+    assert!(close(rkb.capacity, 40_000.0 * 1.355_817_948_331_4, 1e-9));
+    assert!(!rkb.pass);
+    assert_eq!(
+        irn.failed().map(|k| k.kind).collect::<Vec<_>>(),
+        vec![CheckKind::RkbTorque]
+    );
     // what the scoring layer reads, by name
     let power = r
         .concept("pdm tool")

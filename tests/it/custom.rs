@@ -124,8 +124,8 @@ fn the_example_concept_is_scored_and_judged_at_the_site() {
     let concepts = json(&["concepts", &path, "--json"]);
     let c = by_name(&concepts["concepts"], "name");
     assert!((num(&site["rpm_capacity"]) - num(&c["deliverable"]["rpm"])).abs() < 1e-9);
-    // it turns faster than the rotating IRN's 250 rpm? No: power limits it below that, so
-    // its share of the year is between no rotation and the IRN's
+    // its share of the year lies between no rotation and the whole year; the rotating IRN,
+    // which fails its RKB torque whatever the sea, stays at today's share
     let irn = op["concepts"]
         .as_array()
         .unwrap()
@@ -134,7 +134,8 @@ fn the_example_concept_is_scored_and_judged_at_the_site() {
         .unwrap();
     let none = num(&op["no_rotation_operability"]);
     let mine = num(&site["operability"]);
-    assert!(mine >= none && mine <= num(&irn["operability"]), "{mine}");
+    assert!(mine >= none && mine <= 1.0, "{mine}");
+    assert_eq!(num(&irn["operability"]), none);
 
     // surge: it turns the string continuously, with the PDM tool and the rotating IRN
     let h = json(&["surge", &path, "--json"]);
@@ -186,10 +187,16 @@ fn the_example_concept_is_in_the_report_and_its_assessment() {
     let cb = by_name(&v["assessment"]["cost_benefit"], "name");
     let capex = num(&cb["capex_usd"]);
     assert_eq!(capex, 1.5e6);
-    let net = num(&cb["net_per_trip_usd"]);
-    match cb["payback_trips"].as_f64() {
-        Some(trips) => assert!((trips - capex / net).abs() < 1e-6 * trips.abs()),
-        None => assert!(net <= 0.0, "{net}"),
+    // no lost time per event in the study: no net, the break-even instead — its cost per
+    // well (capital over the default 10 wells) over the events it avoids at the rig rate
+    assert!(cb["net_usd_per_well"].is_null());
+    assert!(cb["payback_wells"].is_null());
+    let per_well = num(&cb["cost_usd_per_well"]);
+    assert!((num(&cb["capital_usd_per_well"]) - capex / 10.0).abs() < 1e-6);
+    let events = num(&cb["events_avoided_per_well"]);
+    if events > 0.0 {
+        let even = num(&cb["break_even_lost_time_h"]);
+        assert!((even - per_well / (events * 500_000.0 / 24.0)).abs() < 1e-9 * even);
     }
     let rel = by_name(&v["assessment"]["reliability"], "name");
     // 0.9995^491 = e^(491 · ln 0.9995) = e^(−0.245561) = 0.78227

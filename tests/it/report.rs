@@ -1344,8 +1344,11 @@ fn cli_weight_reaches_the_scoring_section() {
         "<div class=\"box decision\" id=\"answer\">",
         "</div>",
     );
+    // the trade study's first place is not the decision: the IRN fails its RKB torque
+    // (make-up plus string torque), so the answer does not call it worth a pilot
+    assert!(answer.contains("Decision:"), "{answer}");
     assert!(
-        answer.contains("Rotating IRN is worth a pilot: the trade study ranks it first and, as sized, it passes every check."),
+        !answer.contains("Rotating IRN is worth a pilot"),
         "{answer}"
     );
     let score = stickslip(
@@ -2069,29 +2072,36 @@ fn the_assessment_decides_in_the_summary_and_closes_the_concepts() {
     let summary = element_text(html, "id=\"executive-summary\"", "</section>");
     assert!(summary.contains("Decision:"), "{summary}");
     match &a.decision.verdict {
-        Verdict::Pilot { concept } => {
-            let c = r.concepts.concept(concept).unwrap();
-            assert!(c.feasible, "{concept} is the decision but fails a check");
-            assert!(summary.contains(&format!("Decision: {concept} is worth a pilot")));
+        Verdict::NoConceptFeasible => {
+            assert!(
+                summary.contains("no concept passes every check"),
+                "{summary}"
+            )
         }
-        Verdict::NoneFeasible => assert!(summary.contains("no concept passes every check")),
-        _ => {}
-    }
-    if let Some(sf) = &a.decision.speed_shortfall {
-        assert!(
-            summary.contains(&format!("Condition: {}", sf.concept)),
-            "{summary}"
-        );
+        v => {
+            if let Some(concept) = v.concept() {
+                assert!(summary.contains(concept), "{summary}");
+                if v.recommends_pilot() {
+                    let c = r.concepts.concept(concept).unwrap();
+                    assert!(c.feasible, "{concept} is the decision but fails a check");
+                }
+            }
+        }
     }
     for cb in &a.cost_benefit {
         let row = table_row(html, "cost-benefit-table", &cb.name);
-        let net: f64 = row[6].replace(',', "").parse().unwrap();
-        let want = cb.benefit_per_trip_usd - cb.added_cost_per_trip_usd;
-        assert!(
-            (net - want).abs() <= 0.005 * want.abs() + 1.0,
-            "{}: {net} vs {want}",
-            cb.name
-        );
+        match cb.net_per_trip_usd {
+            // no lost time per event in the study: no net, only the break-even
+            None => assert_eq!(row[6], "–", "{}", cb.name),
+            Some(want) => {
+                let net: f64 = row[6].replace(',', "").parse().unwrap();
+                assert!(
+                    (net - want).abs() <= 0.005 * want.abs() + 1.0,
+                    "{}: {net} vs {want}",
+                    cb.name
+                );
+            }
+        }
     }
     for rv in &a.review {
         if !rv.questions.is_empty() {
