@@ -602,11 +602,11 @@ mod tests {
 
     #[test]
     fn a_default_hole_follows_the_bit_and_a_given_one_does_not() {
-        let study = crate::input::load_study(crate::input::Source::Default, &[]).unwrap();
+        let study = crate::input::load_study(crate::input::Source::Thesis, &[]).unwrap();
         let longer = study.with_total_depth(6000.0).unwrap();
         assert_eq!(longer.hydraulics.hydraulics.hole[0].to_md_m, 6000.0);
         let given = crate::input::load_study(
-            crate::input::Source::Default,
+            crate::input::Source::Thesis,
             &[r#"hydraulics.hole=[(to: "18000 ft", diameter: "8.5 in")]"#.into()],
         )
         .unwrap();

@@ -36,6 +36,30 @@ use crate::domain::Study;
 pub const DEFAULT_STUDY: &str = include_str!("../../concepts/thesis-base.ron");
 pub const DEFAULT_STUDY_LABEL: &str = "embedded default study (concepts/thesis-base.ron)";
 
+/// The thesis's base case exactly as published (Table 1, 18,000 ft, 3 m / 12 s wave): the
+/// verification runs it, so every published number is reproduced and checked.
+pub const THESIS_STUDY: &str = include_str!("../../concepts/thesis-base.ron");
+pub const THESIS_STUDY_LABEL: &str = "the thesis base case (concepts/thesis-base.ron)";
+
+/// Why the default study sets what it sets where the thesis's base case differs: (field,
+/// reason with its source). The report lists them beside both values.
+pub const DEFAULT_STUDY_REASONS: &[(&str, &str)] = &[
+    ("friction", "open hole with water-based mud runs 0.25–0.40 (Johancsik, Friesen & Dawson 1984, SPE-11380); 0.25 is its low end, and the sensitivity shows the decision from Table 1's 0.18 to 0.40"),
+    ("concepts.connection.stand_length", "a triple stand of range-2 joints, about 93 ft (IADC Drilling Manual); the thesis's chapter 8 counts single 30 ft joints as stands"),
+    ("concepts.connection.lost_time_per_event", "only the user's records know it: without it the answer is the break-even lost time per event"),
+    ("vibration.bit", "in the slips the string hangs off bottom: the bit is free with the BHA's inertia, not prescribed as while drilling (thesis eq. 6.39)"),
+    ("vibration.excitations_per_rotation", "off bottom nothing at the bit excites the string; rotation-synchronous excitation (mass imbalance, bent pipe, tool joints on the wall) comes once per turn (Dareing 1984, JPT 36(4)); the thesis's 0.25 assumes one bit stick every fourth turn while drilling"),
+    ("sensitivity.friction", "from Table 1's 0.18, which reproduces the thesis, to 0.40, the top of open hole with water-based mud (Johancsik et al. 1984)"),
+];
+
+/// The default study's reason for `field`, when it has one.
+pub fn default_study_reason(field: &str) -> Option<&'static str> {
+    DEFAULT_STUDY_REASONS
+        .iter()
+        .find(|(f, _)| *f == field)
+        .map(|(_, r)| *r)
+}
+
 /// The thesis's ERD example well (section 7.1.1: 8 km tangent at 70 deg).
 pub const ERD_STUDY: &str = include_str!("../../concepts/erd-8km.ron");
 
@@ -135,7 +159,10 @@ pub struct Loaded {
 
 /// Where a study comes from.
 pub enum Source<'a> {
+    /// the embedded default study
     Default,
+    /// the thesis's base case ([`THESIS_STUDY`])
+    Thesis,
     File(&'a Path),
 }
 
@@ -151,6 +178,7 @@ pub fn read_file(path: &Path) -> Result<String, InputError> {
 pub fn load(source: Source<'_>, overrides: &[String]) -> Result<Loaded, InputError> {
     match source {
         Source::Default => load_text(DEFAULT_STUDY, DEFAULT_STUDY_LABEL, None, overrides),
+        Source::Thesis => load_text(THESIS_STUDY, THESIS_STUDY_LABEL, None, overrides),
         Source::File(p) => {
             let text = read_file(p)?;
             load_text(

@@ -6,6 +6,7 @@ pub mod csv;
 pub mod decision;
 pub mod document;
 pub mod reference;
+pub mod study;
 pub mod text;
 pub mod units;
 

@@ -158,7 +158,7 @@ pub fn build(r: &StudyResult, charts: &[Chart], units: UnitSystem) -> Result<Doc
         u: units,
     };
     let mut doc = Document::new(
-        r.inputs.name.clone(),
+        crate::present::study::title(&r.inputs, units),
         format!(
             "Heave-driven axial stick-slip during a connection · {} · study: {} · units: {}",
             r.generator,
@@ -177,6 +177,9 @@ pub fn build(r: &StudyResult, charts: &[Chart], units: UnitSystem) -> Result<Doc
         "The assumptions that shape the answer",
     );
     asm.push(assumptions_table(&x));
+    if let Some(t) = differences_table(&x) {
+        asm.push(t);
+    }
     inp.sub(asm);
     doc.body.push(inp);
     doc.body.push(torque_drag(&x));
@@ -3207,6 +3210,36 @@ fn cost_benefit(x: &Ctx) -> Section {
         ))]);
     }
     s
+}
+
+/// The settings that differ from the thesis's base case: both values and why.
+fn differences_table(x: &Ctx) -> Option<Block> {
+    let d = &x.r.inputs.differences_from_thesis;
+    if d.is_empty() {
+        return None;
+    }
+    let mut tb = Table::new(
+        "differences-from-thesis",
+        vec![t(
+            "The settings of this study that differ from the thesis's base case (concepts/thesis-base.ron, which the verification runs), and why.",
+        )],
+        vec![
+            wrap_col("Setting"),
+            wrap_col("Thesis"),
+            wrap_col("This study"),
+            wrap_col("Why"),
+        ],
+    );
+    for row in d {
+        let [setting, thesis, study, why] = crate::present::study::difference_row(row, x.u);
+        tb.push(vec![
+            Cell::new(vec![code(setting)]),
+            c(thesis),
+            c(study),
+            c(why),
+        ]);
+    }
+    Some(Block::Table(tb))
 }
 
 /// The assumptions that shape the answer, each with its value and where it comes from.

@@ -6,6 +6,7 @@
 //! back into it, so every number the report shows can be exported and traced to a key.
 
 pub mod assessment;
+pub mod differences;
 pub mod hydraulics;
 pub mod keys;
 pub mod motor;
@@ -265,6 +266,9 @@ pub struct Inputs {
     pub sweep_waves: Vec<WaveInput>,
     /// values that are legal but outside their plausible range
     pub warnings: Vec<crate::input::Diagnostic>,
+    /// the settings that differ from the thesis's base case, each with both values and why
+    #[serde(default)]
+    pub differences_from_thesis: Vec<differences::SettingDifference>,
 }
 
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
@@ -420,7 +424,7 @@ pub fn run(
     let thesis_base = layer(
         "validation",
         Fault::Bug,
-        crate::input::load_study(crate::input::Source::Default, &[]),
+        crate::input::load_study(crate::input::Source::Thesis, &[]),
     )?;
     let validation = layer(
         "validation",
@@ -525,7 +529,13 @@ pub fn run(
 
     let profile = decimate(full_profile, 600);
     let heave = heave_trace(study, &mechanics);
-    let inputs = inputs(loaded, &mechanics, &profile);
+    let mut inputs = inputs(loaded, &mechanics, &profile);
+    inputs.differences_from_thesis = differences::differences(
+        study,
+        &loaded.file,
+        loaded.origin == crate::input::DEFAULT_STUDY_LABEL,
+        &thesis_base,
+    );
     let summary = summary(&mechanics, &scoring, &concepts);
     Ok(StudyResult {
         format_version: FORMAT_VERSION,
@@ -670,6 +680,7 @@ fn inputs(loaded: &crate::input::Loaded, m: &MechanicsResult, profile: &Profile)
             })
             .collect(),
         warnings: loaded.warnings.clone(),
+        differences_from_thesis: Vec::new(),
     }
 }
 

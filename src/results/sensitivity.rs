@@ -90,6 +90,22 @@ pub struct SensitivityResult {
     pub base: Outcome,
     pub inputs: Vec<InputRange>,
     pub outputs: Vec<InputOutcome>,
+    /// the decision over the friction factors an engineer would argue about
+    /// ([`FRICTION_FACTORS`]), everything else as the study gives it
+    #[serde(default)]
+    pub friction_decision: Vec<FrictionCase>,
+}
+
+/// The friction factors the decision is shown at: Table 1's 0.18, which reproduces the
+/// thesis, and open hole with water-based mud, 0.25–0.40 (Johancsik, Friesen & Dawson 1984,
+/// SPE-11380).
+pub const FRICTION_FACTORS: [f64; 5] = [0.18, 0.25, 0.30, 0.35, 0.40];
+
+/// The decision at one friction factor.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct FrictionCase {
+    pub friction: f64,
+    pub outcome: Outcome,
 }
 
 /// The study with one input set to `value`.
@@ -267,9 +283,20 @@ pub fn run(study: &Study) -> Result<SensitivityResult, String> {
             high: done[2 * i + 1].clone(),
         })
         .collect();
+    let friction_decision = FRICTION_FACTORS
+        .par_iter()
+        .map(|&mu| {
+            let s = varied(study, Input::Friction, mu)?;
+            Ok(FrictionCase {
+                friction: mu,
+                outcome: outcome(&s, TorqueBasis::Study)?,
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
     Ok(SensitivityResult {
         base,
         inputs,
         outputs,
+        friction_decision,
     })
 }
