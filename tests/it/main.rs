@@ -7,6 +7,7 @@ mod browser;
 mod cli;
 mod concepts;
 mod custom;
+mod decision;
 mod docs;
 mod mechanics;
 mod operability;

@@ -1,0 +1,388 @@
+//! The decision: one verdict per study, every claim it makes checked against the rest of
+//! `study.json` for several studies (the default, the thesis's base case, one where no
+//! concept passes, one with the user's own lost time per event, the ERD well), and its
+//! money by hand.
+
+use std::path::Path;
+use std::sync::OnceLock;
+
+use stickslip::input::{self, Source};
+use stickslip::present::decision;
+use stickslip::results::assessment::{NotWorthReason, Remedy, Verdict};
+use stickslip::results::{self, StudyResult};
+
+const RIG_RATE_PER_H: f64 = 500_000.0 / 24.0;
+const FT: f64 = 0.3048;
+
+fn file(name: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("concepts")
+        .join(name)
+}
+
+fn run(source: Source<'_>, sets: &[&str]) -> StudyResult {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let loaded = match input::load(source, &sets) {
+        Ok(l) => l,
+        Err(e) => panic!("{sets:?}: {e}"),
+    };
+    match results::run(&loaded, &mut |_| {}) {
+        Ok(r) => r,
+        Err(e) => panic!("{sets:?}: {e}"),
+    }
+}
+
+/// The default study (`concepts/default.ron`).
+fn default_study() -> &'static StudyResult {
+    static R: OnceLock<StudyResult> = OnceLock::new();
+    R.get_or_init(|| run(Source::File(&file("default.ron")), &[]))
+}
+
+/// The thesis's base case.
+fn thesis() -> &'static StudyResult {
+    static R: OnceLock<StudyResult> = OnceLock::new();
+    R.get_or_init(|| run(Source::Thesis, &[]))
+}
+
+/// The default study with every concept held short of what it needs: an RKB of 10 kft·lbf,
+/// a PDM tool of one motor, a swivel sub that stops for the whole T/4.
+fn none_feasible() -> &'static StudyResult {
+    static R: OnceLock<StudyResult> = OnceLock::new();
+    R.get_or_init(|| {
+        run(
+            Source::File(&file("default.ron")),
+            &[
+                "concepts.rotating_irn.rkb_max_torque=10000 ft*lbf",
+                "concepts.pdm_tool.max_motors=1",
+                "concepts.swivel_sub.activation_stop=3 s",
+            ],
+        )
+    })
+}
+
+/// The default study with the user's own lost time per event (30 min) and an RKB rated for
+/// make-up plus string torque (80 kft·lbf), so that a concept can pass and the net decides.
+fn with_lost_time() -> &'static StudyResult {
+    static R: OnceLock<StudyResult> = OnceLock::new();
+    R.get_or_init(|| {
+        run(
+            Source::File(&file("default.ron")),
+            &[
+                "concepts.connection.lost_time_per_event=30 min",
+                "concepts.rotating_irn.rkb_max_torque=80000 ft*lbf",
+            ],
+        )
+    })
+}
+
+/// The thesis's ERD well (section 7.1.1).
+fn erd() -> &'static StudyResult {
+    static R: OnceLock<StudyResult> = OnceLock::new();
+    R.get_or_init(|| run(Source::File(&file("erd-8km.ron")), &[]))
+}
+
+/// Every claim the decision makes, against the rest of the result.
+fn walk(name: &str, r: &StudyResult) {
+    let a = &r.assessment;
+    let d = &a.decision;
+    let v = &d.verdict;
+    // the JSON contract: verdict.kind and .concept, checks_at_recommended_speed [{name, pass}]
+    let json = serde_json::to_value(d).unwrap();
+    let kind = json["verdict"]["kind"].as_str().unwrap();
+    assert!(
+        [
+            "pilot",
+            "pilot_if_lost_time_exceeds",
+            "measure_first",
+            "no_concept_feasible",
+            "not_worth_it"
+        ]
+        .contains(&kind),
+        "{name}: {kind}"
+    );
+    assert_eq!(json["verdict"]["concept"].as_str(), v.concept(), "{name}");
+    for k in json["checks_at_recommended_speed"].as_array().unwrap() {
+        assert!(
+            k["name"].is_string() && k["pass"].is_boolean(),
+            "{name}: {k}"
+        );
+    }
+    // the feasible list is the basis's, and its concepts pass every check there
+    let feasible: Vec<&str> = a
+        .basis
+        .concepts
+        .iter()
+        .filter(|c| c.checks.iter().all(|k| k.pass))
+        .map(|c| c.name.as_str())
+        .collect();
+    assert_eq!(
+        d.feasible.iter().map(String::as_str).collect::<Vec<_>>(),
+        feasible,
+        "{name}"
+    );
+    // "the only concept that passes every check" only when it is
+    assert_eq!(
+        d.only_feasible,
+        v.concept().is_some_and(|c| feasible == [c]),
+        "{name}"
+    );
+    let said = decision::sentences(d, stickslip::present::UnitSystem::Oilfield).join(" ");
+    // said only where true (a verdict that recommends nothing need not say it)
+    if said.contains("the only concept that passes every check") {
+        assert!(d.only_feasible, "{name}: {said}");
+    }
+    if d.only_feasible && d.recommended_rpm.is_some() {
+        assert!(
+            said.contains("the only concept that passes every check"),
+            "{name}: {said}"
+        );
+    }
+    // a concept that is recommended, or recommended on a condition, passes every check at
+    // the speed it is recommended for, and that speed is within what it delivers
+    match v {
+        Verdict::Pilot { concept, .. }
+        | Verdict::PilotIfLostTimeExceeds { concept, .. }
+        | Verdict::MeasureFirst { concept, .. } => {
+            assert!(feasible.contains(&concept.as_str()), "{name}: {concept}");
+            assert!(!d.checks_at_recommended_speed.is_empty(), "{name}");
+            assert!(
+                d.checks_at_recommended_speed.iter().all(|k| k.pass),
+                "{name}"
+            );
+            let basis = a.basis.concept(concept).unwrap();
+            assert_eq!(d.checks_at_recommended_speed, basis.checks, "{name}");
+            if let Some(rpm) = d.recommended_rpm {
+                assert!(rpm <= basis.deliverable_rpm + 1e-9, "{name}: {rpm}");
+            }
+            assert!(said.contains(concept.as_str()), "{name}: {said}");
+        }
+        Verdict::NoConceptFeasible => {
+            assert!(feasible.is_empty(), "{name}: {feasible:?}");
+            assert!(d.checks_at_recommended_speed.is_empty(), "{name}");
+        }
+        Verdict::NotWorthIt { .. } => {}
+    }
+    // no sentence names a concept other than the verdict's
+    for c in &r.concepts.concepts {
+        if Some(c.name.as_str()) != v.concept() {
+            assert!(!said.contains(&c.name), "{name}: {} in {said}", c.name);
+        }
+    }
+    // the money the verdict quotes is the named concept's, and it sits where the verdict
+    // says on the scale of lost time per event
+    let cost = v
+        .concept()
+        .and_then(|n| a.cost_benefit.iter().find(|c| c.name == n));
+    assert_eq!(
+        d.break_even_lost_time_h,
+        cost.and_then(|c| c.break_even_lost_time_h),
+        "{name}"
+    );
+    assert_eq!(
+        d.net_usd_per_well,
+        cost.and_then(|c| c.net_usd_per_well),
+        "{name}"
+    );
+    let scale = d.lost_time_scale;
+    match v {
+        Verdict::PilotIfLostTimeExceeds { lost_time_h, .. } => {
+            assert!(*lost_time_h <= scale.noticed_h, "{name}");
+            assert_eq!(Some(*lost_time_h), d.break_even_lost_time_h, "{name}");
+        }
+        Verdict::MeasureFirst { lost_time_h, .. } => {
+            assert!(
+                *lost_time_h > scale.noticed_h && *lost_time_h <= scale.plausible_max_h,
+                "{name}"
+            );
+            let m = d.measurement.as_ref().unwrap();
+            assert_eq!(m.flips_at_lost_time_h, *lost_time_h, "{name}");
+        }
+        Verdict::Pilot {
+            net_usd_per_well, ..
+        } => {
+            assert!(*net_usd_per_well > 0.0, "{name}");
+            assert!(d.lost_time_per_event_h.is_some(), "{name}");
+        }
+        Verdict::NotWorthIt {
+            reason: NotWorthReason::BreakEvenAbovePlausible { break_even_h, .. },
+            ..
+        } => assert!(*break_even_h > scale.plausible_max_h, "{name}"),
+        Verdict::NotWorthIt {
+            reason: NotWorthReason::CostsMoreThanItSaves { net_usd_per_well },
+            ..
+        } => assert!(*net_usd_per_well <= 0.0, "{name}"),
+        _ => {}
+    }
+    // without the user's lost time per event (and no hindcast) there is no net anywhere
+    if d.lost_time_per_event_h.is_none() && r.operability.no_rotation_mean_wait_h.is_none() {
+        for c in &a.cost_benefit {
+            assert_eq!(c.net_usd_per_well, None, "{name}: {}", c.name);
+            assert_eq!(c.benefit_per_well_usd, None, "{name}: {}", c.name);
+        }
+        assert_eq!(a.baseline.lost_usd_per_trip, None, "{name}");
+    }
+    // no impossible suggestion: no stop shorter than nothing, no speed above the rating
+    let top = r
+        .concepts
+        .concepts
+        .iter()
+        .map(|c| c.capacity.speed_rpm)
+        .fold(0.0, f64::max);
+    for f in &d.fixes {
+        for m in &f.remedies {
+            match m {
+                Remedy::ShorterStop { max_stop_s } => assert!(*max_stop_s > 0.0, "{name}"),
+                Remedy::FasterRestore { restore_rpm } => {
+                    assert!(*restore_rpm > 0.0 && *restore_rpm <= top + 1e-9, "{name}")
+                }
+                Remedy::MoreCapacity { factor } => assert!(*factor > 1.0, "{name}"),
+                Remedy::NoneWithinRatings => {}
+            }
+        }
+    }
+}
+
+#[test]
+fn the_default_study_decides_once() {
+    let r = default_study();
+    walk("default", r);
+    // 18,000 ft in 93 ft stands: 193.5 → 194 connections per trip
+    for c in &r.concepts.concepts {
+        assert_eq!(c.connections_per_trip, 194, "{}", c.name);
+    }
+    assert_eq!(r.assessment.decision.lost_time_per_event_h, None);
+}
+
+#[test]
+fn the_thesis_base_case_decides_once() {
+    let r = thesis();
+    walk("thesis", r);
+    // chapter 8: 18,000 ft in 30 ft "stands" is 600 connections
+    for c in &r.concepts.concepts {
+        assert_eq!(c.connections_per_trip, 600, "{}", c.name);
+    }
+}
+
+#[test]
+fn a_study_where_no_concept_passes() {
+    let r = none_feasible();
+    walk("none feasible", r);
+    assert_eq!(r.assessment.decision.verdict, Verdict::NoConceptFeasible);
+    let said = decision::headline(&r.assessment.decision);
+    assert!(said.contains("no concept passes every check"), "{said}");
+}
+
+#[test]
+fn a_study_with_the_users_lost_time() {
+    let r = with_lost_time();
+    walk("lost time", r);
+    let d = &r.assessment.decision;
+    assert_eq!(d.lost_time_per_event_h, Some(0.5));
+    assert!(matches!(
+        d.verdict,
+        Verdict::Pilot { .. }
+            | Verdict::NotWorthIt {
+                reason: NotWorthReason::CostsMoreThanItSaves { .. },
+                ..
+            }
+            | Verdict::NoConceptFeasible
+            | Verdict::NotWorthIt {
+                reason: NotWorthReason::AvoidsNoEvents,
+                ..
+            }
+    ));
+    // net = events avoided × 0.5 h × rig rate − cost per well, by hand, for every concept
+    for c in &r.assessment.cost_benefit {
+        let benefit = c.events_avoided_per_well * 0.5 * RIG_RATE_PER_H;
+        let net = c.net_usd_per_well.unwrap();
+        assert!(
+            (net - (benefit - c.cost_usd_per_well)).abs() < 1e-6 * c.cost_usd_per_well,
+            "{}",
+            c.name
+        );
+    }
+}
+
+#[test]
+fn the_erd_well_decides_once() {
+    walk("ERD", erd());
+}
+
+#[test]
+fn money_by_hand() {
+    let r = default_study();
+    let interval = r.concepts.interval.length_m;
+    let stand = 93.0 * FT;
+    let trips = 6.0; // operability.trips_per_well, its default
+    for c in &r.assessment.cost_benefit {
+        let concept = r.concepts.concept(&c.name).unwrap();
+        let n = (interval / stand).ceil();
+        assert_eq!(concept.connections_with_tool as f64, n, "{}", c.name);
+        let (capex, development, p, recovery_h) = match c.name.as_str() {
+            // one sub per stand of the slip interval at 8,000 USD; 1 MUSD to develop; 0.1 %
+            // per sub and trip; 6 h to recover
+            "Swivel sub" => (n * 8_000.0, 1.0e6, 1e-3, 6.0),
+            // the tool 0.5 MUSD, 5 MUSD to develop; 0.1 % per connection; 4 h to recover
+            "PDM tool" => (5.0e5, 5.0e6, 1e-3, 4.0),
+            // the RKB and tong 3 MUSD, 5 MUSD to develop; 0.1 % per connection; 1 h
+            "Rotating IRN" => (3.0e6, 5.0e6, 1e-3, 1.0),
+            other => panic!("{other}"),
+        };
+        assert!(
+            (c.capex_usd - capex).abs() < 1e-6,
+            "{}: {}",
+            c.name,
+            c.capex_usd
+        );
+        assert_eq!(c.development_usd, development, "{}", c.name);
+        // amortised over the default 10 wells
+        assert!((c.capital_usd_per_well - (capex + development) / 10.0).abs() < 1e-6);
+        // expected failures per trip × recovery × rig rate
+        let failure = n * p * recovery_h * RIG_RATE_PER_H;
+        assert!(
+            (c.failure_cost_usd_per_trip - failure).abs() < 1e-6 * failure,
+            "{}: {} vs {failure}",
+            c.name,
+            c.failure_cost_usd_per_trip
+        );
+        // connection time: seconds per connection × connections at the rig rate
+        let added = concept.added_seconds_per_connection * n / 3600.0 * RIG_RATE_PER_H
+            + concept.installation_hours_per_trip * RIG_RATE_PER_H;
+        assert!((c.added_cost_per_trip_usd - added).abs() < 1e-6 * added.max(1.0));
+        let per_well = (added + failure) * trips + (capex + development) / 10.0;
+        assert!((c.cost_usd_per_well - per_well).abs() < 1e-6 * per_well);
+        // the break-even: cost per well over the events it avoids per well at the rig rate
+        match c.break_even_lost_time_h {
+            Some(x) => {
+                let events = c.events_avoided_per_trip * trips;
+                assert!((x - per_well / (events * RIG_RATE_PER_H)).abs() < 1e-9 * x);
+            }
+            None => assert_eq!(c.events_avoided_per_well, 0.0, "{}", c.name),
+        }
+    }
+}
+
+#[test]
+fn amortisation_follows_the_wells() {
+    // 4 wells instead of 10: the capital per well is (capex + development) / 4
+    let loaded = input::load(
+        Source::File(&file("default.ron")),
+        &["concepts.economics.wells=4".into()],
+    )
+    .unwrap();
+    let mech = stickslip::mechanics::analyse(&loaded.study).unwrap();
+    let concepts = stickslip::concepts::evaluate(&loaded.study, &mech).unwrap();
+    let swivel = concepts.concept("Swivel sub").unwrap();
+    let subs = (concepts.interval.length_m / (93.0 * FT)).ceil();
+    assert_eq!(swivel.capex_usd, subs * 8_000.0);
+    let e = results::assessment::economics(&loaded.study, 6.0);
+    assert_eq!(e.wells, 4.0);
+    assert_eq!(e.lost_time_per_event_s, None);
+}
+
+#[test]
+fn money_reads_as_a_decision_backs_it() {
+    assert_eq!(decision::money(3_928_000.0), "3.9 MUSD");
+    assert_eq!(decision::money(602_000.0), "0.60 MUSD");
+    assert_eq!(decision::lost_time(0.0777), "5 min");
+}
