@@ -386,3 +386,38 @@ fn money_reads_as_a_decision_backs_it() {
     assert_eq!(decision::money(602_000.0), "0.60 MUSD");
     assert_eq!(decision::lost_time(0.0777), "5 min");
 }
+
+#[test]
+fn rotation_frees_the_bha_to_follow_the_heave() {
+    // The thesis's string with a 1.5 m heave (amplitude 0.75 m, 12 s): below x_crit
+    // (eq. 5.17) the BHA stands still without rotation; turning the string at 240 rpm lowers
+    // the axial friction (the velocity split) so that the BHA follows the heave — the harm
+    // rotation itself causes. The rig's peak speed is 0.75 × 2π / 12 = 0.393 m/s; the
+    // string's elastic response carries the BHA to about 0.48 m/s.
+    use stickslip::simulation::{self, Rotation, RunSpec, Sea};
+    let loaded = input::load(Source::Thesis, &["heave.height=\"1.5 m\"".into()]).unwrap();
+    let study = &loaded.study;
+    let m = stickslip::mechanics::analyse(study).unwrap();
+    assert!(m.critical_displacement_m > 0.75, "{}", m.critical_displacement_m);
+    let run = |rotation| {
+        simulation::simulate(
+            study,
+            &study.simulation,
+            &RunSpec {
+                duration: 60.0,
+                rotation,
+                sea: Sea::Regular(study.heave),
+            },
+        )
+        .unwrap()
+    };
+    let still = run(Rotation::None);
+    assert_eq!(still.axial_slips, 0);
+    assert_eq!(still.max_bha_axial_velocity_m_s, 0.0);
+    let turning = run(Rotation::Constant {
+        speed: 240.0 * 2.0 * std::f64::consts::PI / 60.0,
+    });
+    let rig = 0.75 * 2.0 * std::f64::consts::PI / 12.0;
+    let v = turning.max_bha_axial_velocity_m_s;
+    assert!(v > rig && (v - 0.48).abs() < 0.01, "{v} m/s");
+}
