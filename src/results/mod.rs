@@ -46,8 +46,12 @@ pub use validation::Validation;
 /// windows are `windows`, `windows_exact` and `windows_thesis_grid` (`t1`/`t2` with
 /// `duration_s` and `min_rpm`) in place of twelve flat fields; `assessment.reliability` per
 /// concept in place of `assessment.swivel_string`; the simulated patterns name their
-/// concepts.
-pub const FORMAT_VERSION: u32 = 3;
+/// concepts. Format 4: `assessment.decision` is the one typed verdict (`verdict.kind`
+/// `pilot`, `pilot_if_lost_time_exceeds`, `measure_first`, `no_concept_feasible`,
+/// `not_worth_it`) in place of `not_needed`/`pilot`/`feasible_but_costly`/`none_feasible`;
+/// `cost_benefit` is per well with capital, development and failure cost, `net_usd_per_well`
+/// `null` without a user lost time per event; `payback_wells` replaces `payback_trips`.
+pub const FORMAT_VERSION: u32 = 4;
 
 /// Everything a report shows, in SI units.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
