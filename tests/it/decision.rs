@@ -421,3 +421,46 @@ fn rotation_frees_the_bha_to_follow_the_heave() {
     let v = turning.max_bha_axial_velocity_m_s;
     assert!(v > rig && (v - 0.48).abs() < 0.01, "{v} m/s");
 }
+
+/// The default vessel's table (`concepts/vessels/mss-semisub-heave.csv`): (period [s], ratio).
+fn default_vessel_table() -> Vec<(f64, f64)> {
+    let text = std::fs::read_to_string(file("vessels/mss-semisub-heave.csv")).unwrap();
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("period"))
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let (t, r) = l.split_once(',').unwrap();
+            (t.trim().parse().unwrap(), r.trim().parse().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn the_default_vessel_is_the_mss_semisub_with_its_damping() {
+    let t = default_vessel_table();
+    let at = |p: f64| t.iter().find(|(x, _)| (*x - p).abs() < 1e-9).unwrap().1;
+    // periods increase, ratios are amplitudes
+    assert!(t.windows(2).all(|w| w[0].0 < w[1].0));
+    assert!(t.iter().all(|(_, r)| *r >= 0.0));
+    // WAMIT's undamped heave RAO (semisub.4, heading 0): 0.408 m/m at 12 s. Ten seconds
+    // short of the 22 s resonance the added 10 % damping changes it by under 1 %.
+    assert!((at(12.0) - 0.408).abs() < 0.01 * 0.408, "{}", at(12.0));
+    // 30 s: WAMIT's 1.064 undamped. Above resonance the damping's share of a one-degree-of-
+    // freedom response is |1 − r²| / √((1 − r²)² + (2ζr)²) with r = 22/30 = 0.733 and
+    // ζ = 0.10: 1 − r² = 0.4622, 2ζr = 0.1467, √(0.4622² + 0.1467²) = 0.4849, so the share
+    // is 0.4622 / 0.4849 = 0.953 and the damped ratio 1.064 × 0.953 = 1.014 m/m.
+    assert!((at(30.0) - 1.064 * 0.953).abs() < 0.01, "{}", at(30.0));
+    // long waves: the rig follows the wave
+    assert!((at(40.0) - 1.0).abs() < 0.01, "{}", at(40.0));
+    // short waves cancel over the hull: under 0.07 m/m below 9 s
+    assert!(t.iter().filter(|(p, _)| *p < 9.0).all(|(_, r)| *r < 0.07));
+    // the four model rows fill WAMIT's gaps (16, 18, 22, 25 s) and are labelled as a model
+    let text = std::fs::read_to_string(file("vessels/mss-semisub-heave.csv")).unwrap();
+    assert!(text.contains("Rows 16 s, 18 s, 22 s and 25 s"));
+    for p in [16.0, 18.0, 22.0, 25.0] {
+        assert!(at(p) > 0.0, "{p}");
+    }
+    // not the "0.1–0.3 m/m at 12 s" often quoted for drilling semis, and the file says so
+    assert!(at(12.0) > 0.3);
+    assert!(text.contains("this hull gives 0.41 m/m there"));
+}
