@@ -49,6 +49,7 @@ pub const DEFAULT_STUDY_REASONS: &[(&str, &str)] = &[
     ("concepts.connection.lost_time_per_event", "only the user's records know it: without it the answer is the break-even lost time per event"),
     ("vibration.bit", "in the slips the string hangs off bottom: the bit is free with the BHA's inertia, not prescribed as while drilling (thesis eq. 6.39)"),
     ("vibration.excitations_per_rotation", "off bottom nothing at the bit excites the string; rotation-synchronous excitation (mass imbalance, bent pipe, tool joints on the wall) comes once per turn (Dareing 1984, JPT 36(4)); the thesis's 0.25 assumes one bit stick every fourth turn while drilling"),
+    ("operability.rao", "a drilling semi's heave RAO from a published hydrodynamic analysis: the MSS semisub WAMIT data set (Fossen, Marine Systems Simulator; WAMIT v6.314, CeSOS NTNU 2008), 10 % of critical heave damping added (Fossen 2000), 20–30 s from a column-and-pontoon model of the same hull; 0.41 m/m at 12 s, against the one-degree-of-freedom idealisation's 0.51"),
     ("sensitivity.friction", "from Table 1's 0.18, which reproduces the thesis, to 0.40, the top of open hole with water-based mud (Johancsik et al. 1984)"),
 ];
 
@@ -67,9 +68,19 @@ pub const ERD_STUDY: &str = include_str!("../../concepts/erd-8km.ron");
 /// (`concepts.custom`).
 pub const ROTATING_SLIPS_STUDY: &str = include_str!("../../concepts/rotating-slips.ron");
 
+/// The default study as a file (`concepts/default.ron`): the thesis's well and string with
+/// the settings a drilling engineer would defend, each with its reason.
+pub const DEFAULT_STUDY_FILE: &str = include_str!("../../concepts/default.ron");
+
+/// The default study's vessel: the MSS semisub's heave RAO with its citation
+/// (`concepts/vessels/mss-semisub-heave.csv`, named by `concepts/default.ron`).
+pub const DEFAULT_VESSEL_RAO: &str = include_str!("../../concepts/vessels/mss-semisub-heave.csv");
+
 /// Files `stickslip init` writes: (relative path, contents).
 pub const EMBEDDED_FILES: &[(&str, &str)] = &[
     ("thesis-base.ron", DEFAULT_STUDY),
+    ("default.ron", DEFAULT_STUDY_FILE),
+    ("vessels/mss-semisub-heave.csv", DEFAULT_VESSEL_RAO),
     ("criteria.ron", scoring::DEFAULT_CRITERIA),
     ("erd-8km.ron", ERD_STUDY),
     ("rotating-slips.ron", ROTATING_SLIPS_STUDY),

@@ -52,10 +52,13 @@ pub fn value(v: &SettingValue, u: UnitSystem) -> String {
                 "free, with the BHA's inertia (off bottom)".into()
             }
         },
-        SettingValue::Vessel { source } => match source {
-            RaoSource::DefaultSemi => "the default semi-submersible".into(),
-            RaoSource::OneDof => "a one-degree-of-freedom model".into(),
-            RaoSource::Table => "the study's RAO table".into(),
+        SettingValue::Vessel { source, file } => match (source, file) {
+            (RaoSource::DefaultSemi, _) => {
+                "the program's one-degree-of-freedom semi-submersible (T_n 20 s, ζ 0.25)".into()
+            }
+            (RaoSource::OneDof, _) => "a one-degree-of-freedom model".into(),
+            (RaoSource::Table, Some(f)) => format!("the RAO table {f}"),
+            (RaoSource::Table, None) => "the study's RAO table".into(),
         },
         SettingValue::NotGiven => "not given".into(),
     }

@@ -25,8 +25,11 @@ pub enum SettingValue {
     },
     /// the bit in the torsional model
     Bit { bit: BitCondition },
-    /// the vessel's heave RAO
-    Vessel { source: RaoSource },
+    /// the vessel's heave RAO, with its table's file when it comes from one
+    Vessel {
+        source: RaoSource,
+        file: Option<String>,
+    },
     /// the study leaves it out and the program has no default
     NotGiven,
 }
@@ -90,6 +93,7 @@ const SETTINGS: &[(&str, Reader)] = &[
     }),
     ("operability.rao", |s| SettingValue::Vessel {
         source: s.operability.rao_source,
+        file: s.operability.rao_file.clone(),
     }),
     ("operability.trips_per_well", |s| {
         q(s.operability.trips_per_well, None)
