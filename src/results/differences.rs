@@ -123,20 +123,38 @@ fn same(a: &SettingValue, b: &SettingValue) -> bool {
     }
 }
 
-/// Is the dotted `field` set in the study file as written?
-fn given(file: &serde_json::Value, field: &str) -> bool {
+/// The dotted `field` of the study file as written, when it is set.
+fn written_at<'a>(file: &'a serde_json::Value, field: &str) -> Option<&'a serde_json::Value> {
     let mut v = file;
     for part in field.split('.') {
         match v.get(part) {
             Some(next) if !next.is_null() => v = next,
-            _ => return false,
+            _ => return None,
         }
     }
-    true
+    Some(v)
+}
+
+/// Is the dotted `field` set in the study file as written?
+fn given(file: &serde_json::Value, field: &str) -> bool {
+    written_at(file, field).is_some()
+}
+
+/// The default study's file as written (`concepts/default.ron`), to tell a study that keeps
+/// one of its settings — a copy `stickslip init` wrote, or the file itself — from one that
+/// sets its own.
+fn default_written() -> serde_json::Value {
+    let text = crate::input::DEFAULT_STUDY_FILE;
+    let map = crate::input::SourceMap::new(text, &[]);
+    crate::input::parse_ron::<crate::input::StudyFile>(text, "concepts/default.ron", &map)
+        .ok()
+        .and_then(|f| serde_json::to_value(f).ok())
+        .unwrap_or(serde_json::Value::Null)
 }
 
 /// The settings of `study` (loaded from `file`, `is_default`: the embedded default study)
-/// that differ from the thesis's base case `thesis`.
+/// that differ from the thesis's base case `thesis`. A setting the study keeps at the default
+/// study's value, as written, carries the default study's reason.
 pub fn differences(
     study: &Study,
     file: &crate::input::StudyFile,
@@ -144,6 +162,11 @@ pub fn differences(
     thesis: &Study,
 ) -> Vec<SettingDifference> {
     let written = serde_json::to_value(file).unwrap_or(serde_json::Value::Null);
+    let default = default_written();
+    // the study keeps the default study's value of `f` as written
+    let keeps_default = |f: &str| {
+        written_at(&written, f).is_some() && written_at(&written, f) == written_at(&default, f)
+    };
     // `well.total_depth` sits inside the well's variant in the file
     let field_given = |f: &str| match f {
         "well.total_depth" => true,
@@ -162,7 +185,7 @@ pub fn differences(
                 return None;
             }
             let reason = match crate::input::default_study_reason(setting) {
-                Some(r) if is_default => DifferenceReason::DefaultStudy {
+                Some(r) if is_default || keeps_default(setting) => DifferenceReason::DefaultStudy {
                     reason: r.to_string(),
                 },
                 _ if field_given(setting) => DifferenceReason::Study,

@@ -398,7 +398,11 @@ fn rotation_frees_the_bha_to_follow_the_heave() {
     let loaded = input::load(Source::Thesis, &["heave.height=\"1.5 m\"".into()]).unwrap();
     let study = &loaded.study;
     let m = stickslip::mechanics::analyse(study).unwrap();
-    assert!(m.critical_displacement_m > 0.75, "{}", m.critical_displacement_m);
+    assert!(
+        m.critical_displacement_m > 0.75,
+        "{}",
+        m.critical_displacement_m
+    );
     let run = |rotation| {
         simulation::simulate(
             study,
@@ -463,4 +467,41 @@ fn the_default_vessel_is_the_mss_semisub_with_its_damping() {
     // not the "0.1–0.3 m/m at 12 s" often quoted for drilling semis, and the file says so
     assert!(at(12.0) > 0.3);
     assert!(text.contains("this hull gives 0.41 m/m there"));
+}
+
+#[test]
+fn the_default_study_says_what_differs_from_the_thesis_and_why() {
+    use stickslip::results::differences::{differences, DifferenceReason};
+    let thesis = input::load(Source::Thesis, &[]).unwrap().study;
+    let d = input::load(Source::File(&file("default.ron")), &[]).unwrap();
+    let found = differences(&d.study, &d.file, false, &thesis);
+    let names: Vec<&str> = found.iter().map(|x| x.setting.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "friction",
+            "concepts.connection.stand_length",
+            "vibration.bit",
+            "vibration.excitations_per_rotation",
+            "operability.rao",
+            "sensitivity.friction",
+        ]
+    );
+    // the file keeps every default, so each carries the default study's reason
+    for x in &found {
+        assert!(
+            matches!(&x.reason, DifferenceReason::DefaultStudy { reason } if !reason.is_empty()),
+            "{}: {:?}",
+            x.setting,
+            x.reason
+        );
+    }
+    // a study that sets its own friction says so
+    let own = input::load(Source::File(&file("default.ron")), &["friction=0.3".into()]).unwrap();
+    let found = differences(&own.study, &own.file, false, &thesis);
+    let friction = found.iter().find(|x| x.setting == "friction").unwrap();
+    assert_eq!(friction.reason, DifferenceReason::Study);
+    // the thesis's case differs from itself in nothing
+    let t = input::load(Source::File(&file("thesis-base.ron")), &[]).unwrap();
+    assert!(differences(&t.study, &t.file, false, &thesis).is_empty());
 }
