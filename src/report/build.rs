@@ -250,19 +250,26 @@ fn gap(x: &Ctx, concept: &Concept, k: &Check) -> String {
             let mut s = format!(
                 "its stop and the twist restore take {need}, but only {has} (a quarter of the heave period) pass before the heave slows at the crest"
             );
-            let ConceptDetail::SwivelSub(sw) = &concept.detail else {
-                return s;
-            };
-            let room = sw.time_budget_s - sw.activation_stop_s;
-            if room > 0.0 && sw.restore_time_s > 0.0 {
-                // restore time = restored twist / speed: the speed that restores it in `room`
-                let rpm = sw.operating_rpm * sw.restore_time_s / room;
-                s.push_str(&format!(
-                    "; it would take restoring the twist at {} instead of {}, or a stop shorter than {}",
-                    x.prose(rpm, Q::Rpm),
-                    x.prose(sw.operating_rpm, Q::Rpm),
-                    x.prose((sw.time_budget_s - sw.restore_time_s).max(0.0), Q::Time)
-                ));
+            // the decision's remedies: only those possible (no stop shorter than nothing, no
+            // speed above the top drive's rating)
+            use crate::results::assessment::Remedy;
+            let remedies: Vec<&Remedy> = x
+                .r
+                .assessment
+                .decision
+                .fixes
+                .iter()
+                .filter(|f| f.concept == concept.name && f.check == k.kind)
+                .flat_map(|f| f.remedies.iter())
+                .collect();
+            if remedies.contains(&&Remedy::NoneWithinRatings) {
+                s.push_str("; neither a shorter stop nor a faster restore within the top drive's rating fits it");
+            } else if !remedies.is_empty() {
+                let words: Vec<String> = remedies
+                    .iter()
+                    .map(|r| crate::present::decision::remedy(k.kind, r, x.u))
+                    .collect();
+                s.push_str(&format!("; it would take {}", words.join(", or ")));
             }
             s
         }
@@ -321,10 +328,13 @@ fn executive_summary(x: &Ctx) -> Section {
             );
             let v = &r.vibration.min_rpm;
             if v.in_resonance_band && r.assessment.speed_band.recommended.is_none() {
-                s.push_str(&format!(
-                    " That speed makes the string resonate in torsion; the lowest speed above it that does not is {}.",
-                    x.opt(v.lowest_resonance_free_rpm, Q::Rpm)
-                ));
+                s.push_str(&match v.lowest_resonance_free_rpm {
+                    Some(free) => format!(
+                        " That speed makes the string resonate in torsion; the lowest speed above it that does not is {}.",
+                        x.prose(free, Q::Rpm)
+                    ),
+                    None => " That speed makes the string resonate in torsion, and no faster speed the study considers is clear of its resonances.".into(),
+                });
             }
             s
         }
@@ -407,7 +417,9 @@ fn executive_summary(x: &Ctx) -> Section {
         }
     }
     if !failing.is_empty() {
-        blocks.push(Block::Para(vec![t(if failing.len() == 1 {
+        blocks.push(Block::Para(vec![t(if pilot.is_none() {
+            "The concepts that fall short as sized:"
+        } else if failing.len() == 1 {
             "The other concept that falls short as sized:"
         } else {
             "The other concepts that fall short as sized:"
