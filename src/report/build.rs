@@ -348,6 +348,12 @@ fn executive_summary(x: &Ctx) -> Section {
     let pilot: Option<&Concept> = decision
         .verdict
         .concept()
+        .filter(|_| {
+            !matches!(
+                decision.verdict,
+                crate::results::assessment::Verdict::NotWorthIt { .. }
+            )
+        })
         .filter(|n| decision.feasible.iter().any(|f| f == n))
         .and_then(by_name);
     let mut answer = vec![t(speed), t(" ")];
@@ -468,14 +474,10 @@ fn executive_summary(x: &Ctx) -> Section {
             crate::present::decision::lost_time(b),
         ));
     }
-    if let Some(p) = pilot {
+    if let (Some(p), Some(cost)) = (pilot, r.assessment.decision.cost_usd_per_well) {
         rows.push((
-            "Cost of the recommended concept per trip",
-            format!(
-                "{} ({})",
-                x.prose(p.added_cost_per_trip_usd, Q::Usd),
-                p.name
-            ),
+            "Cost of the concept the decision names, per well, capital included",
+            format!("{} ({})", crate::present::decision::money(cost), p.name),
         ));
     }
     if !rows.is_empty() {

@@ -242,10 +242,86 @@ fn walk(name: &str, r: &StudyResult) {
     }
 }
 
+/// The report's executive summary as text.
+fn summary_text(r: &StudyResult) -> String {
+    use stickslip::report::{self, Format};
+    let rendered =
+        report::render(r, &[Format::Html], stickslip::present::UnitSystem::Oilfield).unwrap();
+    let (_, bytes) = rendered
+        .files
+        .iter()
+        .find(|(p, _)| p == Path::new("report.html"))
+        .unwrap();
+    let html = String::from_utf8(bytes.clone()).unwrap();
+    let start = html
+        .find("id=\"executive-summary\"")
+        .expect("an executive summary");
+    let end = start + html[start..].find("</section>").unwrap();
+    let mut out = String::new();
+    let mut in_tag = false;
+    for c in html[start..end].chars() {
+        match c {
+            '<' => {
+                in_tag = true;
+                out.push(' ');
+            }
+            '>' => in_tag = false,
+            _ if !in_tag => out.push(c),
+            _ => {}
+        }
+    }
+    out.split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+        .replace("&#39;", "'")
+        .replace("&quot;", "\"")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&amp;", "&")
+}
+
+/// The executive summary's claims against the decision: its headline, the claim of being
+/// the only feasible concept only where it holds, no pilot of another concept, no
+/// impossible remedy.
+fn walk_summary(name: &str, r: &StudyResult) {
+    let d = &r.assessment.decision;
+    let text = summary_text(r);
+    let headline = decision::headline(d);
+    assert!(text.contains(&headline), "{name}: {headline} not in {text}");
+    if text.contains("the only concept that passes every check") {
+        assert!(d.only_feasible, "{name}: {text}");
+    }
+    for c in &r.concepts.concepts {
+        if Some(c.name.as_str()) != d.verdict.concept() {
+            for claim in [
+                format!("pilot the {}", c.name),
+                format!("the {} is worth a pilot", c.name),
+                format!("{} is the concept the decision names", c.name),
+            ] {
+                assert!(!text.contains(&claim), "{name}: {claim} in {text}");
+            }
+        }
+    }
+    // a concept the verdict does not recommend is not called the recommended one
+    if matches!(
+        d.verdict,
+        Verdict::NotWorthIt { .. } | Verdict::NoConceptFeasible
+    ) {
+        assert!(
+            !text.contains("is the concept the decision names"),
+            "{name}: {text}"
+        );
+        assert!(!text.contains("recommended concept"), "{name}: {text}");
+    }
+    assert!(!text.contains("shorter than 0 s"), "{name}: {text}");
+    assert!(!text.contains("shorter than -"), "{name}: {text}");
+}
+
 #[test]
 fn the_default_study_decides_once() {
     let r = default_study();
     walk("default", r);
+    walk_summary("default", r);
     // 18,000 ft in 93 ft stands: 193.5 → 194 connections per trip
     for c in &r.concepts.concepts {
         assert_eq!(c.connections_per_trip, 194, "{}", c.name);
@@ -257,6 +333,7 @@ fn the_default_study_decides_once() {
 fn the_thesis_base_case_decides_once() {
     let r = thesis();
     walk("thesis", r);
+    walk_summary("thesis", r);
     // chapter 8: 18,000 ft in 30 ft "stands" is 600 connections
     for c in &r.concepts.concepts {
         assert_eq!(c.connections_per_trip, 600, "{}", c.name);
@@ -267,6 +344,7 @@ fn the_thesis_base_case_decides_once() {
 fn a_study_where_no_concept_passes() {
     let r = none_feasible();
     walk("none feasible", r);
+    walk_summary("none feasible", r);
     assert_eq!(r.assessment.decision.verdict, Verdict::NoConceptFeasible);
     let said = decision::headline(&r.assessment.decision);
     assert!(said.contains("no concept passes every check"), "{said}");
@@ -276,6 +354,7 @@ fn a_study_where_no_concept_passes() {
 fn a_study_with_the_users_lost_time() {
     let r = with_lost_time();
     walk("lost time", r);
+    walk_summary("lost time", r);
     let d = &r.assessment.decision;
     assert_eq!(d.lost_time_per_event_h, Some(0.5));
     assert!(matches!(
@@ -306,6 +385,7 @@ fn a_study_with_the_users_lost_time() {
 #[test]
 fn the_erd_well_decides_once() {
     walk("ERD", erd());
+    walk_summary("ERD", erd());
 }
 
 #[test]
