@@ -251,9 +251,40 @@ fn unit_table(name: &str) -> Option<(f64, Dim, bool)> {
         "sg" => (KG_M3_PER_SG, Dim(-3, 1, 0), false),
         "cP" | "cp" => (PA_S_PER_CP, Dim(-1, 1, -1), false),
         "P" => (0.1, Dim(-1, 1, -1), false),
+        // cycles per second, of a wave or a shaft: 2π rad/s
+        "Hz" => (2.0 * PI, Dim(0, 0, -1), true),
         _ => return None,
     };
     Some(u)
+}
+
+/// The names of [`unit_table`] that are also read in another case (`SG`, `PPG`, `FT`,
+/// `Deg`, `KN`). Left out are those where the other case is another unit, or a prefix
+/// away from one: `MN`/`mN`, `MW`/`mW`, `MPa`/`mPa`, `ms`/`Ms`, `g`/`G`, `t`/`T`, `P`/`p`.
+const UNIT_NAMES: &[&str] = &[
+    "m", "mm", "cm", "km", "ft", "feet", "foot", "in", "inch", "inches", "kg", "tonne", "lb",
+    "lbm", "lbs", "s", "sec", "min", "h", "hr", "N", "kN", "lbf", "klbf", "kip", "kips", "Nm",
+    "kNm", "ftlbf", "lbfft", "Pa", "kPa", "GPa", "bar", "psi", "ksi", "rad", "deg", "rev", "rpm",
+    "W", "kW", "hp", "J", "gal", "bbl", "L", "gpm", "ppg", "sg", "cP", "Hz",
+];
+
+/// A unit by its name as written, or in another case where only one unit answers to it
+/// (`SG`, `PPG`, `FT`, `Deg`; not `MPA`, which could be `MPa` or `mPa`).
+fn unit_lookup(name: &str) -> Result<(f64, Dim, bool), QuantityError> {
+    if let Some(u) = unit_table(name) {
+        return Ok(u);
+    }
+    let lower = name.to_lowercase();
+    let mut hits: Vec<&str> = UNIT_NAMES
+        .iter()
+        .copied()
+        .filter(|n| n.to_lowercase() == lower)
+        .collect();
+    hits.dedup();
+    match hits.as_slice() {
+        [one] => unit_table(one).ok_or_else(|| QuantityError::UnknownUnit(name.to_string())),
+        _ => Err(QuantityError::UnknownUnit(name.to_string())),
+    }
 }
 
 /// Why a quantity could not be read. The caller adds the field path.
@@ -277,7 +308,7 @@ impl fmt::Display for QuantityError {
             QuantityError::MissingUnit(k) => write!(f, "it has no unit; expected {}", k.examples()),
             QuantityError::UnknownUnit(u) => write!(
                 f,
-                "unknown unit `{u}` (known: m mm cm km ft in kg lb s min h N kN lbf klbf Nm ft*lbf Pa mPa kPa MPa GPa bar psi rad deg rev rpm W kW hp gal bbl L gpm kg/m3 ppg sg cP P, combined with * / ^)"
+                "unknown unit `{u}` (known: m mm cm km ft in kg lb s min h N kN lbf klbf Nm ft*lbf Pa mPa kPa MPa GPa bar psi rad deg rev rpm Hz W kW hp gal bbl L gpm kg/m3 ppg sg cP P, combined with * / ^; case matters only where it tells units apart, as in MPa and mPa)"
             ),
             QuantityError::Syntax(s) => write!(f, "cannot read the unit expression: {s}"),
             QuantityError::WrongDimension { kind, found } => {
@@ -533,8 +564,7 @@ fn eval_unit(unit: &str) -> Result<(f64, Dim, bool), QuantityError> {
                 i += 1;
             }
             Token::Ident(name) => {
-                let (f, d, a) =
-                    unit_table(name).ok_or_else(|| QuantityError::UnknownUnit(name.clone()))?;
+                let (f, d, a) = unit_lookup(name)?;
                 let mut p: i8 = 1;
                 if i + 1 < tokens.len() && tokens[i + 1] == Token::Pow {
                     match tokens.get(i + 2) {
@@ -639,6 +669,24 @@ mod tests {
         assert!((q("4.778in", Kind::Length) - 4.778 * 0.0254).abs() < 1e-15);
         assert!((q("18000 ft", Kind::Length) - 5486.4).abs() < 1e-9);
         assert_eq!(q("1 km", Kind::Length), 1000.0);
+    }
+
+    #[test]
+    fn units_in_another_case_where_only_one_unit_answers() {
+        assert_eq!(q("1.45 SG", Kind::Density), q("1.45 sg", Kind::Density));
+        assert_eq!(q("12 PPG", Kind::Density), q("12 ppg", Kind::Density));
+        assert_eq!(q("300 FT", Kind::Length), 300.0 * 0.3048);
+        assert_eq!(q("80 Deg", Kind::Angle), q("80 deg", Kind::Angle));
+        assert_eq!(q("30 CP", Kind::Viscosity), 0.030);
+        assert_eq!(q("250 KN", Kind::Force), 250e3);
+        // MPa and mPa differ by 10⁹: `MPA` is refused, not guessed
+        assert!(matches!(
+            parse_quantity("20 MPA", Kind::Pressure),
+            Err(QuantityError::UnknownUnit(_))
+        ));
+        assert_eq!(q("20 MPa", Kind::Pressure), 20e6);
+        // a hertz is a cycle per second: 2π rad/s
+        assert!((q("0.1 Hz", Kind::RotationalSpeed) - 0.2 * std::f64::consts::PI).abs() < 1e-15);
     }
 
     #[test]

@@ -71,6 +71,7 @@ fn default_gravity() -> String {
 pub enum WellFile {
     /// Vertical to `kick_off`, constant `build_rate` to `sail_angle`, then a tangent to
     /// `total_depth` (all measured depths).
+    #[serde(alias = "j_shape")]
     JShape {
         kick_off: String,
         build_rate: String,
@@ -80,12 +81,24 @@ pub enum WellFile {
         #[serde(default)]
         azimuth: Option<String>,
     },
-    /// A CSV survey with header `md,inc,azi` (units in brackets, e.g. `md [ft]`; default
-    /// m, deg, deg), interpolated by minimum curvature.
+    /// A CSV survey naming its `md`, `inc` and `azi` columns (a planning tool's export:
+    /// `MD (m),Incl (deg),Azim (deg),TVD (m)`; units in brackets or parentheses, default
+    /// m, deg, deg; other columns ignored), interpolated by minimum curvature.
+    #[serde(alias = "survey")]
     Survey {
         file: String,
         /// Bit depth; default the last station. Deeper than the last station extends the
         /// last direction as a straight tangent.
+        #[serde(default)]
+        total_depth: Option<String>,
+    },
+    /// A WITSML 1.4.1.1 `<trajectory>` or 2.0 `<Trajectory>` file, its stations' `md`,
+    /// `incl` and `azi` in the units of their `uom` attributes, interpolated by minimum
+    /// curvature as a survey.
+    #[serde(alias = "witsml")]
+    Witsml {
+        file: String,
+        /// Bit depth; default the last station (as for `Survey`).
         #[serde(default)]
         total_depth: Option<String>,
     },
@@ -105,6 +118,10 @@ pub struct SectionFile {
     /// Default: `od`.
     #[serde(default)]
     pub contact_od: Option<String>,
+    /// Make-up torque of the section's connections (e.g. "30000 ft*lbf" for 5 in NC50).
+    /// Default: `concepts.make_up_torque`.
+    #[serde(default)]
+    pub make_up_torque: Option<String>,
 }
 
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]

@@ -29,6 +29,7 @@ use std::fmt::Write as _;
 pub use crate::domain::sea::Hindcast;
 use serde::{Deserialize, Serialize};
 
+use super::columns::{missing_error, place_header, Column, Delimiter, HeaderError, Placed};
 use crate::metocean::rao::Rao;
 use crate::metocean::scatter::{grid_cell_centre, ScatterCell, ScatterDiagram, ScatterError};
 
@@ -48,6 +49,9 @@ pub struct SiteError {
     /// the header has no column `field`: there is no cell to point at
     #[serde(default)]
     pub missing: bool,
+    /// for a missing column: the header's cells no column took, as written
+    #[serde(default)]
+    pub unplaced: Vec<String>,
 }
 
 impl std::fmt::Display for SiteError {
@@ -57,8 +61,11 @@ impl std::fmt::Display for SiteError {
         if self.missing {
             write!(
                 f,
-                "line {}: no `{}` column in the header \"{}\"",
-                self.line, self.field, self.value
+                "line {}: no `{}` column in the header \"{}\"{}",
+                self.line,
+                self.field,
+                self.value,
+                self.unplaced_note()
             )
         } else {
             write!(
@@ -71,13 +78,29 @@ impl std::fmt::Display for SiteError {
 }
 
 impl SiteError {
+    /// For a missing column: which of the header's cells could not be placed.
+    fn unplaced_note(&self) -> String {
+        if self.unplaced.is_empty() {
+            return String::new();
+        }
+        let cells: Vec<String> = self.unplaced.iter().map(|c| format!("`{c}`")).collect();
+        format!(
+            " ({} could not be placed: {})",
+            cells.join(", "),
+            self.expected
+        )
+    }
+
     /// The message with the file in front, one line: `f.csv:3: column 1 (`hs_m`) = "-1":
     /// expected …`, or `f.csv:1: no `tp_s` column in the header "hs_m,probability"`.
     pub fn in_file(&self, file: &str) -> String {
         if self.missing {
             format!(
-                "{file}:{}: no `{}` column in the header \"{}\"",
-                self.line, self.field, self.value
+                "{file}:{}: no `{}` column in the header \"{}\"{}",
+                self.line,
+                self.field,
+                self.value,
+                self.unplaced_note()
             )
         } else {
             format!(
@@ -148,7 +171,10 @@ pub fn parse_scatter(text: &str) -> Result<Parsed<ScatterDiagram>, SiteError> {
             line,
             fields: &fields,
             names: &names,
+            delimiter: header.delimiter,
+            header_line: header.line,
         };
+        row.delimited()?;
         let hs = row.number(hs_c, "a significant wave height in metres greater than 0")?;
         if hs <= 0.0 {
             return Err(row.error(hs_c, "a significant wave height in metres greater than 0"));
@@ -233,6 +259,7 @@ pub fn parse_scatter(text: &str) -> Result<Parsed<ScatterDiagram>, SiteError> {
             value,
             expected,
             missing: false,
+            unplaced: Vec::new(),
         }
     })?;
     Ok(Parsed {
@@ -252,14 +279,68 @@ pub fn parse_scatter(text: &str) -> Result<Parsed<ScatterDiagram>, SiteError> {
 /// assert_eq!(h.value.step_s, 3600.0);
 /// assert_eq!(h.value.index, vec![0, 1, 3]);
 /// assert_eq!(h.warnings.len(), 1); // the missing 02:00 row
+/// // a provider's file: `;`, a date and an hour column, units in brackets, extra columns
+/// let text = "year;month;day;hour;Hs [m];Tp [s];Tm02 [s];dir [deg]\n\
+///             2001;1;1;0;1,3;7,2;5,9;250\n2001;1;1;1;1,4;7,9;6,1;255\n";
+/// let h = stickslip::input::site::parse_hindcast(text).unwrap();
+/// assert_eq!(h.value.step_s, 3600.0);
+/// assert!(h.warnings[0].message.contains("`Tm02 [s]`, `dir [deg]`"));
 /// ```
 pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
     let mut lines = Lines::new(text);
-    let header = lines.header("a header `time,hs_m,tp_s`")?;
-    let cols = header.columns(&["time", "hs_m", "tp_s"])?;
-    let time_c = header.need(cols[0], "time")?;
-    let hs_c = header.need(cols[1], "hs_m")?;
-    let tp_c = header.need(cols[2], "tp_s")?;
+    let header = lines.header(
+        "a header naming a time (`time`, `datetime`, `date`, `timestamp`, or `year,month,day,hour`), `hs` and `tp` columns",
+    )?;
+    let delimiter = header.delimiter;
+    let cells: Vec<&str> = header.names.iter().map(String::as_str).collect();
+    let placed =
+        place_header(&cells, &HINDCAST_COLUMNS, &[false; 9]).map_err(|e| header.placing(e))?;
+    let at = |k: usize| placed.found[k].as_ref().map(|f| f.at);
+    let hs_c = match &placed.found[H_HS] {
+        Some(f) => (f.at, f.scale),
+        None => return Err(header.placing(header.missing_column(&placed, &HINDCAST_COLUMNS[H_HS]))),
+    };
+    let tp_c = match &placed.found[H_TP] {
+        Some(f) => (f.at, f.scale),
+        None => return Err(header.placing(header.missing_column(&placed, &HINDCAST_COLUMNS[H_TP]))),
+    };
+    let clock = match (at(H_TIME), at(H_DATE), at(H_YEAR)) {
+        (Some(t), Some(d), _) => Clock::DateAndTime(d, t),
+        (Some(t), None, _) | (None, Some(t), None) => Clock::Iso(t),
+        (None, _, Some(y)) => {
+            let parts = [H_MONTH, H_DAY, H_HOUR].map(at);
+            if let Some(k) = parts.iter().position(Option::is_none) {
+                let name = ["month", "day", "hour"][k];
+                return Err(header.placing(HeaderError {
+                    at: placed.width,
+                    value: header.text.trim().to_string(),
+                    expected: format!(
+                        "a `{name}` column beside `year`: separate date columns are `year,month,day,hour` (and an optional `minute`)"
+                    ),
+                    missing: Some(["month", "day", "hour"][k]),
+                    unplaced: placed.ignored.iter().map(|(_, t)| t.clone()).collect(),
+                }));
+            }
+            Clock::Parts {
+                year: y,
+                month: parts[0].unwrap_or(0),
+                day: parts[1].unwrap_or(0),
+                hour: parts[2].unwrap_or(0),
+                minute: at(H_MINUTE),
+            }
+        }
+        (None, _, None) => {
+            return Err(header.placing(header.missing_column(&placed, &HINDCAST_COLUMNS[H_TIME])));
+        }
+    };
+    let time_c = clock.first();
+    let mut warnings = Vec::new();
+    if let Some(n) = placed.note() {
+        warnings.push(SiteWarning {
+            line: header.line,
+            message: n,
+        });
+    }
     let names = header.names.clone();
     // (time [s], line, hs, tp, month)
     let mut rows: Vec<(i64, usize, f64, f64, u8)> = Vec::new();
@@ -270,9 +351,11 @@ pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
             line,
             fields: &fields,
             names: &names,
+            delimiter,
+            header_line: header.line,
         };
-        let raw = row.cell(time_c)?;
-        let (t, month) = parse_time(raw).ok_or_else(|| row.error(time_c, TIME_EXPECTED))?;
+        row.delimited()?;
+        let (t, month, raw) = clock.read(&row)?;
         if let Some((pt, pl, ptext)) = &previous {
             if t <= *pt {
                 return Err(row.error(
@@ -283,18 +366,18 @@ pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
                 ));
             }
         }
-        let hs = row.number(hs_c, "a significant wave height in metres of at least 0")?;
+        let hs = row.number(hs_c.0, "a significant wave height in metres of at least 0")? * hs_c.1;
         if hs < 0.0 {
-            return Err(row.error(hs_c, "a significant wave height in metres of at least 0"));
+            return Err(row.error(hs_c.0, "a significant wave height in metres of at least 0"));
         }
         // a calm record (H_s = 0) is allowed; the upper end is the sea's hard range
-        row.within(hs_c, hs.max(f64::MIN_POSITIVE), HS_FIELD)?;
-        let tp = row.number(tp_c, "a peak period in seconds greater than 0")?;
+        row.within(hs_c.0, hs.max(f64::MIN_POSITIVE), HS_FIELD)?;
+        let tp = row.number(tp_c.0, "a peak period in seconds greater than 0")? * tp_c.1;
         if tp <= 0.0 {
-            return Err(row.error(tp_c, "a peak period in seconds greater than 0"));
+            return Err(row.error(tp_c.0, "a peak period in seconds greater than 0"));
         }
-        row.within(tp_c, tp, TP_FIELD)?;
-        previous = Some((t, line, raw.to_string()));
+        row.within(tp_c.0, tp, TP_FIELD)?;
+        previous = Some((t, line, raw));
         rows.push((t, line, hs, tp, month));
     }
     if rows.is_empty() {
@@ -306,9 +389,10 @@ pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
             line,
             column: time_c + 1,
             field: "time".into(),
-            value: fields_text(text, line, time_c),
+            value: fields_text(text, line, time_c, delimiter),
             expected: "at least two rows, to fix the record's step".into(),
             missing: false,
+            unplaced: Vec::new(),
         });
     }
     let step = rows
@@ -318,7 +402,6 @@ pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
         .unwrap_or(1)
         .max(1);
     let t0 = rows[0].0;
-    let mut warnings = Vec::new();
     let mut states: Vec<(f64, f64)> = Vec::new();
     let mut state_of: BTreeMap<(u64, u64), u32> = BTreeMap::new();
     let mut index = Vec::with_capacity(rows.len());
@@ -334,11 +417,12 @@ pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
                     line,
                     column: time_c + 1,
                     field: "time".into(),
-                    value: fields_text(text, line, time_c),
+                    value: fields_text(text, line, time_c, delimiter),
                     expected: format!(
                         "a time a whole number of {step} s steps after the previous row (line {pline}); the record's step is its shortest interval"
                     ),
                     missing: false,
+                    unplaced: Vec::new(),
                 });
             }
             if d > step {
@@ -382,6 +466,7 @@ pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
         value: String::new(),
         expected: e.to_string(),
         missing: false,
+        unplaced: Vec::new(),
     })?;
     Ok(Parsed {
         value: Hindcast {
@@ -397,7 +482,7 @@ pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
     })
 }
 
-/// Read a heave RAO table (module docs).
+/// Read a heave RAO table (module docs), with a single heading or none.
 ///
 /// # Examples
 ///
@@ -405,33 +490,107 @@ pub fn parse_hindcast(text: &str) -> Result<Parsed<Hindcast>, SiteError> {
 /// let text = "period_s,heave_rao\n5,0.02\n10,0.15\n20,1.8\n";
 /// let rao = stickslip::input::site::parse_rao(text).unwrap().value;
 /// assert!((rao.amplitude(15.0) - 0.975).abs() < 1e-12);
+/// // by frequency: 2π/10 rad/s is a 10 s wave
+/// let text = "omega [rad/s],heave [m/m]\n0.314159265358979,1.8\n0.628318530717959,0.15\n";
+/// let rao = stickslip::input::site::parse_rao(text).unwrap().value;
+/// assert!((rao.amplitude(10.0) - 0.15).abs() < 1e-9);
 /// ```
 pub fn parse_rao(text: &str) -> Result<Parsed<Rao>, SiteError> {
+    parse_rao_at(text, None)
+}
+
+/// Read a heave RAO table for the wave heading `heading` [rad] (module docs): a table with
+/// a heading column needs one named when it holds more than one; a heading named for a
+/// table without that column is noted and has no effect.
+pub fn parse_rao_at(text: &str, heading: Option<f64>) -> Result<Parsed<Rao>, SiteError> {
     let mut lines = Lines::new(text);
-    let header = lines.header("a header `period_s,heave_rao`")?;
-    let cols = header.columns(&["period_s", "heave_rao"])?;
-    let p_c = header.need(cols[0], "period_s")?;
-    let r_c = header.need(cols[1], "heave_rao")?;
+    let header = lines.header(
+        "a header naming the wave period (`period_s`, `period [s]`) or frequency (`frequency [rad/s]`, `frequency [Hz]`) and the heave ratio (`heave_rao`)",
+    )?;
+    let delimiter = header.delimiter;
+    let cells: Vec<&str> = header.names.iter().map(String::as_str).collect();
+    let placed = place_header(&cells, &RAO_COLUMNS, &[false; 4]).map_err(|e| header.placing(e))?;
+    let found = |k: usize| {
+        placed.found[k]
+            .as_ref()
+            .map(|f| (f.at, f.scale, f.unit.clone()))
+    };
+    let (x_c, x_scale, x_unit, by_frequency) = match (found(R_PERIOD), found(R_FREQUENCY)) {
+        (Some(_), Some(f)) => {
+            return Err(header.error(f.0, "a period or a frequency column, not both"))
+        }
+        (Some((c, k, u)), None) => (c, k, u, false),
+        (None, Some((c, k, u))) => (c, k, u, true),
+        (None, None) => {
+            return Err(header.placing(header.missing_column(&placed, &RAO_COLUMNS[R_PERIOD])))
+        }
+    };
+    let Some((r_c, ..)) = found(R_RATIO) else {
+        return Err(header.placing(header.missing_column(&placed, &RAO_COLUMNS[R_RATIO])));
+    };
+    let heading_c = found(R_HEADING);
+    let mut warnings = Vec::new();
+    if let Some(n) = placed.note() {
+        warnings.push(SiteWarning {
+            line: header.line,
+            message: n,
+        });
+    }
+    if heading.is_some() && heading_c.is_none() {
+        warnings.push(SiteWarning {
+            line: header.line,
+            message: "the table has no heading column: the study's `operability.rao_heading` has no effect".into(),
+        });
+    }
     let names = header.names.clone();
-    let mut points: Vec<(f64, f64)> = Vec::new();
-    let mut previous: Option<(f64, usize)> = None;
+    let x_what = if by_frequency {
+        format!("a wave frequency in {x_unit} greater than 0")
+    } else {
+        format!("a wave period in {x_unit} greater than 0")
+    };
+    // per heading [rad] (0 without a heading column): (period [s], ratio, line), and the
+    // previous row's abscissa as written
+    let mut tables: Vec<(f64, usize, Vec<(f64, f64)>, Option<(f64, usize)>)> = Vec::new();
     let mut fields: Vec<&str> = Vec::new();
     while let Some(line) = lines.next_row(&mut fields) {
         let row = Row {
             line,
             fields: &fields,
             names: &names,
+            delimiter,
+            header_line: header.line,
         };
-        let p = row.number(p_c, "a wave period in seconds greater than 0")?;
-        if p <= 0.0 {
-            return Err(row.error(p_c, "a wave period in seconds greater than 0"));
+        row.delimited()?;
+        let x = row.number(x_c, &x_what)?;
+        if x <= 0.0 {
+            return Err(row.error(x_c, &x_what));
         }
-        if let Some((pp, pl)) = previous {
-            if p <= pp {
+        let h = match &heading_c {
+            Some((c, scale, _)) => {
+                let v = row.number(*c, "a wave heading (an angle)")? * scale;
+                v.rem_euclid(2.0 * std::f64::consts::PI)
+            }
+            None => 0.0,
+        };
+        let k = match tables.iter().position(|t| angle_close(t.0, h)) {
+            Some(k) => k,
+            None => {
+                tables.push((h, line, Vec::new(), None));
+                tables.len() - 1
+            }
+        };
+        if let Some((px, pl)) = tables[k].3 {
+            if x <= px {
+                let what = if by_frequency { "frequency" } else { "period" };
+                let of_heading = if heading_c.is_some() {
+                    format!(" of the same heading ({:.1} deg)", h.to_degrees())
+                } else {
+                    String::new()
+                };
                 return Err(row.error(
-                    p_c,
+                    x_c,
                     &format!(
-                        "a period greater than {pp} s (line {pl}): periods must increase strictly"
+                        "a {what} greater than {px} {x_unit} (line {pl}{of_heading}): {what}s must increase strictly"
                     ),
                 ));
             }
@@ -440,24 +599,288 @@ pub fn parse_rao(text: &str) -> Result<Parsed<Rao>, SiteError> {
         if r < 0.0 {
             return Err(row.error(r_c, "a heave ratio (m/m) of at least 0"));
         }
-        previous = Some((p, line));
-        points.push((p, r));
+        let period = if by_frequency {
+            2.0 * std::f64::consts::PI / (x * x_scale)
+        } else {
+            x * x_scale
+        };
+        tables[k].3 = Some((x, line));
+        tables[k].2.push((period, r));
     }
-    if points.is_empty() {
+    if tables.is_empty() {
         return Err(lines.no_rows(&header));
+    }
+    let list = |tables: &[(f64, usize, Vec<(f64, f64)>, Option<(f64, usize)>)]| {
+        tables
+            .iter()
+            .map(|t| {
+                format!(
+                    "{}",
+                    crate::input::check::format_number((t.0.to_degrees() * 1e6).round() / 1e6)
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let chosen = match (heading, tables.len()) {
+        (_, 1) if heading_c.is_none() => 0,
+        (None, 1) => 0,
+        (None, _) => {
+            let (c, ..) = heading_c.clone().unwrap_or((0, 1.0, String::new()));
+            return Err(SiteError {
+                line: header.line,
+                column: c + 1,
+                field: names.get(c).cloned().unwrap_or_default(),
+                value: String::new(),
+                expected: format!(
+                    "one heading: the table has {} ({} deg); name the one to use with the study's `operability.rao_heading`, e.g. \"180 deg\"",
+                    tables.len(),
+                    list(&tables)
+                ),
+                missing: false,
+                unplaced: Vec::new(),
+            });
+        }
+        (Some(h), _) => {
+            let wanted = h.rem_euclid(2.0 * std::f64::consts::PI);
+            match tables.iter().position(|t| angle_close(t.0, wanted)) {
+                Some(k) => k,
+                None => {
+                    let (c, ..) = heading_c.clone().unwrap_or((0, 1.0, String::new()));
+                    return Err(SiteError {
+                        line: header.line,
+                        column: c + 1,
+                        field: names.get(c).cloned().unwrap_or_default(),
+                        value: format!("{} deg", crate::input::check::format_number(wanted.to_degrees())),
+                        expected: format!(
+                            "the heading `operability.rao_heading` names, which the table does not have: its headings are {} deg",
+                            list(&tables)
+                        ),
+                        missing: false,
+                        unplaced: Vec::new(),
+                    });
+                }
+            }
+        }
+    };
+    let mut points = std::mem::take(&mut tables[chosen].2);
+    if by_frequency {
+        points.reverse();
     }
     let rao = Rao::table(points).map_err(|e| SiteError {
         line: header.line,
-        column: 1,
-        field: "period_s".into(),
+        column: x_c + 1,
+        field: names.get(x_c).cloned().unwrap_or_default(),
         value: String::new(),
         expected: e.to_string(),
         missing: false,
+        unplaced: Vec::new(),
     })?;
     Ok(Parsed {
         value: rao,
-        warnings: Vec::new(),
+        warnings,
     })
+}
+
+/// Two headings [rad, in 0..2π) within a millionth of a degree, across north too.
+fn angle_close(a: f64, b: f64) -> bool {
+    let d = (a - b).rem_euclid(2.0 * std::f64::consts::PI);
+    d.min(2.0 * std::f64::consts::PI - d) < 1e-6f64.to_radians()
+}
+
+/// The hindcast's columns (module docs), and their places in [`HINDCAST_COLUMNS`].
+const H_TIME: usize = 0;
+const H_DATE: usize = 1;
+const H_YEAR: usize = 2;
+const H_MONTH: usize = 3;
+const H_DAY: usize = 4;
+const H_HOUR: usize = 5;
+const H_MINUTE: usize = 6;
+const H_HS: usize = 7;
+const H_TP: usize = 8;
+const fn plain(key: &'static str, what: &'static str, names: &'static [&'static str]) -> Column {
+    Column {
+        key,
+        what,
+        names,
+        unit: None,
+        unit_required: false,
+    }
+}
+const HINDCAST_COLUMNS: [Column; 9] = [
+    plain(
+        "time",
+        "the time of the sea state, ISO 8601; or `year,month,day,hour` columns",
+        &[
+            "time",
+            "datetime",
+            "date_time",
+            "timestamp",
+            "time_utc",
+            "datetime_utc",
+            "valid_time",
+            "utc",
+        ],
+    ),
+    plain("date", "the date, or the date and time", &["date"]),
+    plain("year", "the year", &["year", "yyyy", "yr"]),
+    plain("month", "the month 1–12", &["month", "mon"]),
+    plain("day", "the day of the month", &["day", "dd"]),
+    plain("hour", "the hour 0–23", &["hour", "hh", "hr"]),
+    plain("minute", "the minute 0–59", &["minute", "minutes"]),
+    Column {
+        key: "hs_m",
+        what: "the significant wave height",
+        names: &[
+            "hs",
+            "hm0",
+            "swh",
+            "hsig",
+            "significant_wave_height",
+            "significant_height",
+        ],
+        unit: Some((crate::units::Kind::Length, "m")),
+        unit_required: false,
+    },
+    Column {
+        key: "tp_s",
+        what: "the spectral peak period",
+        names: &["tp", "tpeak", "peak_period", "tp_peak", "wave_peak_period"],
+        unit: Some((crate::units::Kind::Time, "s")),
+        unit_required: false,
+    },
+];
+
+/// The RAO table's columns (module docs), and their places in [`RAO_COLUMNS`].
+const R_PERIOD: usize = 0;
+const R_FREQUENCY: usize = 1;
+const R_RATIO: usize = 2;
+const R_HEADING: usize = 3;
+const RAO_COLUMNS: [Column; 4] = [
+    Column {
+        key: "period_s",
+        what: "the wave period",
+        names: &["period", "wave_period", "t"],
+        unit: Some((crate::units::Kind::Time, "s")),
+        unit_required: false,
+    },
+    Column {
+        key: "frequency",
+        what: "the wave frequency",
+        names: &[
+            "frequency",
+            "freq",
+            "omega",
+            "angular_frequency",
+            "wave_frequency",
+        ],
+        unit: Some((crate::units::Kind::RotationalSpeed, "rad/s")),
+        unit_required: true,
+    },
+    Column {
+        key: "heave_rao",
+        what: "the heave per wave amplitude, m/m",
+        names: &[
+            "heave_rao",
+            "rao",
+            "heave",
+            "heave_ratio",
+            "heave_amplitude",
+            "rao_heave",
+            "amplitude",
+        ],
+        unit: None,
+        unit_required: false,
+    },
+    Column {
+        key: "heading",
+        what: "the wave heading",
+        names: &[
+            "heading",
+            "wave_heading",
+            "direction",
+            "wave_direction",
+            "dir",
+            "beta",
+        ],
+        unit: Some((crate::units::Kind::Angle, "deg")),
+        unit_required: false,
+    },
+];
+
+/// How the hindcast gives its times: one ISO column, a date column and a time column, or
+/// the parts in columns of their own (0-based cell positions).
+enum Clock {
+    Iso(usize),
+    DateAndTime(usize, usize),
+    Parts {
+        year: usize,
+        month: usize,
+        day: usize,
+        hour: usize,
+        minute: Option<usize>,
+    },
+}
+
+impl Clock {
+    /// The cell errors about the time point at.
+    fn first(&self) -> usize {
+        match self {
+            Clock::Iso(c) | Clock::DateAndTime(c, _) => *c,
+            Clock::Parts { year, .. } => *year,
+        }
+    }
+
+    /// (seconds since 1970 UTC, UTC month, the time as written) of a row.
+    fn read(&self, row: &Row) -> Result<(i64, u8, String), SiteError> {
+        match *self {
+            Clock::Iso(c) => {
+                let raw = row.cell(c)?;
+                let (t, m) = parse_time(raw).ok_or_else(|| row.error(c, TIME_EXPECTED))?;
+                Ok((t, m, raw.to_string()))
+            }
+            Clock::DateAndTime(d, t) => {
+                let date = row.cell(d)?;
+                let time = row.cell(t)?;
+                let joined = format!("{date}T{time}");
+                let (s, m) = parse_time(&joined).ok_or_else(|| {
+                    row.error(
+                        t,
+                        "a time of day such as 06:00 or 06:00:00 beside a date such as 2001-01-01 (UTC unless an offset is given)",
+                    )
+                })?;
+                Ok((s, m, format!("{date} {time}")))
+            }
+            Clock::Parts {
+                year,
+                month,
+                day,
+                hour,
+                minute,
+            } => {
+                let int = |c: usize, lo: i64, hi: i64, what: &str| -> Result<i64, SiteError> {
+                    let v = row.cell(c)?;
+                    match v.parse::<i64>() {
+                        Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+                        _ => Err(row.error(c, &format!("{what} from {lo} to {hi}"))),
+                    }
+                };
+                let y = int(year, 1, 9999, "a year")?;
+                let mo = int(month, 1, 12, "a month")?;
+                let d = int(day, 1, 31, "a day of the month")?;
+                let h = int(hour, 0, 23, "an hour")?;
+                let mi = match minute {
+                    Some(c) => int(c, 0, 59, "a minute")?,
+                    None => 0,
+                };
+                let text = format!("{y:04}-{mo:02}-{d:02}T{h:02}:{mi:02}");
+                let (s, m) = parse_time(&text).ok_or_else(|| {
+                    row.error(day, &format!("a day that month has ({text} is no date)"))
+                })?;
+                Ok((s, m, text))
+            }
+        }
+    }
 }
 
 /// The envelope rows whose hard ranges bound the sea states of a site file: a significant
@@ -473,9 +896,40 @@ struct Header<'a> {
     line: usize,
     text: &'a str,
     names: Vec<String>,
+    delimiter: Delimiter,
 }
 
 impl Header<'_> {
+    /// A header that [`place_header`] could not read, as a site error.
+    fn placing(&self, e: HeaderError) -> SiteError {
+        match e.missing {
+            Some(key) => SiteError {
+                line: self.line,
+                column: self.names.len() + 1,
+                field: key.into(),
+                value: self.text.trim().to_string(),
+                expected: e.expected,
+                missing: true,
+                unplaced: e.unplaced,
+            },
+            None => SiteError {
+                line: self.line,
+                column: e.at + 1,
+                field: "header".into(),
+                value: e.value,
+                expected: e.expected,
+                missing: false,
+                unplaced: Vec::new(),
+            },
+        }
+    }
+
+    /// The error for column `column` missing from the header that gave `placed`.
+    fn missing_column(&self, placed: &Placed, column: &Column) -> HeaderError {
+        let cells: Vec<&str> = self.names.iter().map(String::as_str).collect();
+        missing_error(&cells, column, &placed.ignored)
+    }
+
     /// Position of each of `known` in the header (None if absent); unknown or repeated
     /// names are errors.
     fn columns(&self, known: &[&str]) -> Result<Vec<Option<usize>>, SiteError> {
@@ -514,6 +968,7 @@ impl Header<'_> {
             value: self.names.get(column).cloned().unwrap_or_default(),
             expected: expected.into(),
             missing: false,
+            unplaced: Vec::new(),
         }
     }
 
@@ -527,6 +982,7 @@ impl Header<'_> {
             value: self.text.trim().to_string(),
             expected: expected.into(),
             missing: true,
+            unplaced: Vec::new(),
         }
     }
 }
@@ -535,6 +991,8 @@ impl Header<'_> {
 struct Lines<'a> {
     iter: std::iter::Enumerate<std::str::Split<'a, char>>,
     last_line: usize,
+    /// the header's delimiter, once the header is read
+    delimiter: Delimiter,
 }
 
 impl<'a> Lines<'a> {
@@ -543,6 +1001,7 @@ impl<'a> Lines<'a> {
         Lines {
             iter: text.split('\n').enumerate(),
             last_line: 0,
+            delimiter: Delimiter::Comma,
         }
     }
 
@@ -562,11 +1021,20 @@ impl<'a> Lines<'a> {
 
     fn header(&mut self, expected: &str) -> Result<Header<'a>, SiteError> {
         match self.next_content() {
-            Some((line, text)) => Ok(Header {
-                line,
-                text,
-                names: text.split(',').map(|s| s.trim().to_string()).collect(),
-            }),
+            Some((line, text)) => {
+                let delimiter = Delimiter::detect(text);
+                self.delimiter = delimiter;
+                Ok(Header {
+                    line,
+                    text,
+                    names: delimiter
+                        .split(text)
+                        .iter()
+                        .map(|s| s.to_string())
+                        .collect(),
+                    delimiter,
+                })
+            }
             None => Err(SiteError {
                 line: self.last_line.max(1),
                 column: 1,
@@ -574,6 +1042,7 @@ impl<'a> Lines<'a> {
                 value: String::new(),
                 expected: format!("{expected}; the file is empty"),
                 missing: false,
+                unplaced: Vec::new(),
             }),
         }
     }
@@ -582,7 +1051,7 @@ impl<'a> Lines<'a> {
     fn next_row(&mut self, fields: &mut Vec<&'a str>) -> Option<usize> {
         let (line, text) = self.next_content()?;
         fields.clear();
-        fields.extend(text.split(',').map(str::trim));
+        fields.extend(text.split(self.delimiter.char()).map(str::trim));
         Some(line)
     }
 
@@ -595,6 +1064,7 @@ impl<'a> Lines<'a> {
             value: String::new(),
             expected: "at least one data row after the header".into(),
             missing: false,
+            unplaced: Vec::new(),
         }
     }
 }
@@ -604,6 +1074,8 @@ struct Row<'r, 'a> {
     line: usize,
     fields: &'r [&'a str],
     names: &'r [String],
+    delimiter: Delimiter,
+    header_line: usize,
 }
 
 impl<'a> Row<'_, 'a> {
@@ -618,6 +1090,7 @@ impl<'a> Row<'_, 'a> {
                 value: self.fields[n].to_string(),
                 expected: format!("{n} cells, as many as the header has"),
                 missing: false,
+                unplaced: Vec::new(),
             });
         }
         match self.fields.get(c) {
@@ -632,16 +1105,36 @@ impl<'a> Row<'_, 'a> {
                     self.names.get(c).map_or("", String::as_str)
                 ),
                 missing: false,
+                unplaced: Vec::new(),
             }),
         }
     }
 
     fn number(&self, c: usize, expected: &str) -> Result<f64, SiteError> {
         let v = self.cell(c)?;
-        match v.parse::<f64>() {
-            Ok(x) if x.is_finite() => Ok(x),
-            _ => Err(self.error(c, &format!("{expected} (a finite number)"))),
+        match self.delimiter.number(v) {
+            Some(x) => Ok(x),
+            None => Err(self.error(c, &format!("{expected} (a finite number)"))),
         }
+    }
+
+    /// A row of one cell where the header has several, separated by another delimiter
+    /// than the header's, is a delimiter problem and said so.
+    fn delimited(&self) -> Result<(), SiteError> {
+        if self.fields.len() == 1 && self.names.len() > 1 {
+            if let Some(other) = self.delimiter.other_in(self.fields[0]) {
+                return Err(self.error(
+                    0,
+                    &format!(
+                        "cells separated by {} as in the header (line {}); this row uses {}",
+                        self.delimiter.name(),
+                        self.header_line,
+                        other.name()
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// `v` [SI] of column `c` inside the hard range of the envelope's `field`.
@@ -670,15 +1163,16 @@ impl<'a> Row<'_, 'a> {
             value: self.fields.get(c).map_or(String::new(), |s| s.to_string()),
             expected: expected.into(),
             missing: false,
+            unplaced: Vec::new(),
         }
     }
 }
 
 /// Cell `c` of line `line` of `text`, for messages after the rows were read.
-fn fields_text(text: &str, line: usize, c: usize) -> String {
+fn fields_text(text: &str, line: usize, c: usize, delimiter: Delimiter) -> String {
     text.split('\n')
         .nth(line.saturating_sub(1))
-        .and_then(|l| l.split(',').nth(c))
+        .and_then(|l| l.split(delimiter.char()).nth(c))
         .map_or(String::new(), |s| s.trim().to_string())
 }
 
@@ -1111,8 +1605,17 @@ mod tests {
         // header problems
         let e = err(parse_hindcast("time,hs_m\n2001-01-01T00:00Z,1\n"));
         assert_eq!((e.line, e.field.as_str(), e.missing), (1, "tp_s", true));
-        let e = err(parse_hindcast("time,hs_m,tp_s,dir\n"));
-        assert_eq!((e.column, e.value.as_str()), (4, "dir"));
+        // an extra column is a note, not an error
+        let p = parse_hindcast(
+            "time,hs_m,tp_s,dir\n2001-01-01T00:00Z,1,7,270\n2001-01-01T01:00Z,1,7,275\n",
+        )
+        .unwrap();
+        assert_eq!(p.warnings[0].message, "ignored the column `dir` (not used)");
+        // no time column: what the reader could not place is named
+        let e = err(parse_hindcast("when,hs,tp\n2001-01-01T00:00Z,1,7\n"));
+        assert!(e.missing, "{e}");
+        assert_eq!(e.field, "time");
+        assert!(e.to_string().contains("`when` could not be placed"), "{e}");
         let e = err(parse_hindcast(""));
         assert_eq!(e.field, "header");
         let e = err(parse_hindcast(h));
@@ -1157,12 +1660,107 @@ mod tests {
         let e = err(parse_rao(&format!("{h}5,inf\n")));
         assert_eq!(e.value, "inf");
         // header
-        let e = err(parse_rao("period,heave_rao\n5,0.1\n"));
-        assert_eq!((e.line, e.column, e.value.as_str()), (1, 1, "period"));
+        let e = err(parse_rao("periode,heave_rao\n5,0.1\n"));
+        assert_eq!((e.line, e.field.as_str(), e.missing), (1, "period_s", true));
+        assert!(
+            e.to_string().contains("`periode` could not be placed"),
+            "{e}"
+        );
+        // a frequency needs its unit
+        let e = err(parse_rao("frequency,heave_rao\n0.5,0.1\n"));
+        assert_eq!((e.line, e.column, e.value.as_str()), (1, 1, "frequency"));
+        assert!(e.expected.contains("[Hz]"), "{e}");
+        // a period and a frequency
+        let e = err(parse_rao("period_s,frequency [Hz],heave_rao\n5,0.2,0.1\n"));
+        assert_eq!((e.line, e.column), (1, 2));
         let e = err(parse_rao(""));
         assert_eq!(e.field, "header");
         let e = err(parse_rao(h));
         assert_eq!(e.field, "rows");
+    }
+
+    #[test]
+    fn provider_hindcasts() {
+        // the same three hours written five ways
+        let iso = "time,hs_m,tp_s\n2001-01-01T00:00Z,1.3,7.2\n2001-01-01T01:00Z,1.4,7.9\n2001-01-01T02:00Z,2.6,9.1\n";
+        let want = parse_hindcast(iso).unwrap().value;
+        for text in [
+            "datetime;Hs [m];Tp [s];Tm02 [s]\n2001-01-01 00:00;1,3;7,2;5,6\n2001-01-01 01:00;1,4;7,9;5,8\n2001-01-01 02:00;2,6;9,1;6,9\n",
+            "timestamp\ths\ttp\n2001-01-01T00:00:00Z\t1.3\t7.2\n2001-01-01T01:00:00Z\t1.4\t7.9\n2001-01-01T02:00:00Z\t2.6\t9.1\n",
+            "year,month,day,hour,hs,tp,wind_speed [m/s]\n2001,1,1,0,1.3,7.2,9\n2001,1,1,1,1.4,7.9,10\n2001,1,1,2,2.6,9.1,12\n",
+            "date,time,Hm0 (m),Tp (s)\n2001-01-01,00:00,1.3,7.2\n2001-01-01,01:00,1.4,7.9\n2001-01-01,02:00,2.6,9.1\n",
+            "DATE,HS,TP\n2001-01-01 00:00,1.3,7.2\n2001-01-01 01:00,1.4,7.9\n2001-01-01 02:00,2.6,9.1\n",
+        ] {
+            let got = parse_hindcast(text).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+            assert_eq!(got.value, want, "{text:?}");
+        }
+        // H_s in feet: 4.2651 ft = 1.3 m
+        let ft = "time,hs [ft],tp\n2001-01-01T00:00Z,4.26509,7.2\n2001-01-01T01:00Z,4.59318,7.9\n2001-01-01T02:00Z,8.53018,9.1\n";
+        assert_eq!(parse_hindcast(ft).unwrap().value.states, want.states);
+        // a semicolon file whose rows slipped into commas is a delimiter problem
+        let e = err(parse_hindcast("time;hs;tp\n2001-01-01T00:00Z,1.3,7.2\n"));
+        assert_eq!((e.line, e.column), (2, 1));
+        assert!(
+            e.expected.contains("`;` (semicolon)") && e.expected.contains("`,` (comma)"),
+            "{e}"
+        );
+        // date parts: a month out of range, a day the month has not
+        let e = err(parse_hindcast(
+            "year,month,day,hour,hs,tp\n2001,13,1,0,1,7\n",
+        ));
+        assert_eq!((e.line, e.column, e.value.as_str()), (2, 2, "13"));
+        let e = err(parse_hindcast(
+            "year,month,day,hour,hs,tp\n2001,2,30,0,1,7\n",
+        ));
+        assert_eq!((e.line, e.column), (2, 3));
+        let e = err(parse_hindcast("year,month,hour,hs,tp\n2001,2,0,1,7\n"));
+        assert_eq!(e.field, "day");
+    }
+
+    #[test]
+    fn rao_by_frequency_and_heading() {
+        // the table of `rao_table` by frequency in Hz and rad/s: f = 1/T, ω = 2π/T
+        let by_period = parse_rao("period_s,heave_rao\n5,0.02\n10,0.15\n20,1.8\n30,1.1\n")
+            .unwrap()
+            .value;
+        let hz =
+            "frequency [Hz],heave [m/m]\n0.0333333333333333,1.1\n0.05,1.8\n0.1,0.15\n0.2,0.02\n";
+        let rad = format!(
+            "omega_rad_s,rao\n{},1.1\n{},1.8\n{},0.15\n{},0.02\n",
+            2.0 * std::f64::consts::PI / 30.0,
+            2.0 * std::f64::consts::PI / 20.0,
+            2.0 * std::f64::consts::PI / 10.0,
+            2.0 * std::f64::consts::PI / 5.0
+        );
+        for text in [hz.to_string(), rad] {
+            let r = parse_rao(&text).unwrap().value;
+            for t in [4.0, 5.0, 7.5, 10.0, 15.0, 25.0, 30.0, 60.0] {
+                assert!(
+                    (r.amplitude(t) - by_period.amplitude(t)).abs() < 1e-9,
+                    "{text}: {t} s"
+                );
+            }
+        }
+        // headings: the one the study names
+        let text = "heading_deg,period_s,heave_rao\n0,10,0.2\n0,20,1.2\n180,10,0.3\n180,20,1.4\n";
+        let at = |h: f64| parse_rao_at(text, Some(h.to_radians()));
+        assert!((at(180.0).unwrap().value.amplitude(15.0) - 0.85).abs() < 1e-12);
+        assert!((at(0.0).unwrap().value.amplitude(15.0) - 0.7).abs() < 1e-12);
+        assert!((at(360.0).unwrap().value.amplitude(15.0) - 0.7).abs() < 1e-12);
+        let e = err(at(90.0));
+        assert_eq!((e.line, e.column, e.value.as_str()), (1, 1, "90 deg"));
+        assert!(e.expected.contains("0, 180 deg"), "{e}");
+        let e = err(parse_rao(text));
+        assert!(e.expected.contains("operability.rao_heading"), "{e}");
+        // a heading for a table without one is a note
+        let p = parse_rao_at("period_s,heave_rao\n5,0.1\n", Some(1.0)).unwrap();
+        assert!(p.warnings[0].message.contains("no heading column"), "{p:?}");
+        // frequencies must increase within a heading
+        let e = err(parse_rao("frequency [Hz],heave_rao\n0.1,0.2\n0.05,0.9\n"));
+        assert_eq!((e.line, e.column, e.value.as_str()), (3, 1, "0.05"));
+        assert!(e.expected.contains("greater than 0.1 Hz (line 2)"), "{e}");
+        let e = err(parse_rao("frequency [Hz],heave_rao\n0,0.2\n"));
+        assert!(e.expected.contains("greater than 0"), "{e}");
     }
 
     proptest::proptest! {

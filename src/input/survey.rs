@@ -1,18 +1,25 @@
-//! Directional survey CSV: header `md,inc,azi`, each optionally with a unit in brackets
-//! (`md [ft]`, `inc [deg]`, `azi [rad]`); defaults m, deg, deg. Blank lines and lines
-//! starting with `#` are skipped, a byte-order mark and `\r\n` line ends are accepted.
+//! Directional survey CSV, as planning tools export it: a header that names the measured
+//! depth, inclination and azimuth columns in any order — `md,inc,azi`, `MD (m),Incl (deg),
+//! Azim (deg),TVD (m)`, `md [ft]`, `Measured Depth [ft]`, `inc_rad` — with units in
+//! brackets, parentheses or after an underscore (defaults m, deg, deg), cells separated by
+//! `,`, `;` or tabs (the header's decides, [`super::columns`]). Other columns (TVD, N/S,
+//! E/W, DLS, tool face) are ignored and named in a note. Blank lines and lines starting
+//! with `#` are skipped, a byte-order mark and `\r\n` line ends are accepted.
 //!
-//! Every row has three finite numbers; measured depths are at least 0, increase strictly
-//! and stay within the hard range of `well.total_depth`; inclinations are 0–180°;
-//! azimuths are any finite angle (359° and −1° are the same direction). An error names the
-//! 1-based line and column (the cell's position in its row) of the offending cell, the
-//! column, the value as written and what was expected; the caller adds the file name
-//! ([`SurveyError::at`]). The reader takes text, not a file, and never panics.
+//! Every row has a finite number in each of the three columns; measured depths are at least
+//! 0, increase strictly and stay within the hard range of `well.total_depth`; inclinations
+//! are 0–180°; azimuths are any finite angle (359° and −1° are the same direction, and an
+//! azimuth on a vertical station means nothing). An error names the 1-based line and column
+//! (the cell's position in its row) of the offending cell, the column, the value as written
+//! and what was expected; the caller adds the file name ([`SurveyError::at`]). The reader
+//! takes text, not a file, and never panics.
 
 use crate::domain::well::Station;
-use crate::units::{parse_quantity, Kind};
+use crate::units::Kind;
 
+use super::columns::{place_header, Column, Delimiter};
 use super::envelope;
+use super::site::SiteWarning;
 
 /// A bad cell (or header) in a survey file.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -47,53 +54,39 @@ impl SurveyError {
     }
 }
 
-const HEADER: &str = "a header `md,inc,azi` (units in brackets allowed, e.g. `md [ft]`)";
-const NAMES: [&str; 3] = ["md", "inc", "azi"];
+const HEADER: &str = "a header naming `md`, `inc` and `azi` (e.g. `MD (m),Incl (deg),Azim (deg)` or `md [ft],inc,azi`)";
 
-/// The SI size of one unit of a header cell such as `md [ft]`.
-fn column_unit(
-    line: usize,
-    column: usize,
-    cell: &str,
-    kind: Kind,
-    default: &str,
-) -> Result<f64, SurveyError> {
-    let h = cell.trim();
-    let expected = NAMES[column];
-    let error = |expected: String| SurveyError {
-        line,
-        column: column + 1,
-        field: "header".into(),
-        value: h.to_string(),
-        expected,
-    };
-    let (name, unit) = match h.find('[') {
-        Some(i) => match h[i..].find(']') {
-            Some(close) if h[i + close + 1..].trim().is_empty() => {
-                (h[..i].trim(), h[i + 1..i + close].trim())
-            }
-            _ => {
-                return Err(error(format!(
-                    "`{expected}` with its unit closed by `]` at the end, e.g. `{expected} [{default}]`"
-                )))
-            }
-        },
-        None => (h, default),
-    };
-    if !name.eq_ignore_ascii_case(expected) {
-        return Err(error(format!("the column `{expected}`: {HEADER}")));
-    }
-    parse_quantity(&format!("1 {unit}"), kind)
-        .map_err(|e| error(format!("a {} unit for `{expected}` ({e})", kind_name(kind))))
-}
-
-fn kind_name(kind: Kind) -> &'static str {
-    if kind == Kind::Length {
-        "length"
-    } else {
-        "angle"
-    }
-}
+/// The survey's columns: measured depth, inclination, azimuth (module docs).
+const COLUMNS: [Column; 3] = [
+    Column {
+        key: "md",
+        what: "measured depth",
+        names: &["md", "measured_depth", "depth_md", "mdepth"],
+        unit: Some((Kind::Length, "m")),
+        unit_required: false,
+    },
+    Column {
+        key: "inc",
+        what: "inclination",
+        names: &["inc", "incl", "inclination", "inclin"],
+        unit: Some((Kind::Angle, "deg")),
+        unit_required: false,
+    },
+    Column {
+        key: "azi",
+        what: "azimuth",
+        names: &[
+            "azi",
+            "azim",
+            "azimuth",
+            "az",
+            "azimuth_grid",
+            "azimuth_true",
+        ],
+        unit: Some((Kind::Angle, "deg")),
+        unit_required: false,
+    },
+];
 
 /// Parse survey text into stations in SI (m, rad) (module docs). A survey that starts below
 /// the surface gets a vertical station at MD 0 prepended.
@@ -108,6 +101,11 @@ fn kind_name(kind: Kind) -> &'static str {
 /// assert!(e.at("x.csv").starts_with("x.csv:3:2: `inc` = \"190\""));
 /// ```
 pub fn parse_survey(text: &str) -> Result<Vec<Station>, SurveyError> {
+    parse_survey_noted(text).map(|(s, _)| s)
+}
+
+/// [`parse_survey`] with its notes: the columns it ignored (`TVD (m)`, `DLS`), by line.
+pub fn parse_survey_noted(text: &str) -> Result<(Vec<Station>, Vec<SiteWarning>), SurveyError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let last_line = text.lines().count().max(1);
     let mut lines = text
@@ -125,64 +123,99 @@ pub fn parse_survey(text: &str) -> Result<Vec<Station>, SurveyError> {
             expected: format!("{HEADER} and stations; the file is empty"),
         });
     };
-    let cols: Vec<&str> = header.split(',').collect();
-    if cols.len() != 3 {
-        return Err(SurveyError {
+    let delimiter = Delimiter::detect(header);
+    let cells = delimiter.split(header);
+    let placed = place_header(&cells, &COLUMNS, &[true, true, true]).map_err(|e| SurveyError {
+        line: header_line,
+        column: e.at + 1,
+        field: "header".into(),
+        value: e.value,
+        expected: match e.missing {
+            Some(_) => format!("{}: {HEADER}", e.expected),
+            None => e.expected,
+        },
+    })?;
+    let mut notes = Vec::new();
+    if let Some(n) = placed.note() {
+        notes.push(SiteWarning {
             line: header_line,
-            column: cols.len().min(3) + 1,
-            field: "header".into(),
-            value: header.trim().to_string(),
-            expected: format!("three columns: {HEADER}"),
+            message: n,
         });
     }
-    let md_scale = column_unit(header_line, 0, cols[0], Kind::Length, "m")?;
-    let inc_scale = column_unit(header_line, 1, cols[1], Kind::Angle, "deg")?;
-    let azi_scale = column_unit(header_line, 2, cols[2], Kind::Angle, "deg")?;
+    // (position in the row, SI scale) of md, inc, azi
+    let col: Vec<(usize, f64)> = placed
+        .found
+        .iter()
+        .map(|f| f.as_ref().map_or((0, 1.0), |f| (f.at, f.scale)))
+        .collect();
+    let width = placed.width;
+    let names_of = |c: usize| -> &'static str {
+        col.iter()
+            .position(|&(at, _)| at == c)
+            .map_or("(no column)", |k| COLUMNS[k].key)
+    };
+    let listed: Vec<String> = cells
+        .iter()
+        .map(|c| c.trim_matches('"').to_string())
+        .collect();
     let md_range = envelope::lookup("well.total_depth");
     let mut stations: Vec<Station> = Vec::new();
     let mut previous_line = 0;
     for (line, row) in lines {
-        let cells: Vec<&str> = row.split(',').map(str::trim).collect();
+        let cells: Vec<&str> = delimiter.split(row);
         let error = |c: usize, expected: String| SurveyError {
             line,
             column: c + 1,
-            field: NAMES.get(c).copied().unwrap_or("(no column)").into(),
+            field: names_of(c).into(),
             value: cells.get(c).map_or(String::new(), |s| s.to_string()),
             expected,
         };
-        if cells.len() > 3 {
-            return Err(error(
-                3,
-                "3 cells (md, inc, azi), as many as the header has".into(),
-            ));
+        if cells.len() == 1 && width > 1 {
+            if let Some(other) = delimiter.other_in(row) {
+                return Err(error(
+                    0,
+                    format!(
+                        "cells separated by {} as in the header (line {header_line}); this row uses {}",
+                        delimiter.name(),
+                        other.name()
+                    ),
+                ));
+            }
         }
-        if cells.len() < 3 {
-            let c = cells.len();
+        if cells.len() > width {
             return Err(error(
-                c,
+                width,
                 format!(
-                    "a value for `{}` (3 cells: md, inc, azi, as many as the header has)",
-                    NAMES[c]
+                    "{width} cells ({}), as many as the header has",
+                    listed.join(", ")
                 ),
             ));
         }
         let mut parsed = [0.0; 3];
-        for (k, v) in cells.iter().enumerate() {
-            match v.parse::<f64>() {
-                Ok(x) if x.is_finite() => parsed[k] = x,
-                _ => return Err(error(k, "a finite number".into())),
+        for (k, &(c, scale)) in col.iter().enumerate() {
+            let Some(v) = cells.get(c) else {
+                return Err(error(
+                    cells.len(),
+                    format!(
+                        "a value for `{}` ({width} cells: {}, as many as the header has)",
+                        COLUMNS[k].key,
+                        listed.join(", ")
+                    ),
+                ));
+            };
+            match delimiter.number(v) {
+                Some(x) => parsed[k] = x * scale,
+                None => return Err(error(c, "a finite number".into())),
             }
         }
-        let md = parsed[0] * md_scale;
-        let inc = parsed[1] * inc_scale;
-        let azimuth = parsed[2] * azi_scale;
+        let [md, inc, azimuth] = parsed;
         if md < 0.0 {
-            return Err(error(0, "a measured depth of at least 0".into()));
+            return Err(error(col[0].0, "a measured depth of at least 0".into()));
         }
         if let Some(r) = md_range {
             if !r.hard_contains(md.max(f64::MIN_POSITIVE)) {
                 return Err(error(
-                    0,
+                    col[0].0,
                     format!(
                         "a measured depth within the hard range of `well.total_depth`, {}",
                         r.describe_hard()
@@ -191,12 +224,12 @@ pub fn parse_survey(text: &str) -> Result<Vec<Station>, SurveyError> {
             }
         }
         if !(0.0..=std::f64::consts::PI * (1.0 + 1e-12)).contains(&inc) {
-            return Err(error(1, "an inclination from 0 to 180 deg".into()));
+            return Err(error(col[1].0, "an inclination from 0 to 180 deg".into()));
         }
         if let Some(prev) = stations.last() {
             if md <= prev.md {
                 return Err(error(
-                    0,
+                    col[0].0,
                     format!(
                         "a measured depth greater than the previous station's ({:.3} m, line {previous_line}): depths must increase strictly",
                         prev.md
@@ -211,6 +244,18 @@ pub fn parse_survey(text: &str) -> Result<Vec<Station>, SurveyError> {
             azimuth,
         });
     }
+    let stations = finish(stations, header_line, previous_line)?;
+    Ok((stations, notes))
+}
+
+/// The stations of a survey read in order: at least one, a vertical station at MD 0 put in
+/// front of a survey that starts below the surface, and more than the surface alone.
+/// `header_line` and `last_line` place the errors.
+pub fn finish(
+    mut stations: Vec<Station>,
+    header_line: usize,
+    last_line: usize,
+) -> Result<Vec<Station>, SurveyError> {
     if stations.is_empty() {
         return Err(SurveyError {
             line: header_line + 1,
@@ -233,7 +278,7 @@ pub fn parse_survey(text: &str) -> Result<Vec<Station>, SurveyError> {
     }
     if stations.len() < 2 {
         return Err(SurveyError {
-            line: previous_line,
+            line: last_line,
             column: 1,
             field: "md".into(),
             value: "0".into(),
@@ -290,7 +335,11 @@ mod tests {
                 "0 to 180",
             ),
             ("depth,inc,azi\n0,0,0\n", (1, 1, "header", "depth"), "`md`"),
-            ("md,inc\n0,0\n", (1, 3, "header", "md,inc"), "three columns"),
+            (
+                "md,inc\n0,0\n",
+                (1, 3, "header", "md,inc"),
+                "a column for `azi`",
+            ),
             ("md [ft,inc,azi\n0,0,0\n", (1, 1, "header", "md [ft"), "`]`"),
             (
                 "md [kg],inc,azi\n0,0,0\n",
@@ -344,6 +393,35 @@ mod tests {
             e.at("x.csv"),
             "x.csv:3:4: `(no column)` = \"7\": expected 3 cells (md, inc, azi), as many as the header has"
         );
+    }
+
+    #[test]
+    fn planning_tool_exports() {
+        // extra columns ignored with a note, units in parentheses, any order, `;` and tabs
+        let (s, notes) = parse_survey_noted(
+            "Incl (deg),MD (ft),Azim (deg),TVD (ft),DLS (deg/100ft)\n0,0,0,0,0\n10,1000,45,995,1\n",
+        )
+        .unwrap();
+        assert!((s[1].md - 304.8).abs() < 1e-9);
+        assert!((s[1].inclination - 10f64.to_radians()).abs() < 1e-12);
+        assert_eq!(notes.len(), 1);
+        assert!(
+            notes[0].message.contains("`TVD (ft)`, `DLS (deg/100ft)`"),
+            "{notes:?}"
+        );
+        let semi = parse_survey("md [m];inc;azi\n0;0;0\n100,5;2,5;30\n").unwrap();
+        assert_eq!(semi[1].md, 100.5);
+        assert!((semi[1].inclination - 2.5f64.to_radians()).abs() < 1e-12);
+        let tab = parse_survey("md\tinc\tazi\n0\t0\t0\n100\t5\t30\n").unwrap();
+        assert_eq!(tab[1].md, 100.0);
+        // a row in another delimiter than the header's
+        let e = err("md;inc;azi\n0;0;0\n100,5,30\n");
+        assert_eq!((e.line, e.column), (3, 1));
+        assert!(e.expected.contains("`;` (semicolon)"), "{e}");
+        // an unplaced column is named
+        let e = err("Depth,Incl,Azim\n0,0,0\n");
+        assert_eq!((e.line, e.column, e.value.as_str()), (1, 1, "Depth"));
+        assert!(e.expected.contains("`Depth` could not be placed"), "{e}");
     }
 
     #[test]
