@@ -69,6 +69,11 @@ pub struct InitArgs {
     /// Overwrite files that already exist.
     #[arg(long)]
     pub force: bool,
+    /// Also write `study.ron`: the base case with every optional section (concepts,
+    /// hydraulics, operability, scoring, simulation, sensitivity) at its defaults, 93 ft
+    /// stands, each field's unit, plausible range and the default's source in a comment.
+    #[arg(long)]
+    pub full: bool,
 }
 
 fn analyse(study: &Study) -> Result<MechanicsResult, CliError> {
@@ -272,7 +277,7 @@ pub fn render_mechanics(loaded: &Loaded, r: &MechanicsResult, units: UnitSystem)
 }
 
 pub fn run_mechanics(a: &MechanicsArgs, units: UnitSystem) -> Result<(), CliError> {
-    let loaded = a.study.load()?;
+    let loaded = a.study.load_reading(crate::input::Reads::WELL)?;
     let r = analyse(&loaded.study)?;
     if a.json {
         emitln(&to_json(&r)?)
@@ -315,7 +320,7 @@ fn length_table(rows: &[LengthRow], units: UnitSystem) -> String {
 pub fn run_sweep(kind: &SweepKind, units: UnitSystem) -> Result<(), CliError> {
     match kind {
         SweepKind::Lengths(a) => {
-            let loaded = a.study.load()?;
+            let loaded = a.study.load_reading(crate::input::Reads::WELL)?;
             let study = &loaded.study;
             let rows = mechanics::sweep_lengths(study).map_err(CliError::Study)?;
             if let Some(path) = &a.csv {
@@ -336,7 +341,7 @@ pub fn run_sweep(kind: &SweepKind, units: UnitSystem) -> Result<(), CliError> {
             emitln(&format!("RPM2 uses the {} windows; \"none required\" means the window is unbounded, so there is no requirement.", method_name(study.windows)))
         }
         SweepKind::Waves(a) => {
-            let loaded = a.study.load()?;
+            let loaded = a.study.load_reading(crate::input::Reads::WELL)?;
             let waves = mechanics::sweep_waves(&loaded.study).map_err(CliError::Study)?;
             if let Some(path) = &a.csv {
                 write_atomic(path, csv::wave_sweeps(&waves).as_bytes())?;
@@ -358,7 +363,7 @@ pub fn run_sweep(kind: &SweepKind, units: UnitSystem) -> Result<(), CliError> {
 }
 
 pub fn run_profile(a: &ProfileArgs, units: UnitSystem) -> Result<(), CliError> {
-    let loaded = a.study.load()?;
+    let loaded = a.study.load_reading(crate::input::Reads::WELL)?;
     let every = match crate::units::parse_quantity(&a.every, crate::units::Kind::Length) {
         Ok(v) if v > 0.0 && v.is_finite() => v,
         Ok(_) => {
@@ -423,10 +428,14 @@ pub fn run_init(a: &InitArgs) -> Result<(), CliError> {
     if a.dir.exists() && !a.dir.is_dir() {
         return Err(err(&a.dir, "exists and is not a directory".into()));
     }
-    let targets: Vec<(PathBuf, &str)> = crate::input::EMBEDDED_FILES
+    let full = a.full.then(crate::input::defaults::full_study);
+    let mut targets: Vec<(PathBuf, &str)> = crate::input::EMBEDDED_FILES
         .iter()
         .map(|(name, text)| (a.dir.join(name), *text))
         .collect();
+    if let Some(text) = &full {
+        targets.insert(0, (a.dir.join("study.ron"), text.as_str()));
+    }
     if !a.force {
         let existing: Vec<String> = targets
             .iter()
@@ -444,9 +453,14 @@ pub fn run_init(a: &InitArgs) -> Result<(), CliError> {
         write_atomic(p, text.as_bytes())?;
         emitln(&format!("wrote {}", p.display()))?;
     }
+    let main = a.dir.join(if a.full {
+        "study.ron"
+    } else {
+        "thesis-base.ron"
+    });
     emitln(&format!(
         "Edit {} and run: stickslip mechanics {}",
-        a.dir.join("thesis-base.ron").display(),
-        a.dir.join("thesis-base.ron").display()
+        main.display(),
+        main.display()
     ))
 }

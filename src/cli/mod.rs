@@ -18,7 +18,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use crate::domain::WindowMethod;
-use crate::input::{self, InputError, Loaded, Source};
+use crate::input::{self, InputError, Loaded, Reads, Source};
 pub use crate::present::UnitSystem;
 
 /// `--units`: which unit system is shown first.
@@ -118,9 +118,19 @@ pub enum Command {
     /// What the answer depends on: each uncertain input (friction, restored twist, torque
     /// basis, heave, bit depth, stand length) at the low and the high end of its range.
     Sensitivity(sensitivity::SensitivityArgs),
-    /// Print the physical envelope of every input (hard and plausible ranges, sources) as
-    /// the Markdown table of the study-file reference.
-    Reference,
+    /// Print one study field's unit, default, hard and plausible range and source
+    /// (`stickslip reference stand_length`), or, without FIELD, every field's as the Markdown
+    /// table of the study-file reference.
+    Reference(ReferenceArgs),
+}
+
+/// `stickslip reference [FIELD]`.
+#[derive(Args, Debug)]
+pub struct ReferenceArgs {
+    /// A field's dotted path (`concepts.connection.stand_length`, `string.0.od`) or the end
+    /// of one (`stand_length`, `plastic_viscosity`), case-insensitive.
+    #[arg(value_name = "FIELD")]
+    pub field: Option<String>,
 }
 
 /// The study a command reads, and how to change it.
@@ -139,14 +149,19 @@ pub struct StudyArgs {
 }
 
 impl StudyArgs {
-    /// Load and check the study; its warnings (values outside their plausible range) go to
-    /// stderr.
+    /// Load and check the study and every file it names; its warnings (values outside
+    /// their plausible range) go to stderr.
     pub fn load(&self) -> Result<Loaded, CliError> {
+        self.load_reading(Reads::ALL)
+    }
+
+    /// [`StudyArgs::load`], reading only the files the command uses.
+    pub fn load_reading(&self, reads: Reads) -> Result<Loaded, CliError> {
         let source = match &self.study {
             Some(p) => Source::File(p),
             None => Source::Default,
         };
-        let mut loaded = input::load(source, &self.set)?;
+        let mut loaded = input::load_reading(source, &self.set, reads)?;
         if let Some(w) = self.windows {
             loaded.study.windows = w.into();
         }
@@ -160,8 +175,12 @@ pub fn print_warnings(warnings: &[input::Diagnostic]) {
     use std::io::Write;
     let mut err = std::io::stderr().lock();
     for w in warnings {
+        let what = match w.severity {
+            input::Severity::Note => "note",
+            _ => "warning",
+        };
         // a closed stderr (`… 2>&1 | head`) is not worth a panic
-        let _ = writeln!(err, "warning: {w}");
+        let _ = writeln!(err, "{what}: {w}");
     }
 }
 
@@ -261,6 +280,15 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Report(a) => report::run_report(&a, units),
         Command::Operability(a) => operability::run_operability(&a, units),
         Command::Sensitivity(a) => sensitivity::run_sensitivity(&a, units),
-        Command::Reference => emit(&crate::present::reference::envelope_markdown()),
+        Command::Reference(a) => match &a.field {
+            None => emit(&crate::present::reference::envelope_markdown()),
+            Some(f) => match crate::present::reference::field_entry(f) {
+                Ok(text) => emit(&text),
+                Err(e) => Err(CliError::Input(InputError::argument(
+                    &format!("reference {f}"),
+                    e.to_string(),
+                ))),
+            },
+        },
     }
 }

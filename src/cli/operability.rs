@@ -30,6 +30,8 @@ pub struct OperabilityArgs {
     /// The vessel's heave RAO table CSV (`period_s,heave_rao`) instead of the study's.
     #[arg(long, value_name = "FILE.csv")]
     pub rao: Option<PathBuf>,
+    #[command(flatten)]
+    pub catalogs: super::concepts::CatalogArgs,
     /// Print the result as JSON (SI; operability as a share 0–1).
     #[arg(long)]
     pub json: bool,
@@ -185,18 +187,12 @@ pub fn run_operability(a: &OperabilityArgs, units: UnitSystem) -> Result<(), Cli
     let progress = Progress::new();
     progress.step("reading the study and the site files");
     // the flags' files stand in for the study's: the study's own are not read
-    let mut study_args = a.study.clone();
-    if a.scatter.is_some() || a.hindcast.is_some() {
-        study_args.set.push("operability.scatter=None".into());
-        study_args.set.push("operability.hindcast=None".into());
-    }
-    if a.rao.is_some() {
-        study_args.set.push("operability.rao=None".into());
-        study_args
-            .set
-            .push("operability.natural_period=None".into());
-        study_args.set.push("operability.damping_ratio=None".into());
-    }
+    let study_args = a.catalogs.over(&a.study)?;
+    let reads = crate::input::Reads {
+        site: a.scatter.is_none() && a.hindcast.is_none(),
+        vessel: a.rao.is_none(),
+        ..crate::input::Reads::ALL
+    };
     let scatter = match &a.scatter {
         Some(p) => Some((
             p,
@@ -223,14 +219,23 @@ pub fn run_operability(a: &OperabilityArgs, units: UnitSystem) -> Result<(), Cli
         )),
         None => None,
     };
+    let mut loaded = progress.suspend(|| study_args.load_reading(reads))?;
+    // the RAO table at the heading the study names
+    let heading = loaded.study.operability.rao_heading_rad;
     let rao = match &a.rao {
         Some(p) => Some((
             p,
-            read_flag("--rao", "rao", p, &progress, input_site::parse_rao)?,
+            read_flag("--rao", "rao", p, &progress, |t| {
+                input_site::parse_rao_at(t, heading)
+            })?,
         )),
         None => None,
     };
-    let mut loaded = progress.suspend(|| study_args.load())?;
+    if let Some((p, rao)) = rao {
+        loaded
+            .study
+            .set_vessel_rao(rao, RaoSource::Table, Some(p.display().to_string()));
+    }
     let ops = &mut loaded.study.operability;
     if let Some((p, diagram)) = scatter {
         ops.site = Site::Scatter {
@@ -244,17 +249,47 @@ pub fn run_operability(a: &OperabilityArgs, units: UnitSystem) -> Result<(), Cli
             hindcast,
         };
     }
-    if let Some((p, rao)) = rao {
-        ops.rao = rao;
-        ops.rao_source = RaoSource::Table;
-        ops.rao_file = Some(p.display().to_string());
-    }
     let r = compute_with(&loaded, &progress)?;
     drop(progress);
     if a.json {
         return emitln(&to_json(&r)?);
     }
     emit(&render(&loaded, &r, units))
+}
+
+/// Month names for the table.
+const MONTHS: [&str; 12] = [
+    "Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec",
+];
+
+/// The monthly shares as a table, a row per month the site has, a column for no rotation
+/// and one per concept; `None` for a site without months.
+pub fn monthly_table(r: &OperabilityResult) -> Option<String> {
+    if r.no_rotation_monthly.is_empty() {
+        return None;
+    }
+    let mut head = vec!["month".to_string(), "no rotation".to_string()];
+    head.extend(r.concepts.iter().map(|c| c.name.clone()));
+    let mut t = Table::new(head);
+    let share = |list: &[crate::metocean::operability::MonthlyOperability], m: u8| {
+        list.iter().find(|x| x.month == m).map_or_else(
+            || "–".to_string(),
+            |x| format!("{:.1} %", 100.0 * x.operability),
+        )
+    };
+    for row in &r.no_rotation_monthly {
+        let mut cells = vec![
+            MONTHS
+                .get(usize::from(row.month).saturating_sub(1))
+                .copied()
+                .unwrap_or("?")
+                .to_string(),
+            format!("{:.1} %", 100.0 * row.operability),
+        ];
+        cells.extend(r.concepts.iter().map(|c| share(&c.monthly, row.month)));
+        t.row(cells);
+    }
+    Some(t.render())
 }
 
 /// The human output.
@@ -333,6 +368,13 @@ pub fn render(loaded: &Loaded, r: &OperabilityResult, units: UnitSystem) -> Stri
         t.row(row);
     }
     out.push_str(&t.render());
+    if let Some(m) = monthly_table(r) {
+        let _ = writeln!(
+            out,
+            "\nOperability by month (share of the month's sea states):"
+        );
+        out.push_str(&m);
+    }
     let mut curve = Table::new(["rotary speed", "operability"]);
     for p in r
         .operability_vs_rpm

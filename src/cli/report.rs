@@ -28,6 +28,12 @@ pub struct ReportArgs {
     /// `stickslip score --weight`: --weight cost=3 --weight "gross weight=0.5".
     #[arg(long = "weight", value_name = "NAME=W")]
     pub weight: Vec<String>,
+    /// Weights from a RON file, as `stickslip score --weights` takes them: plain weights
+    /// or AHP pairwise comparisons; `--weight` applies after it.
+    #[arg(long, value_name = "FILE.ron")]
+    pub weights: Option<PathBuf>,
+    #[command(flatten)]
+    pub catalogs: super::concepts::CatalogArgs,
     /// Open the HTML in the default browser afterwards, when there is one.
     #[arg(long)]
     pub open: bool,
@@ -58,7 +64,7 @@ pub fn run_report(a: &ReportArgs, units: UnitSystem) -> Result<(), CliError> {
             message: "exists and is not a directory".into(),
         });
     }
-    let mut loaded = a.study.load()?;
+    let mut loaded = a.catalogs.over(&a.study)?.load()?;
     let formats: Vec<Format> = match &a.format {
         Some(f) => f.clone(),
         None if cfg!(feature = "pdf") => vec![Format::Html, Format::Pdf],
@@ -74,6 +80,14 @@ pub fn run_report(a: &ReportArgs, units: UnitSystem) -> Result<(), CliError> {
         .map(|w| crate::input::scoring::parse_weight_arg(w))
         .collect::<Result<Vec<_>, _>>()?;
     let names = loaded.study.scoring.criteria.criterion_names();
+    if let Some(p) = &a.weights {
+        let (_, warnings) = crate::input::scoring::apply_weights_file_warned(
+            &mut loaded.study.scoring.weights,
+            &names,
+            p,
+        )?;
+        super::print_warnings(&warnings);
+    }
     crate::input::scoring::apply_named_weights(
         &mut loaded.study.scoring.weights,
         &names,

@@ -74,6 +74,8 @@ pub struct ScoreArgs {
     /// --input added_seconds_per_connection.swivel_sub=15 (repeatable).
     #[arg(long = "input", value_name = "NAME=VALUE")]
     pub input: Vec<String>,
+    #[command(flatten)]
+    pub catalogs: super::concepts::CatalogArgs,
     /// Print the result as JSON.
     #[arg(long)]
     pub json: bool,
@@ -147,7 +149,7 @@ pub fn model_numbers(
 /// Load everything, score, and return the result with the criteria file's origin.
 pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliError> {
     // --criteria FILE is the study's scoring.criteria, read from where the user stands
-    let mut study_args = args.study.clone();
+    let mut study_args = args.catalogs.over(&args.study)?;
     if let Some(p) = &args.criteria {
         // the file's own errors first, named as the file the user gave to --criteria
         let (_, warnings) = scoring_input::criteria_from_text_warned(

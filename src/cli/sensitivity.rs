@@ -19,6 +19,8 @@ use crate::results::sensitivity::{self, ConceptOutcome, Input, Outcome, Sensitiv
 pub struct SensitivityArgs {
     #[command(flatten)]
     pub study: StudyArgs,
+    #[command(flatten)]
+    pub catalogs: super::concepts::CatalogArgs,
     /// Print the result as JSON (SI; `inputs`: name, low, high; `outputs`: per input the
     /// deciding quantities at low and at high).
     #[arg(long)]
@@ -26,7 +28,7 @@ pub struct SensitivityArgs {
 }
 
 pub fn run_sensitivity(a: &SensitivityArgs, units: UnitSystem) -> Result<(), CliError> {
-    let loaded = a.study.load()?;
+    let loaded = a.catalogs.over(&a.study)?.load()?;
     let r = sensitivity::run(&loaded.study).map_err(CliError::Study)?;
     if a.json {
         return emitln(&to_json(&r)?);

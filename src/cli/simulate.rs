@@ -249,7 +249,11 @@ fn progress_bar(len: usize, what: &str) -> Option<indicatif::ProgressBar> {
 
 /// Run `stickslip simulate`.
 pub fn run_simulate(a: &SimulateArgs, _units: UnitSystem) -> Result<(), CliError> {
-    let loaded = a.study.load()?;
+    // the vessel's RAO shapes an irregular sea; no site, catalogue or criteria
+    let loaded = a.study.load_reading(crate::input::Reads {
+        vessel: true,
+        ..crate::input::Reads::WELL
+    })?;
     let study = &loaded.study;
     let settings = study.simulation.clone();
     let spec = run_spec(a, study, &settings)?;

@@ -25,7 +25,7 @@ pub struct SurgeArgs {
 
 /// `stickslip surge`.
 pub fn run_surge(a: &SurgeArgs, units: UnitSystem) -> Result<(), CliError> {
-    let loaded = a.study.load()?;
+    let loaded = a.study.load_reading(crate::input::Reads::WELL)?;
     let study = &loaded.study;
     let mech = crate::mechanics::analyse(study).map_err(CliError::Study)?;
     let r = hydraulics::hydraulics(

@@ -78,7 +78,7 @@ pub fn run_vibration(args: &VibrationArgs, units: UnitSystem) -> Result<(), CliE
         ));
     }
     let shape_rpm = args.shape.as_deref().map(parse_rpm).transpose()?;
-    let loaded = args.study.load()?;
+    let loaded = args.study.load_reading(crate::input::Reads::WELL)?;
     let settings = &loaded.study.vibration;
     let result = analyse(
         &loaded.study,

@@ -42,9 +42,11 @@ pub enum CriticalBasis {
     /// eq. 5.17: all drag lumped at the bit, the top section's stiffness over the whole
     /// string (the thesis's)
     #[default]
+    #[serde(alias = "lumped")]
     Lumped,
     /// the drag spread along the string: the top displacement at which the slip front
     /// reaches the bit (hoisting normal forces)
+    #[serde(alias = "distributed")]
     Distributed,
 }
 
@@ -56,6 +58,9 @@ pub struct OperabilitySettings {
     pub rao_source: RaoSource,
     /// the RAO table's file, when it comes from one
     pub rao_file: Option<String>,
+    /// the wave heading whose RAO the table gives, when the study names one [rad]
+    #[serde(default)]
+    pub rao_heading_rad: Option<f64>,
     /// time the string hangs in the slips per connection, D [s]
     pub time_in_slips_s: f64,
     /// consecutive operable time an operation needs, W [s]

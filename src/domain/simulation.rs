@@ -11,8 +11,10 @@ use super::Wave;
 pub enum NormalForceCase {
     /// Normal forces of the hoisting case: the thesis's basis for x_crit and the surface torque.
     #[default]
+    #[serde(alias = "hoisting")]
     Hoisting,
     /// Normal forces of the static (no axial friction) tension profile.
+    #[serde(alias = "static")]
     Static,
 }
 
@@ -55,8 +57,9 @@ pub struct SimulationSettings {
     /// [s]
     pub min_stick_time: f64,
     pub jonswap: Jonswap,
-    /// (period [s], ratio [-]) sorted by period
-    pub rao: Vec<(f64, f64)>,
+    /// the vessel's one heave RAO, the study's (`operability.rao` or its model), through
+    /// which the irregular sea reaches the rig floor
+    pub rao: super::sea::Rao,
 }
 
 impl SimulationSettings {
@@ -84,7 +87,11 @@ impl SimulationSettings {
                 seed: 1,
                 components: 200,
             },
-            rao: Vec::new(),
+            // the default vessel until the study's RAO is set (input does)
+            rao: super::sea::Rao::OneDof {
+                natural_period_s: 20.0,
+                damping_ratio: 0.25,
+            },
         }
     }
 }

@@ -92,6 +92,79 @@ pub fn embedded() -> Result<Catalogs, InputError> {
     })
 }
 
+/// The catalogues a study sizes with: the files its `concepts.pdm_tool.motor_catalog` and
+/// `pump_catalog` name (relative to the study's folder), each in the format of the shipped
+/// one, or the shipped ones. `read` false: the shipped ones, the study's files unread (a
+/// command that sizes nothing).
+pub fn of_study(
+    c: &Checker,
+    concepts: Option<&super::concepts::ConceptsFile>,
+    base_dir: Option<&Path>,
+    read: bool,
+) -> Option<Catalogs> {
+    let pdm = concepts.map(|f| &f.pdm_tool);
+    let one =
+        |field: &str, name: Option<&String>, shipped: &str, label: &str, kind: bool| match name
+            .filter(|_| read)
+        {
+            None => {
+                let parsed = if kind {
+                    parse_motors_warned(shipped, label).map(|(m, _)| (Some(m), None))
+                } else {
+                    parse_pumps_warned(shipped, label).map(|(p, _)| (None, Some(p)))
+                };
+                match parsed {
+                    Ok(v) => Some(v),
+                    Err(e) => c.invalid(format!("the embedded catalogue: {e}")),
+                }
+            }
+            Some(p) => {
+                let resolved = super::resolve(base_dir, p);
+                let text = match std::fs::read_to_string(&resolved) {
+                    Ok(t) => t,
+                    Err(e) => {
+                        return c.error(
+                            field,
+                            format!("\"{p}\""),
+                            format!("cannot read {}: {e}", resolved.display()),
+                        )
+                    }
+                };
+                let origin = resolved.display().to_string();
+                let parsed = if kind {
+                    parse_motors_warned(&text, &origin).map(|(m, w)| ((Some(m), None), w))
+                } else {
+                    parse_pumps_warned(&text, &origin).map(|(p, w)| ((None, Some(p)), w))
+                };
+                match parsed {
+                    Ok((v, warnings)) => {
+                        c.absorb(warnings);
+                        Some(v)
+                    }
+                    Err(e) => c.error(field, format!("\"{p}\""), e.to_string()),
+                }
+            }
+        };
+    let motors = one(
+        "concepts.pdm_tool.motor_catalog",
+        pdm.and_then(|p| p.motor_catalog.as_ref()),
+        MOTORS_RON,
+        MOTORS_LABEL,
+        true,
+    );
+    let pumps = one(
+        "concepts.pdm_tool.pump_catalog",
+        pdm.and_then(|p| p.pump_catalog.as_ref()),
+        PUMPS_RON,
+        PUMPS_LABEL,
+        false,
+    );
+    Some(Catalogs {
+        motors: motors?.0?,
+        pumps: pumps?.1?,
+    })
+}
+
 /// The shipped catalogues, each replaced by a user file when given.
 pub fn load(motors: Option<&Path>, pumps: Option<&Path>) -> Result<Catalogs, InputError> {
     load_warned(motors, pumps).map(|(c, _)| c)

@@ -103,6 +103,14 @@ pub struct PdmToolFile {
     pub gear_ratios: Option<Vec<f64>>,
     #[serde(default)]
     pub flow_step: Option<String>,
+    /// the rig's motor catalogue, a RON file in the format of `concepts/catalog/motors.ron`,
+    /// relative to the study file (default: the embedded Navi-Drill catalogue)
+    #[serde(default)]
+    pub motor_catalog: Option<String>,
+    /// the rig's pump catalogue, a RON file in the format of `concepts/catalog/pumps.ron`,
+    /// relative to the study file (default: the embedded NOV 12-P-160)
+    #[serde(default)]
+    pub pump_catalog: Option<String>,
     /// pumps: model name, fixed count, how many the rig has (default 3), liner, speed
     #[serde(default)]
     pub pump: Option<String>,
@@ -415,6 +423,7 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
         Some(SwivelSettings {
             failure_probability: failure_probability?,
             locked_torque_rating: locked_torque_rating?,
+            locked_torque_rating_given: sf.locked_torque_rating.is_some(),
             activation_stop: activation_stop?,
             operating_speed: None,
             bearing_friction: bearing_friction?,
@@ -540,7 +549,7 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
 
 /// Checks of the concept settings against the rest of the study: the PDM tool sits in the
 /// string, and the fixed motor, pump, liner and flow exist in the catalogues.
-pub fn check_in_study(c: &Checker, study: &Study) {
+pub fn check_in_study(c: &Checker, study: &Study, catalogs_read: bool) {
     let s = &study.concepts;
     if s.pdm.install_depth > study.total_depth {
         c.error::<()>(
@@ -552,7 +561,10 @@ pub fn check_in_study(c: &Checker, study: &Study) {
             ),
         );
     }
-    check_against_catalogs(c, s, &study.catalogs);
+    // the names against the catalogues only where the study's own were read
+    if catalogs_read {
+        check_against_catalogs(c, s, &study.catalogs);
+    }
 }
 
 /// The chosen motor and pump exist, the liner is in every chosen pump's table, and a fixed

@@ -9,8 +9,11 @@
 
 pub mod catalog;
 pub mod check;
+pub mod columns;
 pub mod concepts;
+pub mod defaults;
 pub mod envelope;
+pub mod friendly;
 pub mod hydraulics;
 pub mod operability;
 pub mod schema;
@@ -22,6 +25,7 @@ pub mod study;
 pub mod survey;
 pub mod tree;
 pub mod vibration;
+pub mod witsml;
 
 use std::path::{Path, PathBuf};
 
@@ -128,6 +132,40 @@ pub struct Loaded {
     pub warnings: Vec<Diagnostic>,
 }
 
+/// The files named inside a study that are read: the survey or trajectory always (the
+/// well is every command's), the others only by the commands that use them, so that a bad
+/// hindcast header does not stop `mechanics`. A file not read is not checked either; its
+/// section's other fields are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Reads {
+    /// `operability.scatter` or `operability.hindcast` (otherwise the embedded site stands
+    /// in, unused)
+    pub site: bool,
+    /// `operability.rao`, the vessel's one RAO (otherwise the one-degree-of-freedom model)
+    pub vessel: bool,
+    /// `concepts.pdm_tool.motor_catalog` and `pump_catalog` (otherwise the embedded ones)
+    pub catalogs: bool,
+    /// `scoring.criteria` (otherwise the embedded criteria, and its weights are not checked)
+    pub criteria: bool,
+}
+
+impl Reads {
+    /// Every file the study names.
+    pub const ALL: Reads = Reads {
+        site: true,
+        vessel: true,
+        catalogs: true,
+        criteria: true,
+    };
+    /// The well and the string only.
+    pub const WELL: Reads = Reads {
+        site: false,
+        vessel: false,
+        catalogs: false,
+        criteria: false,
+    };
+}
+
 /// Where a study comes from.
 pub enum Source<'a> {
     Default,
@@ -142,17 +180,29 @@ pub fn read_file(path: &Path) -> Result<String, InputError> {
     })
 }
 
-/// Read, override, deserialize and check a study.
+/// Read, override, deserialize and check a study, and every file it names.
 pub fn load(source: Source<'_>, overrides: &[String]) -> Result<Loaded, InputError> {
+    load_reading(source, overrides, Reads::ALL)
+}
+
+/// [`load`], reading only the files `reads` names.
+pub fn load_reading(
+    source: Source<'_>,
+    overrides: &[String],
+    reads: Reads,
+) -> Result<Loaded, InputError> {
     match source {
-        Source::Default => load_text(DEFAULT_STUDY, DEFAULT_STUDY_LABEL, None, overrides),
+        Source::Default => {
+            load_text_reading(DEFAULT_STUDY, DEFAULT_STUDY_LABEL, None, overrides, reads)
+        }
         Source::File(p) => {
             let text = read_file(p)?;
-            load_text(
+            load_text_reading(
                 &text,
                 &p.display().to_string(),
                 p.parent().map(Path::to_path_buf),
                 overrides,
+                reads,
             )
         }
     }
@@ -170,10 +220,21 @@ pub fn load_text(
     base_dir: Option<PathBuf>,
     overrides: &[String],
 ) -> Result<Loaded, InputError> {
+    load_text_reading(text, origin, base_dir, overrides, Reads::ALL)
+}
+
+/// [`load_text`], reading only the files `reads` names.
+pub fn load_text_reading(
+    text: &str,
+    origin: &str,
+    base_dir: Option<PathBuf>,
+    overrides: &[String],
+    reads: Reads,
+) -> Result<Loaded, InputError> {
     let map = SourceMap::new(text, overrides);
     let edited = apply_overrides(text, origin, overrides)?;
     let file: StudyFile = parse_ron(&edited, origin, &map)?;
-    let (study, warnings) = study::check(&file, origin, base_dir.as_deref(), &map)?;
+    let (study, warnings) = study::check_reading(&file, origin, base_dir.as_deref(), &map, reads)?;
     Ok(Loaded {
         study,
         file,
@@ -256,7 +317,6 @@ pub fn parse_ron<T: DeserializeOwned>(
         Ok(v) => return Ok(v),
         Err(e) => e,
     };
-    let message = e.code.to_string();
     // where is the error in `text`, and which value is it?
     let edited = SourceMap::new(text, &[]);
     let pos = edited.offset(e.position.line, e.position.col);
@@ -264,13 +324,21 @@ pub fn parse_ron<T: DeserializeOwned>(
         .and_then(|p| edited.path_at(p))
         .unwrap_or("")
         .to_string();
+    let message = friendly::message(&e.code, text, pos, &path);
     if let Some(arg) = map.override_of(&path).filter(|_| !path.is_empty()) {
         // name what the user wrote: `--set friction=nan: expected a number, got nan`
         let written = arg.split_once('=').map_or("", |(_, v)| v.trim());
         return Err(InputError::argument(
             arg,
-            format!("{}, got {written}", friendly_serde(&message)),
+            format!("{message}, got {written}"),
         ));
+    }
+    // a missing field is pointed at where its section begins, with the message saying
+    // where in it the field goes
+    if let ron::error::Error::MissingStructField { .. } = e.code {
+        if let Some(l) = map.locate(&path) {
+            return Err(syntax_error(origin, map, l.line, l.column, &message));
+        }
     }
     if text == map.text() {
         return Err(syntax_error(
@@ -286,18 +354,6 @@ pub fn parse_ron<T: DeserializeOwned>(
         Some(l) => Err(syntax_error(origin, map, l.line, l.column, &message)),
         None => Err(InputError::invalid(origin, message)),
     }
-}
-
-/// Serde's "Expected float" and friends, as a person would say them.
-fn friendly_serde(message: &str) -> String {
-    let lower = message.to_ascii_lowercase();
-    if lower.starts_with("expected float") || lower.starts_with("expected integer") {
-        return "expected a number".into();
-    }
-    if lower.starts_with("expected string") {
-        return "expected a quoted value with its unit, e.g. \"13000 ft\"".into();
-    }
-    message.to_string()
 }
 
 /// A file named inside a study, relative to the study's folder.

@@ -8,8 +8,8 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::check::Checker;
-use super::resolve;
 use super::site::{self, SiteError, SiteWarning};
+use super::{resolve, Reads};
 use crate::domain::operability::{CriticalBasis, OperabilitySettings, RaoSource, Site};
 use crate::domain::sea::Rao;
 use crate::units::Kind;
@@ -29,10 +29,16 @@ pub struct OperabilityFile {
     /// diagram, the months and the persistence. Not together with `scatter`.
     #[serde(default)]
     pub hindcast: Option<String>,
-    /// The vessel's heave RAO table CSV (`period_s,heave_rao`), relative to the study file.
-    /// Default: the one-degree-of-freedom model below.
+    /// The vessel's heave RAO table CSV, relative to the study file: by period
+    /// (`period_s,heave_rao`) or frequency (`frequency [rad/s]` or `frequency [Hz]`), with an
+    /// optional heading column. The vessel's one RAO: operability, the simulator's irregular
+    /// sea and the envelope all read it. Default: the one-degree-of-freedom model below.
     #[serde(default)]
     pub rao: Option<String>,
+    /// The wave heading of the RAO table to use, when it has a heading column with more
+    /// than one (e.g. "180 deg", head seas in the table's convention).
+    #[serde(default)]
+    pub rao_heading: Option<String>,
     /// Natural heave period of the one-degree-of-freedom RAO (default 20 s, a harsh-
     /// environment semi-submersible).
     #[serde(default)]
@@ -118,12 +124,24 @@ pub fn check(
     file: Option<&OperabilityFile>,
     base_dir: Option<&Path>,
 ) -> Option<OperabilitySettings> {
+    check_reading(c, file, base_dir, Reads::ALL)
+}
+
+/// [`check`], reading the site's file only with `reads.site` and the RAO table only with
+/// `reads.vessel` (the embedded site and the one-degree-of-freedom model stand in, unused).
+pub fn check_reading(
+    c: &Checker,
+    file: Option<&OperabilityFile>,
+    base_dir: Option<&Path>,
+    reads: Reads,
+) -> Option<OperabilitySettings> {
     let default = OperabilityFile::default();
     let f = file.unwrap_or(&default);
     let site = match (&f.scatter, &f.hindcast) {
         (Some(_), Some(_)) => c.invalid(
             "give `operability.scatter` or `operability.hindcast`, not both (a hindcast gives its own scatter diagram)",
         ),
+        _ if !reads.site => Some(Site::Kvitebjorn),
         (Some(p), None) => read(c, "operability.scatter", p, base_dir, site::parse_scatter)
             .map(|diagram| Site::Scatter {
                 file: p.clone(),
@@ -144,15 +162,28 @@ pub fn check(
         "operability.damping_ratio",
         f.damping_ratio.unwrap_or(SEMI_HEAVE_DAMPING_RATIO),
     );
+    let heading = match &f.rao_heading {
+        Some(h) => c
+            .quantity("operability.rao_heading", h, Kind::Angle)
+            .map(Some),
+        None => Some(None),
+    };
     let (rao, rao_source) = match &f.rao {
         Some(p) => {
             if f.natural_period.is_some() || f.damping_ratio.is_some() {
                 c.invalid::<()>("give `operability.rao` (a table) or `natural_period`/`damping_ratio` (a one-degree-of-freedom model), not both");
             }
-            (
-                read(c, "operability.rao", p, base_dir, site::parse_rao),
-                RaoSource::Table,
-            )
+            if !reads.vessel {
+                (Some(Rao::default()), RaoSource::DefaultSemi)
+            } else {
+                let heading = heading.flatten();
+                (
+                    read(c, "operability.rao", p, base_dir, |t| {
+                        site::parse_rao_at(t, heading)
+                    }),
+                    RaoSource::Table,
+                )
+            }
         }
         None => {
             let source = if f.natural_period.is_some() || f.damping_ratio.is_some() {
@@ -193,11 +224,13 @@ pub fn check(
             f.spot_check_connections.unwrap_or(4) as u64,
         )
         .map(|n| n as usize);
+    let heading = heading?;
     Some(OperabilitySettings {
         site: site?,
         rao: rao?,
         rao_source,
         rao_file: f.rao.clone(),
+        rao_heading_rad: heading,
         time_in_slips_s: time_in_slips?,
         window_s: window?,
         basis: f.basis.unwrap_or_default(),

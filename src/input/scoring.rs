@@ -323,8 +323,34 @@ pub fn check(
     file: Option<&ScoringFile>,
     base_dir: Option<&Path>,
 ) -> Option<ScoringSettings> {
+    check_reading(c, file, base_dir, true)
+}
+
+/// [`check`]; with `read` false the criteria file is not read and the embedded thesis
+/// criteria stand in, unused, with their own weights (for a command that scores nothing).
+pub fn check_reading(
+    c: &Checker,
+    file: Option<&ScoringFile>,
+    base_dir: Option<&Path>,
+    read: bool,
+) -> Option<ScoringSettings> {
     let default = ScoringFile::default();
     let section = file.unwrap_or(&default);
+    if !read {
+        let criteria = match thesis_criteria() {
+            Ok(cr) => cr,
+            Err(e) => return c.invalid(format!("the embedded criteria: {e}")),
+        };
+        return Some(ScoringSettings {
+            concepts: criteria.concepts.clone(),
+            weights: criteria.criteria.iter().map(|c| c.weight).collect(),
+            criteria,
+            method: section.method.unwrap_or_default(),
+            samples: section.samples.unwrap_or(DEFAULT_SAMPLES),
+            seed: section.seed.unwrap_or(DEFAULT_SEED),
+            spread: section.spread,
+        });
+    }
     let loaded = match &section.criteria {
         None => thesis_criteria(),
         Some(p) => {

@@ -82,9 +82,9 @@ pub struct SimulationFile {
     /// Irregular-sea defaults for `--sea jonswap`.
     #[serde(default)]
     pub jonswap: Option<JonswapFile>,
-    /// Heave response amplitude operator: (wave period, rig heave / wave elevation), sorted
-    /// by period; linear between points, constant beyond. Default: 1 everywhere.
-    #[serde(default)]
+    /// Not here: the vessel's one RAO is `operability.rao` (or its one-degree-of-freedom
+    /// model), which the simulator's irregular sea reads too. Accepted only to say so.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub rao: Vec<(String, f64)>,
 }
 
@@ -213,26 +213,13 @@ pub fn check(
             }
         }
     }
-    let mut last = 0.0;
-    for (i, (period, ratio)) in f.rao.iter().enumerate() {
-        let field = format!("simulation.rao.{i}");
-        let p = c.measure(&format!("{field}.0"), period, Kind::Time);
-        let r = c.number(&format!("{field}.1"), *ratio);
-        match (p, r) {
-            (Some(p), _) if p <= last => {
-                c.error::<()>(
-                    &format!("{field}.0"),
-                    format!("\"{period}\""),
-                    format!("the RAO table must be sorted by increasing period: this row follows {last} s"),
-                );
-                ok = false;
-            }
-            (Some(p), Some(r)) => {
-                last = p;
-                s.rao.push((p, r));
-            }
-            _ => ok = false,
-        }
+    if !f.rao.is_empty() {
+        c.error::<()>(
+            "simulation.rao",
+            format!("{} rows", f.rao.len()),
+            "the vessel has one RAO, which the simulator, operability and the envelope all read: give it as `operability.rao` (a CSV table by period or by frequency) or as `operability.natural_period` and `damping_ratio`",
+        );
+        ok = false;
     }
     if s.kinetic_friction > s.static_friction {
         return c.error(

@@ -6,7 +6,8 @@ use std::path::Path;
 use super::check::{format_number, Checker, Diagnostic, Diagnostics, SourceMap};
 use super::schema::{SectionFile, StudyFile, WellFile};
 use super::{
-    catalog, concepts, hydraulics, resolve, scoring, simulation, survey, vibration, InputError,
+    catalog, concepts, hydraulics, resolve, scoring, simulation, survey, vibration, witsml,
+    InputError, Reads,
 };
 use crate::domain::string::{resolve_string, SectionSpec, StringLength};
 use crate::domain::well::{Station, Trajectory};
@@ -21,13 +22,24 @@ pub fn check(
     base_dir: Option<&Path>,
     map: &SourceMap,
 ) -> Result<(Study, Vec<Diagnostic>), InputError> {
+    check_reading(file, origin, base_dir, map, Reads::ALL)
+}
+
+/// [`check`], reading only the files `reads` names (see [`Reads`]).
+pub fn check_reading(
+    file: &StudyFile,
+    origin: &str,
+    base_dir: Option<&Path>,
+    map: &SourceMap,
+    reads: Reads,
+) -> Result<(Study, Vec<Diagnostic>), InputError> {
     let c = Checker::new(origin, Some(map));
-    let study = check_with(&c, file, base_dir);
+    let study = check_with(&c, file, base_dir, reads);
     let (study, mut warnings) = c.finish(study)?;
     // checks that need the whole study (the simulator's model, the tool in the string)
     let c = Checker::new(origin, Some(map));
     simulation::check_model(&c, &study);
-    concepts::check_in_study(&c, &study);
+    concepts::check_in_study(&c, &study, reads.catalogs);
     let mut study = study;
     let depths_given = file
         .sensitivity
@@ -43,7 +55,12 @@ pub fn check(
     Ok((study, warnings))
 }
 
-fn check_with(c: &Checker, file: &StudyFile, base_dir: Option<&Path>) -> Option<Study> {
+fn check_with(
+    c: &Checker,
+    file: &StudyFile,
+    base_dir: Option<&Path>,
+    reads: Reads,
+) -> Option<Study> {
     let friction = c.number("friction", file.friction);
     let restore_fraction = c.number("restore_fraction", file.restore_fraction);
     let steel = check_steel(c, file);
@@ -135,16 +152,13 @@ fn check_with(c: &Checker, file: &StudyFile, base_dir: Option<&Path>) -> Option<
 
     // each layer's section, against the core values it needs
     let concepts = concepts::check(c, file.concepts.as_ref());
-    let catalogs = match catalog::embedded() {
-        Ok(cat) => Some(cat),
-        Err(e) => c.invalid(format!("the embedded catalogues: {e}")),
-    };
+    let catalogs = catalog::of_study(c, file.concepts.as_ref(), base_dir, reads.catalogs);
     let simulation = friction.and_then(|mu| simulation::check(c, file.simulation.as_ref(), mu));
     let vibration = match (&sections, steel) {
         (Some(s), Some(st)) => vibration::check(c, file.vibration.as_ref(), s, &st),
         _ => None,
     };
-    let scoring = scoring::check(c, file.scoring.as_ref(), base_dir);
+    let scoring = scoring::check_reading(c, file.scoring.as_ref(), base_dir, reads.criteria);
     let hydraulics = {
         let core = match (&sections, &well, mud_density, gravity) {
             (Some(s), Some((t, td, _)), Some(rho), Some(g)) => Some(hydraulics::Core {
@@ -158,7 +172,8 @@ fn check_with(c: &Checker, file: &StudyFile, base_dir: Option<&Path>) -> Option<
         };
         hydraulics::check(c, file.hydraulics.as_ref(), core)
     };
-    let operability = super::operability::check(c, file.operability.as_ref(), base_dir);
+    let operability =
+        super::operability::check_reading(c, file.operability.as_ref(), base_dir, reads);
     let sensitivity = match (&heave, &well) {
         (Some(w), Some((_, td, _))) => {
             super::sensitivity::check(c, file.sensitivity.as_ref(), w.height, w.period, *td)
@@ -167,6 +182,11 @@ fn check_with(c: &Checker, file: &StudyFile, base_dir: Option<&Path>) -> Option<
     };
 
     let (trajectory, total_depth, well_kind) = well?;
+    // the vessel has one RAO: the simulator's irregular sea reads the study's
+    let mut simulation = simulation?;
+    if let Some(o) = &operability {
+        simulation.rao = o.rao.clone();
+    }
     let study = Study {
         name: file.name.clone(),
         well_kind,
@@ -185,7 +205,7 @@ fn check_with(c: &Checker, file: &StudyFile, base_dir: Option<&Path>) -> Option<
         sweeps: sweeps?,
         concepts: concepts?,
         catalogs: catalogs?,
-        simulation: simulation?,
+        simulation,
         vibration: vibration?,
         scoring: scoring?,
         hydraulics: hydraulics?,
@@ -278,6 +298,10 @@ fn check_well(
         WellFile::Survey {
             file: path,
             total_depth,
+        }
+        | WellFile::Witsml {
+            file: path,
+            total_depth,
         } => {
             let resolved = resolve(base_dir, path);
             let text = match std::fs::read_to_string(&resolved) {
@@ -290,8 +314,21 @@ fn check_well(
                     )
                 }
             };
-            let stations: Vec<Station> = match survey::parse_survey(&text) {
-                Ok(s) => s,
+            let parsed = match well {
+                WellFile::Witsml { .. } => witsml::parse_trajectory(&text),
+                _ => survey::parse_survey_noted(&text),
+            };
+            let stations: Vec<Station> = match parsed {
+                Ok((s, notes)) => {
+                    for n in notes {
+                        c.note(
+                            "well.file",
+                            format!("\"{path}\""),
+                            format!("{}:{}: {}", resolved.display(), n.line, n.message),
+                        );
+                    }
+                    s
+                }
                 Err(m) => {
                     return c.error(
                         "well.file",
@@ -388,6 +425,10 @@ fn check_section(
         }
     }
     let weight = c.measure(&f("weight"), &s.weight, Kind::LinearDensity);
+    let make_up_torque = match &s.make_up_torque {
+        Some(t) => c.measure(&f("make_up_torque"), t, Kind::Torque).map(Some),
+        None => Some(None),
+    };
     if let (Some(w), Some(od), Some(id), Some(steel)) = (weight, od, id, steel) {
         let steel_only = steel.density * std::f64::consts::PI / 4.0 * (od * od - id * id);
         if id < od && w < 0.5 * steel_only {
@@ -412,6 +453,7 @@ fn check_section(
         id: id?,
         weight_per_length: weight?,
         contact_od: contact_od?,
+        make_up_torque: make_up_torque?,
     })
 }
 

@@ -586,7 +586,11 @@ pub fn set_path(root: &mut Node, path: &str, raw: &str) -> Result<(), String> {
     }
     let current_is_string = matches!(node, Node::Str(_));
     let trimmed = raw.trim();
-    let value = if current_is_string && !trimmed.starts_with('"') {
+    // `None` clears an optional field, also one that holds a string now (a string "None" is
+    // written quoted: --set 'name="None"')
+    let value = if trimmed == "None" {
+        Node::Ident("None".into())
+    } else if current_is_string && !trimmed.starts_with('"') {
         Node::Str(raw.to_string())
     } else {
         match parse(raw) {
@@ -652,6 +656,18 @@ mod tests {
         assert!(e.contains("out of range"), "{e}");
         let e = set_path(&mut n, "string.x", "1").unwrap_err();
         assert!(e.contains("index"), "{e}");
+    }
+
+    #[test]
+    fn none_clears_an_optional_string() {
+        // `--set operability.hindcast=None` on a study that names a hindcast: the field is
+        // cleared, not set to a file called "None"
+        let mut n = parse("Study(operability: (hindcast: \"h.csv\"), name: \"x\")").unwrap();
+        set_path(&mut n, "operability.hindcast", "None").unwrap();
+        set_path(&mut n, "name", "\"None\"").unwrap();
+        let text = n.to_ron();
+        assert!(text.contains("hindcast: None,"), "{text}");
+        assert!(text.contains("name: \"None\""), "{text}");
     }
 
     #[test]

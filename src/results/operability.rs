@@ -684,7 +684,7 @@ fn spot_check(
         .element_length
         .max(super::sweep::SWEEP_ELEMENT_LENGTH.min(shortest));
     sim.time_step = None;
-    sim.rao = rao_table(&settings.rao);
+    sim.rao = settings.rao.clone();
     let jobs: Vec<(String, AssessedState, bool, Rotation)> = judges
         .iter()
         .filter_map(|(name, judge)| {

@@ -1,5 +1,6 @@
 //! Rig heave: the study's regular wave (thesis eq. 5.22) or an irregular sea synthesised from
-//! a JONSWAP spectrum with seeded random phases, through an optional heave RAO.
+//! a JONSWAP spectrum with seeded random phases, through the vessel's heave RAO (the
+//! study's one RAO, [`crate::domain::simulation::SimulationSettings::rao`]).
 //!
 //! The spectrum and the RAO are the metocean module's ([`crate::metocean::spectrum`],
 //! [`crate::metocean::rao`]), so the simulator and the operability statistics read one
@@ -47,15 +48,9 @@ pub fn rao_at(rao: &[(f64, f64)], period: f64) -> f64 {
     table_amplitude(rao, period)
 }
 
-/// The harmonics of a JONSWAP sea through `rao` (module docs).
-pub fn jonswap_harmonics(sea: &Jonswap, rao: &[(f64, f64)]) -> Vec<Harmonic> {
-    let components = sea_components(
-        &spectrum_of(sea),
-        &Rao::Table(rao.to_vec()),
-        0.5,
-        5.0,
-        sea.components,
-    );
+/// The harmonics of a JONSWAP sea through the vessel's `rao` (module docs).
+pub fn jonswap_harmonics(sea: &Jonswap, rao: &Rao) -> Vec<Harmonic> {
+    let components = sea_components(&spectrum_of(sea), rao, 0.5, 5.0, sea.components);
     let mut rng = rand_pcg::Pcg64::seed_from_u64(sea.seed);
     components
         .into_iter()
@@ -80,9 +75,9 @@ pub enum Heave {
 }
 
 impl Heave {
-    /// The heave for a sea state (the RAO applies to the irregular sea only; the study's
-    /// regular wave is already the rig's heave).
-    pub fn new(sea: &Sea, rao: &[(f64, f64)]) -> Heave {
+    /// The heave for a sea state through the vessel's `rao` (the RAO applies to the
+    /// irregular sea only; the study's regular wave is already the rig's heave).
+    pub fn new(sea: &Sea, rao: &Rao) -> Heave {
         match sea {
             Sea::Regular(w) => Heave::Regular(*w),
             Sea::Jonswap(j) => Heave::Irregular {

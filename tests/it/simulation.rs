@@ -16,6 +16,7 @@ use stickslip::domain::Study;
 use stickslip::domain::Wave;
 use stickslip::input::simulation::check_run;
 use stickslip::input::{load_study, load_text, Source, DEFAULT_STUDY};
+use stickslip::metocean::rao::Rao;
 use stickslip::simulation::friction::FrictionLaw;
 use stickslip::simulation::integrator::Integrator;
 use stickslip::simulation::lumped::LumpedString;
@@ -542,13 +543,13 @@ fn same_seed_same_sea_and_jonswap_hs_tp() {
         seed: 4,
         components: 200,
     };
-    let a = jonswap_harmonics(&sea, &[]);
-    let b = jonswap_harmonics(&sea, &[]);
+    let a = jonswap_harmonics(&sea, &Rao::unity());
+    let b = jonswap_harmonics(&sea, &Rao::unity());
     assert_eq!(a, b);
-    let c = jonswap_harmonics(&Jonswap { seed: 5, ..sea }, &[]);
+    let c = jonswap_harmonics(&Jonswap { seed: 5, ..sea }, &Rao::unity());
     assert_ne!(a, c);
-    let heave = Heave::new(&Sea::Jonswap(sea), &[]);
-    let again = Heave::new(&Sea::Jonswap(sea), &[]);
+    let heave = Heave::new(&Sea::Jonswap(sea), &Rao::unity());
+    let again = Heave::new(&Sea::Jonswap(sea), &Rao::unity());
     // bit for bit
     for k in 0..200 {
         let t = k as f64 * 1.7;
@@ -563,7 +564,7 @@ fn same_seed_same_sea_and_jonswap_hs_tp() {
     // (a²/2)·cos(2ωt + 2ε) terms, whose mean over T is at most 1/(ωT) and, with the random
     // phases, 1/(√2·ωT) rms. Tolerance: 3 × that rms on the variance, halved for Hs
     // (1.4e-4 here; measured +5e-5).
-    let harmonics = jonswap_harmonics(&sea, &[]);
+    let harmonics = jonswap_harmonics(&sea, &Rao::unity());
     let dw = harmonics[1].angular_frequency - harmonics[0].angular_frequency;
     let beat = 2.0 * PI / dw;
     let dt = beat / 1000.0;
@@ -623,7 +624,10 @@ fn same_seed_same_sea_and_jonswap_hs_tp() {
         "Tp {tp}"
     );
     // a constant RAO of 0.5 halves the heave
-    let half = Heave::new(&Sea::Jonswap(sea), &[(5.0, 0.5), (20.0, 0.5)]);
+    let half = Heave::new(
+        &Sea::Jonswap(sea),
+        &Rao::Table(vec![(5.0, 0.5), (20.0, 0.5)]),
+    );
     let yh: Vec<f64> = (0..5000)
         .map(|k| half.displacement(12.0 + k as f64 * dt))
         .collect();
@@ -690,9 +694,10 @@ fn bad_simulation_settings_name_the_field() {
         e.contains("simulation.jonswap.gamma") && e.contains("-1"),
         "{e}"
     );
+    // the vessel's RAO is given once, for the simulator too
     let e = settings_error("simulation: (rao: [(\"10 s\", 1.0), (\"8 s\", 0.9)]),");
     assert!(
-        e.contains("simulation.rao.1.0") && e.contains("sorted"),
+        e.contains("simulation.rao") && e.contains("operability.rao"),
         "{e}"
     );
     let e = settings_error("simulation: (elemnt_length: \"10 m\"),");
@@ -1468,7 +1473,7 @@ fn cli_bad_input_exits_1_and_writes_nothing() {
                 "--set",
                 "simulation=(rao: [(\"10 s\", 1.0), (\"5 s\", 1.0)])",
             ],
-            &["simulation.rao.1.0", "sorted"],
+            &["simulation.rao", "operability.rao"],
         ),
     ];
     for (extra, needles) in cases {
