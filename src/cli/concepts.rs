@@ -46,6 +46,44 @@ pub struct CatalogArgs {
 }
 
 impl CatalogArgs {
+    /// The flags as the study fields they stand in for (`--set
+    /// concepts.pdm_tool.pump_catalog=…`, the file named from where the user stands), each
+    /// file read and checked first so that its errors name the file the flag gave.
+    pub fn as_overrides(&self) -> Result<Vec<String>, CliError> {
+        let mut sets = Vec::new();
+        for (field, path, motors) in [
+            ("motor_catalog", &self.motor_catalog, true),
+            ("pump_catalog", &self.pump_catalog, false),
+        ] {
+            let Some(p) = path else { continue };
+            let (_, warnings) = if motors {
+                crate::input::catalog::load_warned(Some(p), None)?
+            } else {
+                crate::input::catalog::load_warned(None, Some(p))?
+            };
+            super::print_warnings(&warnings);
+            let absolute = std::env::current_dir()
+                .map(|d| d.join(p))
+                .unwrap_or_else(|_| p.clone());
+            sets.push(format!(
+                "concepts.pdm_tool.{field}=\"{}\"",
+                absolute
+                    .display()
+                    .to_string()
+                    .replace('\\', "\\\\")
+                    .replace('"', "\\\"")
+            ));
+        }
+        Ok(sets)
+    }
+
+    /// `study` with the flags' catalogues standing in for its own.
+    pub fn over(&self, study: &StudyArgs) -> Result<StudyArgs, CliError> {
+        let mut s = study.clone();
+        s.set.extend(self.as_overrides()?);
+        Ok(s)
+    }
+
     fn load(&self) -> Result<Catalogs, CliError> {
         let (catalogs, warnings) = crate::input::catalog::load_warned(
             self.motor_catalog.as_deref(),
@@ -127,7 +165,11 @@ pub struct CatalogCmdArgs {
 }
 
 fn prepare(study: &StudyArgs) -> Result<(Loaded, crate::mechanics::MechanicsResult), CliError> {
-    let loaded = study.load()?;
+    // the concepts size with the catalogues; no site, vessel or criteria
+    let loaded = study.load_reading(crate::input::Reads {
+        catalogs: true,
+        ..crate::input::Reads::WELL
+    })?;
     let mech = crate::mechanics::analyse(&loaded.study).map_err(CliError::Study)?;
     Ok((loaded, mech))
 }
@@ -150,12 +192,9 @@ pub fn checks_table(checks: &[Check], units: UnitSystem) -> String {
 
 /// `stickslip concepts`.
 pub fn run_concepts(a: &ConceptsArgs, units: UnitSystem) -> Result<(), CliError> {
-    let (loaded, mech) = prepare(&a.study)?;
+    let (loaded, mech) = prepare(&a.catalogs.over(&a.study)?)?;
     let study = &loaded.study;
-    let cat = match (&a.catalogs.motor_catalog, &a.catalogs.pump_catalog) {
-        (None, None) => study.catalogs.clone(),
-        _ => a.catalogs.load()?,
-    };
+    let cat = study.catalogs.clone();
     check_catalogs(&study.concepts, &cat, &loaded.origin)?;
     let r = concepts::evaluate_with(study, &mech, &cat, &study.concepts)?;
     if a.json {
@@ -357,14 +396,11 @@ fn sizing_line(s: &Sizing, units: UnitSystem) -> [String; 10] {
 
 /// `stickslip pump-size`.
 pub fn run_pump_size(a: &PumpSizeArgs, units: UnitSystem) -> Result<(), CliError> {
-    let (loaded, mech) = prepare(&a.study)?;
+    let (loaded, mech) = prepare(&a.catalogs.over(&a.study)?)?;
     let study = &loaded.study;
     let mut settings = study.concepts.clone();
     apply_flags(a, &mut settings)?;
-    let cat = match (&a.catalogs.motor_catalog, &a.catalogs.pump_catalog) {
-        (None, None) => study.catalogs.clone(),
-        _ => a.catalogs.load()?,
-    };
+    let cat = study.catalogs.clone();
     check_catalogs(&settings, &cat, &loaded.origin)?;
     let envelope = match settings.requirement_basis {
         concepts::RequirementBasis::Interval => {
@@ -446,6 +482,10 @@ pub fn run_pump_size(a: &PumpSizeArgs, units: UnitSystem) -> Result<(), CliError
                 t.row(sizing_line(s, units));
             }
             out.push_str(&t.render());
+            let _ = writeln!(
+                out,
+                "min margin: the smallest margin of the checks; it leaves out the pump flow while that passes, since the pump speed is chosen to just meet the flow (its margin is the rounding of the speed)."
+            );
             let _ = writeln!(out, "\nBest:");
         }
     }

@@ -717,6 +717,11 @@ pub fn evaluate_with(
     let stand_weight = top_section.weight_per_length * stand * study.gravity;
     let mut swivel_settings = s.swivel.clone();
     swivel_settings.operating_speed = Some(operating_speed);
+    // the locked sub holds at the make-up torque of the connection it sits in
+    if !s.swivel.locked_torque_rating_given {
+        swivel_settings.locked_torque_rating =
+            study.weakest_make_up_torque(interval.top_md_m, interval.bottom_md_m, s.make_up_torque);
+    }
     let swivel = swivel_sub::evaluate(
         &swivel_settings,
         interval.clone(),

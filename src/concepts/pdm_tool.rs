@@ -162,8 +162,11 @@ fn setup_for(pump: &Pump, liner: &Liner, count: u32, spm: f64, pressure: f64) ->
 /// Choose pumps for `flow_needed` [m³/s] at standpipe pressure `pressure` [Pa] from `pumps`:
 /// every pump model, count (fixed, or 1..=available) and liner (fixed or every liner), with
 /// the speed (fixed, or the flow needed rounded up to `spm_step`). The choice: a setup that
-/// passes all four checks (flow, pressure, speed, power) with the fewest pumps, then the
-/// largest smallest margin; when none passes, the setup with the largest smallest margin.
+/// passes all four checks (flow, pressure, speed, power) and has headroom — pressure, speed
+/// and power above their limits and the flow per pump within the valve-life limit — with
+/// the fewest pumps, then the largest smallest margin; a setup that passes at a limit (a
+/// pump at its rated speed) only when none has headroom, as a driller runs the rig's third
+/// pump rather than two at their rating; when none passes, the largest smallest margin.
 /// Returns the setup and its four margins. Errors when a fixed liner is not in a table.
 pub fn choose_pumps(
     pumps: &[&Pump],
@@ -172,7 +175,7 @@ pub fn choose_pumps(
     choice: &PumpChoice,
 ) -> Result<(PumpSetup, [f64; 4]), String> {
     // (setup, margins, rank key)
-    type Candidate = (PumpSetup, [f64; 4], (bool, i64, f64));
+    type Candidate = (PumpSetup, [f64; 4], (bool, bool, i64, f64));
     let mut best: Option<Candidate> = None;
     let counts: Vec<u32> = match choice.count {
         Some(n) => vec![n],
@@ -198,8 +201,15 @@ pub fn choose_pumps(
                 let m = pump_margins(&setup, flow_needed, pressure);
                 let worst = m.iter().copied().fold(f64::INFINITY, f64::min);
                 let ok = worst >= 0.0;
-                // rank: feasible first, then fewer pumps (feasible only), then the worst margin
-                let key = (ok, if ok { -(count as i64) } else { 0 }, worst);
+                // headroom: every limit but the flow (its margin is the speed rounding) above
+                // the requirement, and the valves inside their life
+                let within_valve_life = setup
+                    .valve_life_flow
+                    .is_none_or(|l| setup.flow / count as f64 <= l * (1.0 + 1e-9));
+                let headroom = ok && m[1..].iter().all(|&x| x > 1e-9) && within_valve_life;
+                // rank: feasible first, with headroom first, then fewer pumps (feasible only),
+                // then the worst margin
+                let key = (ok, headroom, if ok { -(count as i64) } else { 0 }, worst);
                 let better = best.as_ref().is_none_or(|(_, _, k)| key > *k);
                 if better {
                     best = Some((setup, m, key));
@@ -705,4 +715,61 @@ pub fn search(
         failure,
         tally,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A triplex with one 6 in liner of 0.01 m³ per stroke (all cylinders), rated 105 spm and
+    /// 1.2 MW, efficiencies 1, valve life above 0.0125 m³/s per pump.
+    fn rig_pump() -> Pump {
+        Pump {
+            name: "rig pump".into(),
+            source: "test".into(),
+            cylinders: 3,
+            stroke: 0.3,
+            rated_input_power: 1.2e6,
+            rated_spm: 105.0,
+            mechanical_efficiency: 1.0,
+            volumetric_efficiency: 1.0,
+            valve_life_flow: Some(0.0125),
+            liners: vec![Liner {
+                diameter: 6.0 * crate::units::M_PER_IN,
+                volume_per_stroke: 0.01,
+                max_discharge_pressure: 7500.0 * crate::units::PA_PER_PSI,
+            }],
+        }
+    }
+
+    #[test]
+    fn the_pumps_run_with_margin_when_the_rig_has_one_more() {
+        // Two pumps give the flow at exactly their rated 105 spm: 2 · 0.01 m³ · 105/60 =
+        // 0.035 m³/s, 0 % speed margin and 0.0175 m³/s per pump, above the valve-life
+        // limit. The rig's third pump gives it at 70 spm (+50 %), 0.01167 m³/s per pump,
+        // within valve life. A driller runs all three: the configuration with margin wins
+        // over the fewest pumps.
+        let pump = rig_pump();
+        let choice = PumpChoice {
+            count: None,
+            available: 3,
+            liner: None,
+            spm: None,
+            spm_step: 1.0,
+        };
+        let flow = 2.0 * 0.01 * 105.0 / 60.0;
+        let (setup, margins) = choose_pumps(&[&pump], flow, 20e6, &choice).unwrap();
+        assert_eq!(setup.count, 3, "{setup:?}");
+        assert_eq!(setup.spm, 70.0);
+        // speed margin 105/70 − 1 = 0.5
+        assert!((margins[2] - 0.5).abs() < 1e-12, "{margins:?}");
+        // with only two pumps on the rig the zero-margin setup is still the answer
+        let two = PumpChoice {
+            available: 2,
+            ..choice
+        };
+        let (setup, margins) = choose_pumps(&[&pump], flow, 20e6, &two).unwrap();
+        assert_eq!((setup.count, setup.spm), (2, 105.0));
+        assert!(margins[2].abs() < 1e-12);
+    }
 }

@@ -10,9 +10,11 @@ use serde::{Deserialize, Serialize};
 pub enum RequirementBasis {
     /// the minimum RPM for T1 of the study as given (bit at TD): the thesis's basis
     #[default]
+    #[serde(alias = "TotalDepth")]
     TotalDepth,
     /// the largest minimum RPM for T1 over the bit depths of the slip interval (the minimum
     /// RPM falls with string length, section 5.3.2, so shallower connections need more)
+    #[serde(alias = "Interval")]
     Interval,
 }
 
@@ -21,8 +23,10 @@ pub enum RequirementBasis {
 #[serde(rename_all = "lowercase")]
 pub enum Arrangement {
     /// Same differential pressure, flow × N.
+    #[serde(alias = "Parallel")]
     Parallel,
     /// Same flow, differential pressure × N.
+    #[serde(alias = "Series")]
     Series,
 }
 
@@ -112,6 +116,10 @@ pub const DEFAULT_GEAR_RATIOS: [f64; 13] = [
 pub struct SwivelSettings {
     /// torque the locked sub carries [N·m]
     pub locked_torque_rating: f64,
+    /// the study gives the rating; otherwise it is the make-up torque of the weakest
+    /// connection the subs sit in ([`crate::domain::Study::weakest_make_up_torque`])
+    #[serde(default)]
+    pub locked_torque_rating_given: bool,
     /// rotation stop at activation [s]
     pub activation_stop: f64,
     /// speed at which the twist is wound back [rad/s]; `None`: the minimum RPM for T1

@@ -65,8 +65,10 @@ pub struct Steel {
 pub enum WindowMethod {
     /// Closed form (eqs. 5.22–5.24 solved exactly).
     #[default]
+    #[serde(alias = "exact")]
     Exact,
     /// Appendix H's 0.05 s grid search with its ±0.1 m / ±0.05 m tolerances.
+    #[serde(alias = "thesis_grid")]
     ThesisGrid,
 }
 
@@ -143,22 +145,86 @@ impl Study {
     }
 
     /// The same study with another string length (vertical and build fixed, tangent varies).
+    /// The pore and fracture pressures at the bit keep their equivalent mud weights (a
+    /// pressure given at the bit, or a gradient, scales with the bit's true vertical
+    /// depth), and a default hole runs to the bit; a hole list the study gives must reach
+    /// the bit, as the loader requires of the study itself.
     pub fn with_total_depth(&self, total_depth: f64) -> Result<Study, String> {
         let mut s = self.clone();
         s.trajectory = self.trajectory.with_total_depth(total_depth)?;
         s.total_depth = total_depth;
-        // a default hole runs to the bit, wherever the bit is
         let h = &mut s.hydraulics;
-        if h.defaults
+        let default_hole = h
+            .defaults
             .iter()
-            .any(|d| matches!(d, hydraulics::HydraulicsDefault::Hole { .. }))
-        {
+            .any(|d| matches!(d, hydraulics::HydraulicsDefault::Hole { .. }));
+        if default_hole {
+            // a default hole runs to the bit, wherever the bit is
             if let Some(last) = h.hydraulics.hole.last_mut() {
                 last.to_md_m = total_depth;
             }
+        } else if let Some(last) = h.hydraulics.hole.last() {
+            if last.to_md_m < total_depth * (1.0 - 1e-9) {
+                return Err(format!(
+                    "a bit at {total_depth:.1} m is below the study's hole, which ends at {:.1} m MD: the study does not describe a deeper well",
+                    last.to_md_m
+                ));
+            }
+        }
+        let (tvd_old, tvd_new) = (
+            self.trajectory.tvd_at(self.total_depth),
+            s.trajectory.tvd_at(total_depth),
+        );
+        if tvd_old > 0.0 && tvd_new > 0.0 {
+            let k = tvd_new / tvd_old;
+            h.hydraulics.pore_pressure_pa_at_bit *= k;
+            h.hydraulics.fracture_pressure_pa_at_bit *= k;
         }
         resolve_string(&s.string, total_depth)?;
         Ok(s)
+    }
+
+    /// The make-up torque [N·m] of the weakest connection at the rotary table while the bit
+    /// is anywhere from `shallow` to `deep` [m MD] on a trip: at bit depth L the connection
+    /// there is the one L from the bit, so the sections whose place from the bit overlaps
+    /// that range, each with its own `make_up_torque` or the study's `default`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// let mut s = stickslip::input::load_study(stickslip::input::Source::Default, &[]).unwrap();
+    /// // the collars' connections at 50 kN·m, the drill pipe's at the study's 59.09 kN·m
+    /// s.string[0].make_up_torque = Some(50e3);
+    /// // a bit 80 m deep has the collars (91.44 m) at the rotary table
+    /// assert_eq!(s.weakest_make_up_torque(0.0, 80.0, 59_090.0), 50e3);
+    /// // from 1000 m on only drill pipe passes it
+    /// assert_eq!(s.weakest_make_up_torque(1000.0, 5000.0, 59_090.0), 59_090.0);
+    /// ```
+    pub fn weakest_make_up_torque(&self, shallow: f64, deep: f64, default: f64) -> f64 {
+        let Ok(sections) = self.sections() else {
+            return default;
+        };
+        let td = self.total_depth;
+        sections
+            .iter()
+            .filter(|s| td - s.bottom_md <= deep && td - s.top_md >= shallow)
+            .map(|s| s.make_up_torque.unwrap_or(default))
+            .reduce(f64::min)
+            .unwrap_or(default)
+    }
+
+    /// The vessel's one heave RAO, for operability and the simulator's irregular sea alike;
+    /// `file` the table's file when it comes from one.
+    pub fn set_vessel_rao(
+        &mut self,
+        rao: sea::Rao,
+        source: operability::RaoSource,
+        file: Option<String>,
+    ) {
+        self.simulation.rao = rao.clone();
+        self.operability.rao = rao;
+        self.operability.rao_source = source;
+        self.operability.rao_file = file;
     }
 
     /// The same study in another regular wave.

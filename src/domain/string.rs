@@ -24,6 +24,9 @@ pub struct SectionSpec {
     pub weight_per_length: f64,
     /// diameter in contact with the wall [m] (tool joint OD for drill pipe)
     pub contact_od: f64,
+    /// make-up torque of its connections [N·m]; `None`: the study's
+    #[serde(default)]
+    pub make_up_torque: Option<f64>,
 }
 
 /// A section with its length resolved and its place in the well.
@@ -40,6 +43,9 @@ pub struct Section {
     pub weight_per_length: f64,
     /// [m]
     pub contact_od: f64,
+    /// make-up torque of its connections [N·m]; `None`: the study's
+    #[serde(default)]
+    pub make_up_torque: Option<f64>,
     /// measured depth of the section's top [m]
     pub top_md: f64,
     /// measured depth of the section's bottom [m]
@@ -61,6 +67,50 @@ impl Section {
     /// the OD for collars).
     pub fn contact_radius(&self) -> f64 {
         self.contact_od / 2.0
+    }
+}
+
+/// The thinnest wall of drill pipe as ID/OD: API drill pipe runs from about 0.74 (3 1/2 in
+/// 15.50 lb/ft) to 0.87 (5 1/2 in 21.90 lb/ft); heavy-weight pipe is about 0.6 (5 1/2 in HWDP,
+/// 3 3/8 in ID) and collars less (API Spec 5DP and RP 7G tables).
+pub const DRILL_PIPE_MIN_ID_OD: f64 = 0.7;
+
+impl Section {
+    /// Drill pipe: tool joints larger than the body and a thin wall (ID/OD at least
+    /// [`DRILL_PIPE_MIN_ID_OD`]); collars and heavy-weight pipe are the BHA.
+    pub fn is_drill_pipe(&self) -> bool {
+        self.contact_od > self.od * (1.0 + 1e-9) && self.id >= DRILL_PIPE_MIN_ID_OD * self.od
+    }
+}
+
+/// Measured depth of the top of the BHA [m]: the top of the run of sections from the bit that
+/// are not drill pipe ([`Section::is_drill_pipe`]), so that on a tapered string (5 7/8 in
+/// over 5 in drill pipe) it is the top of the collars or heavy-weight pipe, not of the 5 in
+/// pipe. `sections` from the bit upward; TD (no BHA) when the lowest section is drill pipe,
+/// the surface when every section is BHA.
+///
+/// # Examples
+///
+/// ```
+/// use stickslip::domain::string::{resolve_string, top_of_bha, SectionSpec, StringLength};
+/// let s = |name: &str, l, od: f64, id: f64, tj: f64| SectionSpec {
+///     name: name.into(), length: l, od: od * 0.0254, id: id * 0.0254,
+///     weight_per_length: 30.0, contact_od: tj * 0.0254, make_up_torque: None,
+/// };
+/// // collars (91.44 m) under 5 in and 5 7/8 in drill pipe
+/// let string = resolve_string(&[
+///     s("DC", StringLength::Fixed(91.44), 7.0, 2.25, 7.0),
+///     s("DP 5", StringLength::Fixed(1828.8), 5.0, 4.276, 6.625),
+///     s("DP", StringLength::Rest, 5.875, 5.045, 7.0),
+/// ], 5486.4).unwrap();
+/// assert!((top_of_bha(&string) - (5486.4 - 91.44)).abs() < 1e-9);
+/// ```
+pub fn top_of_bha(sections: &[Section]) -> f64 {
+    let bha = sections.iter().take_while(|s| !s.is_drill_pipe()).count();
+    match bha {
+        0 => sections.first().map_or(0.0, |s| s.bottom_md),
+        n if n == sections.len() => 0.0,
+        n => sections[n - 1].top_md,
     }
 }
 
@@ -113,6 +163,7 @@ pub fn resolve_string(specs: &[SectionSpec], total_length: f64) -> Result<Vec<Se
             id: s.id,
             weight_per_length: s.weight_per_length,
             contact_od: s.contact_od,
+            make_up_torque: s.make_up_torque,
             top_md: top,
             bottom_md: bottom,
         });
@@ -133,6 +184,7 @@ mod tests {
             id: 0.1214,
             weight_per_length: 32.59,
             contact_od: 0.1778,
+            make_up_torque: None,
         }
     }
 

@@ -22,6 +22,8 @@ use crate::units::{parse_quantity, Kind};
 pub enum Severity {
     Error,
     Warning,
+    /// what the reader did with a file that the user should know (the columns it ignored)
+    Note,
 }
 
 /// Where a diagnostic points in the user's text.
@@ -301,6 +303,12 @@ impl<'a> Checker<'a> {
         self.warnings.borrow_mut().push(d);
     }
 
+    /// Record a note: what was done with what the user wrote (columns a reader ignored).
+    pub fn note(&self, field: &str, value: impl fmt::Display, note: impl Into<String>) {
+        let d = self.diagnostic(Severity::Note, field, value.to_string(), note.into());
+        self.warnings.borrow_mut().push(d);
+    }
+
     /// Take over the warnings of a file checked on its own (a catalogue, a criteria file)
     /// so that they reach the user with this checker's.
     pub fn absorb(&self, warnings: Vec<Diagnostic>) {
@@ -351,11 +359,7 @@ impl<'a> Checker<'a> {
     /// `v` [SI] against `range`.
     pub fn in_range(&self, field: &str, v: f64, shown: &str, range: &Range) -> Option<f64> {
         if !v.is_finite() || !range.hard_contains(v) {
-            return self.error(
-                field,
-                shown,
-                format!("expected {}{}", range.describe_hard(), range.hint_suffix()),
-            );
+            return self.error(field, shown, range.outside(v));
         }
         if !range.plausible_contains(v) {
             self.warn(

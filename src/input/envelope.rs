@@ -154,6 +154,40 @@ impl Range {
             }
         }
     }
+    /// Why `si` (in SI) is outside the hard range: too high (with the value in the row's
+    /// unit), too low, or not a number; then the range.
+    pub fn outside(&self, si: f64) -> String {
+        let range = format!("expected {}{}", self.describe_hard(), self.hint_suffix());
+        if !si.is_finite() {
+            return range;
+        }
+        let lo = self.hard_low.scaled(self.unit.si);
+        let in_unit = si / self.unit.si;
+        let number = if in_unit.abs() >= 1e5 || (in_unit != 0.0 && in_unit.abs() < 1e-2) {
+            format!("{in_unit:.3e}")
+        } else {
+            format!("{in_unit:.1}")
+        };
+        let shown = if self.unit.label.is_empty() {
+            super::check::format_number(in_unit)
+        } else {
+            format!("{number} {}", self.unit.label)
+        };
+        if !lo.below_ok(si) {
+            if si < 0.0 && matches!(self.hard_low, Bound::Closed(0.0) | Bound::Open(0.0)) {
+                format!("is negative: {range}")
+            } else {
+                format!("is too low ({shown}): {range}")
+            }
+        } else {
+            // the side it is on, without "not negative" or "greater than zero" beside it
+            let range = range
+                .replace(", not negative", "")
+                .replace(", greater than zero", "");
+            format!("is too high ({shown}): {range}")
+        }
+    }
+
     pub fn describe_plausible(&self) -> String {
         let n = super::check::format_number;
         let u = if self.unit.label.is_empty() {
@@ -236,6 +270,7 @@ pub const ENVELOPE: &[Range] = &[
     r("string.*.id", IN, Closed(0.0), Closed(40.0), (0.0, 10.0), TUBULARS, "inner diameter"),
     r("string.*.contact_od", IN, Open(0.0), Closed(40.0), (2.375, 12.25), TUBULARS, "tool-joint or collar OD"),
     r("string.*.weight", KG_M, Open(0.0), Closed(2000.0), (4.0, 500.0), TUBULARS, "linear weight in air"),
+    r("string.*.make_up_torque", KNM, Open(0.0), Closed(1000.0), (5.0, 150.0), "API RP 7G: make-up torques of 2 3/8–6 5/8 in connections, about 5–150 kN·m (5 in NC50 about 30,000 ft·lbf, 40.7 kN·m)", "make-up torque of the section's connections"),
     r("sweeps.lengths.*", M, Open(0.0), Closed(25000.0), (100.0, 15000.0), DEPTH, ""),
     r("sweeps.waves.*.0", M, Open(0.0), Closed(40.0), (0.1, 15.0), WAVES, "wave height"),
     r("sweeps.waves.*.1", S, Closed(1.0), Closed(40.0), (4.0, 25.0), WAVES, "wave period"),
@@ -318,8 +353,6 @@ pub const ENVELOPE: &[Range] = &[
     r("simulation.jonswap.peak_period", S, Closed(1.0), Closed(40.0), (3.0, 25.0), WAVES, ""),
     r("simulation.jonswap.gamma", NONE, Closed(1.0), Closed(20.0), (1.0, 7.0), "DNV-RP-C205 3.5.5: γ from 1 (Pierson–Moskowitz) to 5, 3.3 the JONSWAP mean; above 7 is unusual", "peak enhancement factor"),
     r("simulation.jonswap.components", NONE, Closed(10.0), Closed(5000.0), (50.0, 2000.0), SIM, "harmonic components"),
-    r("simulation.rao.*.0", S, Open(0.0), Closed(100.0), (2.0, 40.0), WAVES, "wave period"),
-    r("simulation.rao.*.1", NONE, Closed(0.0), Closed(10.0), (0.0, 3.0), "DNV-RP-C103 and Faltinsen (1990) ch. 5: heave RAOs of floaters stay below about 1.5–3 at resonance", "heave per wave amplitude"),
     // torsional vibration
     r("vibration.excitations_per_rotation", NONE, Open(0.0), Closed(100.0), (0.1, 10.0), VIB, "f_e, excitations per bit rotation (thesis 0.25)"),
     r("vibration.top_inertia", KG_M2, Closed(0.0), Unbounded, (0.0, 1.0e12), VIB, ""),

@@ -484,6 +484,7 @@ mod tests {
                 id: 2.25 * M_PER_IN,
                 weight_per_length: 174.11,
                 contact_od: 7.0 * M_PER_IN,
+                make_up_torque: None,
                 top_md: 5486.4 - dc,
                 bottom_md: 5486.4,
             },
@@ -494,6 +495,7 @@ mod tests {
                 id: 4.778 * M_PER_IN,
                 weight_per_length: 32.59,
                 contact_od: 7.0 * M_PER_IN,
+                make_up_torque: None,
                 top_md: 0.0,
                 bottom_md: 5486.4 - dc,
             },
@@ -601,7 +603,7 @@ mod tests {
     }
 
     #[test]
-    fn a_default_hole_follows_the_bit_and_a_given_one_does_not() {
+    fn a_default_hole_follows_the_bit_and_a_given_one_bounds_it() {
         let study = crate::input::load_study(crate::input::Source::Default, &[]).unwrap();
         let longer = study.with_total_depth(6000.0).unwrap();
         assert_eq!(longer.hydraulics.hydraulics.hole[0].to_md_m, 6000.0);
@@ -610,8 +612,17 @@ mod tests {
             &[r#"hydraulics.hole=[(to: "18000 ft", diameter: "8.5 in")]"#.into()],
         )
         .unwrap();
-        let longer = given.with_total_depth(6000.0).unwrap();
-        assert!((longer.hydraulics.hydraulics.hole[0].to_md_m - 5486.4).abs() < 1e-9);
+        // the study's own hole ends at TD: a deeper bit is a well it does not describe, as
+        // the loader refuses `--set well.total_depth` below the hole
+        let e = given.with_total_depth(6000.0).unwrap_err();
+        assert!(e.contains("below the study's hole"), "{e}");
+        let shorter = given.with_total_depth(5000.0).unwrap();
+        assert!((shorter.hydraulics.hydraulics.hole[0].to_md_m - 5486.4).abs() < 1e-9);
+        // and the window keeps its equivalent mud weights: pressures scale with the TVD
+        let k = shorter.trajectory.tvd_at(5000.0) / given.trajectory.tvd_at(5486.4);
+        let (a, b) = (&given.hydraulics.hydraulics, &shorter.hydraulics.hydraulics);
+        assert!((b.pore_pressure_pa_at_bit - k * a.pore_pressure_pa_at_bit).abs() < 1e-6);
+        assert!((b.fracture_pressure_pa_at_bit - k * a.fracture_pressure_pa_at_bit).abs() < 1e-6);
     }
 
     #[test]

@@ -63,7 +63,8 @@ pub enum PointLabel {
     Kop,
     /// the end of build
     Eob,
-    /// the top of the lowest section above the bit
+    /// the top of the BHA: of the sections from the bit below the drill pipe
+    /// ([`crate::domain::string::top_of_bha`])
     TopOfBha,
     /// the top of another section
     TopOf {
@@ -271,7 +272,8 @@ fn drag_by_section(sol: &Solution, mu: f64) -> Vec<f64> {
 pub fn analyse(study: &Study) -> Result<MechanicsResult, String> {
     let sol = solve(study)?;
     let top = sol.sections.last().ok_or("the string has no sections")?;
-    let top_of_bha = top.bottom_md;
+    // the BHA's top: where the drill pipe starts, on a tapered string too
+    let top_of_bha = crate::domain::string::top_of_bha(&sol.sections);
     let e = study.steel.youngs_modulus;
     let surface_torque = sol.hoisting.torque[0];
     let total_drag = study.friction * sol.hoisting.total_normal;

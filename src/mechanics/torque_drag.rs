@@ -8,7 +8,7 @@
 //!
 //! ```text
 //! N_v = w·ΔL·sin θ̄ + F·Δθ          low-side component (eq. 4.6)
-//! N_h = F·Δφ·sin θ̄                 lateral component
+//! N_h = F·√(β² − Δθ²)·sgn Δφ        lateral component
 //! |N| = √(N_v² + N_h²)              eq. 4.5
 //! F  += w·ΔL·cos θ̄ ± μ·|N|          eq. 4.3 (+ hoisting, − lowering, 0 static)
 //! M  += μ·r·|N|                     eq. 4.4
@@ -16,11 +16,16 @@
 //!
 //! with Δθ = θ_top − θ_bottom (negative in a build: tension pulls the string to the high
 //! side), w the buoyed weight per length and r the contact radius of the element's section.
+//! β is the element's dogleg by the minimum-curvature formula (SPE-84246-PA eq. 1, cos β =
+//! cos θ₁ cos θ₂ + sin θ₁ sin θ₂ cos Δφ), so that the lateral part is what the dogleg holds
+//! beyond the change of inclination. For small angles it is Johancsik's Δφ·sin θ̄, and a step
+//! in azimuth where the hole is vertical (θ₁ = 0: an export's azimuth 0 above the kick-off)
+//! adds no curvature, where Δφ·sin θ̄ would count the step as a turn.
 
 use serde::{Deserialize, Serialize};
 
 use crate::domain::string::Section;
-use crate::domain::well::Trajectory;
+use crate::domain::well::{dogleg, Trajectory};
 
 /// One element of the discretised string, between node `i` (upper) and `i + 1` (lower).
 #[derive(Clone, Copy, Debug)]
@@ -34,8 +39,8 @@ pub struct Element {
     pub cos_mean: f64,
     /// θ_top − θ_bottom [rad]
     pub delta_inclination: f64,
-    /// φ_top − φ_bottom, wrapped to [−π, π] [rad]
-    pub delta_azimuth: f64,
+    /// the lateral part of the dogleg, √(β² − Δθ²) with the sign of φ_top − φ_bottom [rad]
+    pub lateral_angle: f64,
     /// buoyed weight per length w_b [N/m]
     pub buoyed_weight: f64,
     /// w_b·ΔL·sin θ̄ [N]: the element's weight across the hole
@@ -140,13 +145,22 @@ pub fn build_grid(
             }
             let length = m[1] - m[0];
             let buoyed_weight = buoyed[section];
+            let delta_inclination = inc[0] - inc[1];
+            let beta = dogleg(inc[0], azi[0], inc[1], azi[1]);
+            let lateral = (beta * beta - delta_inclination * delta_inclination)
+                .max(0.0)
+                .sqrt();
             Element {
                 length,
                 section,
                 sin_mean,
                 cos_mean,
-                delta_inclination: inc[0] - inc[1],
-                delta_azimuth: d_azi,
+                delta_inclination,
+                lateral_angle: if lateral > 0.0 {
+                    lateral.copysign(d_azi)
+                } else {
+                    0.0
+                },
                 buoyed_weight,
                 weight_across: buoyed_weight * length * sin_mean,
                 weight_along: buoyed_weight * length * cos_mean,
@@ -224,10 +238,10 @@ fn march<const K: usize>(grid: &Grid, mu: f64, signs: [f64; K]) -> [Forces; K] {
         let inv_length = if e.length > 0.0 { 1.0 / e.length } else { 0.0 };
         for k in 0..K {
             let nv = e.weight_across + f[k] * e.delta_inclination;
-            let abs_n = if e.delta_azimuth == 0.0 {
+            let abs_n = if e.lateral_angle == 0.0 {
                 nv.abs()
             } else {
-                let nh = f[k] * e.delta_azimuth * e.sin_mean;
+                let nh = f[k] * e.lateral_angle;
                 (nv * nv + nh * nh).sqrt()
             };
             f[k] += e.weight_along + signs[k] * mu * abs_n;
@@ -302,6 +316,74 @@ mod tests {
             assert_eq!(one.torque, all[k].torque);
             assert_eq!(one.normal, all[k].normal);
         }
+    }
+
+    #[test]
+    fn an_azimuth_step_at_zero_inclination_adds_no_curvature() {
+        // Planning exports carry azimuth 0 on the vertical stations and the well's azimuth
+        // from the first inclined one. By minimum curvature (SPE-84246-PA eq. 1:
+        // cos β = cos I₁ cos I₂ + sin I₁ sin I₂ cos ΔA) a step in azimuth at I₁ = 0 adds no
+        // curvature: β = I₂. So the export must drag exactly like the same well with its
+        // azimuth on every station.
+        use crate::domain::string::{resolve_string, SectionSpec, StringLength};
+        use crate::domain::well::Station;
+        let st = |md: f64, inc: f64, azi: f64| Station {
+            md,
+            inclination: inc.to_radians(),
+            azimuth: azi.to_radians(),
+        };
+        let well = |vertical_azimuth: f64| {
+            Trajectory::survey(vec![
+                st(0.0, 0.0, vertical_azimuth),
+                st(1000.0, 0.0, vertical_azimuth),
+                st(1030.0, 2.0, 135.0),
+                st(1060.0, 4.0, 135.0),
+                st(3000.0, 4.0, 135.0),
+            ])
+        };
+        let sections = resolve_string(
+            &[SectionSpec {
+                name: "DP".into(),
+                length: StringLength::Rest,
+                od: 0.127,
+                id: 0.1086,
+                weight_per_length: 29.0,
+                contact_od: 0.168,
+                make_up_torque: None,
+            }],
+            3000.0,
+        )
+        .unwrap();
+        let forces = |t: &Trajectory| {
+            let g = build_grid(t, &sections, 3000.0, 10.0, 0.82, 9.81);
+            (torque_and_drag(&g, 0.25, Motion::Hoisting), g)
+        };
+        let (export, grid) = forces(&well(0.0));
+        let (planned, _) = forces(&well(135.0));
+        for (i, (a, b)) in export.normal.iter().zip(&planned.normal).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+                "element {i} at {} m: {a} N/m against {b} N/m",
+                grid.md[i]
+            );
+        }
+        assert!((export.torque[0] - planned.torque[0]).abs() < 1e-6);
+        // at the kick-off the force is the tension pulling around the build, T·κ, less the
+        // pipe's weight across the hole: |N| ≤ T·κ + w_b (κ = 2°/30 m), and not the
+        // azimuth step's T·Δφ·sin θ̄
+        let k = grid
+            .md
+            .iter()
+            .position(|&m| (m - 1000.0).abs() < 1e-9)
+            .unwrap();
+        let kappa = 2f64.to_radians() / 30.0;
+        let w = 29.0 * 9.81 * 0.82;
+        let bound = export.tension[k] * kappa + w;
+        assert!(
+            export.normal[k].abs() <= bound * (1.0 + 1e-9),
+            "{} N/m at the kick-off against T·κ + w = {bound} N/m",
+            export.normal[k]
+        );
     }
 
     #[test]

@@ -28,10 +28,10 @@ pub fn check_label(kind: CheckKind) -> &'static str {
         CheckKind::OutputTorque => "output torque",
         CheckKind::OutputSpeed => "output speed",
         CheckKind::BreakoutTorque => "breakout torque",
-        CheckKind::PumpFlow => "pump flow",
+        CheckKind::PumpFlow => "pump flow (all pumps)",
         CheckKind::StandpipePressure => "standpipe pressure",
-        CheckKind::PumpSpeed => "pump speed",
-        CheckKind::PumpPower => "pump power",
+        CheckKind::PumpSpeed => "pump speed (per pump)",
+        CheckKind::PumpPower => "pump input power (per pump)",
         CheckKind::LockedTorque => "locked torque",
         CheckKind::ActivationTimeBudget => "activation time budget",
         CheckKind::RkbSpeed => "RKB speed",
@@ -1374,8 +1374,17 @@ pub fn operability_findings(
 ) -> Vec<String> {
     let mut out = Vec::new();
     match rpm_for_share(r, 0.95) {
+        _ if r.no_rotation_operability >= 0.95 => out.push(format!(
+            "Without rotation the string already connects without axial stick-slip in {:.1} % of the year's sea states: no rotary speed is needed to reach 95 %.",
+            100.0 * r.no_rotation_operability
+        )),
         Some(rpm) => out.push(format!(
-            "A tool that turns the string at {rpm:.0} rpm connects without axial stick-slip in 95 % of the year's sea states."
+            "A tool that turns the string at {rpm:.0} rpm connects without axial stick-slip in {:.1} % of the year's sea states, the slowest speed that reaches 95 %.",
+            100.0
+                * r.operability_vs_rpm
+                    .iter()
+                    .find(|p| p.rpm == rpm)
+                    .map_or(0.95, |p| p.operability)
         )),
         None => out.push(format!(
             "No rotary speed up to {:.0} rpm makes 95 % of the year operable.",

@@ -2,7 +2,9 @@
 //! value (the study's `sensitivity` ranges), everything else as the study gives it, and the
 //! quantities that decide the answer recomputed — the required rotary speed over the slip
 //! interval (and at TD), each concept's smallest margin, its operability at the site, and
-//! the model-based ranking.
+//! the model-based ranking. The tools are the study's design in every case: the PDM tool
+//! keeps the stack and pumps sized for the study, so a case shows what that tool's margins
+//! become, not a tool sized anew for it.
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -114,10 +116,40 @@ pub enum TorqueBasis {
     Hoisting,
 }
 
+/// The PDM tool's settings fixed to the stack and pumps of `sizing` (the study's design), so
+/// that a varied case checks that tool rather than sizing a new one.
+fn fixed_stack(
+    settings: &mut crate::domain::concepts::ConceptSettings,
+    sizing: &concepts::pdm_tool::Sizing,
+) {
+    let p = &mut settings.pdm;
+    p.motor = Some(sizing.motor.clone());
+    p.motors = Some(sizing.motors);
+    p.arrangement = Some(sizing.arrangement);
+    p.gear_ratio = Some(sizing.gear_ratio);
+    p.flow = Some(sizing.motor_flow_m3_s);
+    p.pump = Some(sizing.pump.clone());
+    p.pumps = Some(sizing.pumps);
+    p.liner = Some(sizing.liner_m);
+    p.spm = Some(sizing.spm);
+}
+
 /// The deciding quantities of `study` with the tools sized for `basis`.
 pub fn outcome(study: &Study, basis: TorqueBasis) -> Result<Outcome, String> {
+    outcome_of(study, basis, None)
+}
+
+/// [`outcome`], the PDM tool fixed to `design` (the study's sizing) when given.
+fn outcome_of(
+    study: &Study,
+    basis: TorqueBasis,
+    design: Option<&concepts::pdm_tool::Sizing>,
+) -> Result<Outcome, String> {
     let mech = mechanics::analyse(study)?;
     let mut settings = study.concepts.clone();
+    if let Some(d) = design {
+        fixed_stack(&mut settings, d);
+    }
     match basis {
         TorqueBasis::Study => {}
         TorqueBasis::Rotating => settings.required_torque = Some(mech.surface_torque_rotating_nm),
@@ -230,6 +262,12 @@ pub fn run(study: &Study) -> Result<SensitivityResult, String> {
     let mut quick = study.clone();
     quick.operability.spot_check_connections = 0;
     let base = outcome(&quick, TorqueBasis::Study)?;
+    // the tool as the study designs it, kept in every case
+    let mech = mechanics::analyse(&quick)?;
+    let design = concepts::evaluate(&quick, &mech)
+        .map_err(|e| e.to_string())?
+        .pdm_tool
+        .sizing;
     let cases: Vec<(usize, bool)> = (0..inputs.len())
         .flat_map(|i| [(i, false), (i, true)])
         .collect();
@@ -244,7 +282,7 @@ pub fn run(study: &Study) -> Result<SensitivityResult, String> {
                 (Input::TorqueBasis, true) => TorqueBasis::Hoisting,
                 _ => TorqueBasis::Study,
             };
-            outcome(&s, basis)
+            outcome_of(&s, basis, Some(&design))
         })
         .collect::<Result<_, String>>()?;
     let outputs = inputs
