@@ -143,7 +143,7 @@ pub fn render(loaded: &Loaded, r: &SensitivityResult, units: UnitSystem) -> Stri
                 };
                 if let (Some(a), Some(b)) = (power(&lo), power(&hi)) {
                     power_notes.push(format!(
-                        "{name}: power margin {a} sized for the off-bottom rotating torque, {b} for the hoisting torque"
+                        "{name}: power margin {a} against the off-bottom rotating torque, {b} against the hoisting torque"
                     ));
                 }
             }

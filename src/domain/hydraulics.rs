@@ -22,8 +22,10 @@ pub enum PipeEnd {
     /// A float valve (or plugged bit) stops flow into the bore: the pipe displaces its full
     /// outside volume.
     #[default]
+    #[serde(alias = "closed")]
     Closed,
     /// Mud moves through the bit; the displaced flow splits between bore and annulus.
+    #[serde(alias = "open")]
     Open,
 }
 

@@ -9,10 +9,10 @@ use serde::{Deserialize, Serialize};
 pub enum Method {
     /// Σ wᵢ·sᵢⱼ of the raw scores (the thesis's total, divided by the weight sum).
     #[default]
-    #[serde(alias = "weighted-sum")]
+    #[serde(alias = "weighted-sum", alias = "weighted_sum")]
     WeightedSum,
     /// Π sᵢⱼ^wᵢ: the weighted geometric mean of the raw scores.
-    #[serde(alias = "weighted-product")]
+    #[serde(alias = "weighted-product", alias = "weighted_product")]
     WeightedProduct,
     /// TOPSIS (Hwang & Yoon 1981) with vector normalisation: closeness to the ideal concept.
     #[serde(alias = "topsis")]

@@ -71,7 +71,9 @@ pub struct DampingCaseFile {
 #[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
 pub enum BitFile {
     #[default]
+    #[serde(alias = "prescribed")]
     Prescribed,
+    #[serde(alias = "free_with_bha_inertia")]
     FreeWithBhaInertia,
 }
 

@@ -66,6 +66,8 @@ pub enum Input {
     Weights,
     /// a survey CSV named by `well: Survey(file: …)`
     Survey,
+    /// a WITSML trajectory named by `well: Witsml(file: …)`
+    Witsml,
     /// `input::site::parse_scatter`, and a study's `operability: (scatter: …)`
     Scatter,
     /// `input::site::parse_hindcast`, and a study's `operability: (hindcast: …)`
@@ -76,7 +78,7 @@ pub enum Input {
     Flag,
 }
 
-const INPUTS: [Input; 11] = [
+const INPUTS: [Input; 12] = [
     Input::Study,
     Input::Set,
     Input::MotorCatalogue,
@@ -84,6 +86,7 @@ const INPUTS: [Input; 11] = [
     Input::Criteria,
     Input::Weights,
     Input::Survey,
+    Input::Witsml,
     Input::Scatter,
     Input::Hindcast,
     Input::Rao,
@@ -182,6 +185,30 @@ fn site_study(field: &str, csv: &str) -> Vec<(&'static str, String)> {
         1,
     );
     vec![("s.ron", study), ("f.csv", csv.to_string())]
+}
+
+/// The default study with `well: Witsml(file: "t.xml")` and `t.xml` holding a trajectory of
+/// the stations `(md m, incl deg, azi deg)` given as text, one of them replaced by `bad`.
+fn witsml(stations: &[(&str, &str, &str)]) -> Vec<(&'static str, String)> {
+    let well = "well: JShape(kick_off: \"1000 m\", build_rate: \"2 deg/30 m\", sail_angle: \"80 deg\", total_depth: \"18000 ft\")";
+    assert!(DEFAULT_STUDY.contains(well), "test setup: the J-shape line");
+    let study = DEFAULT_STUDY.replacen(well, "well: Witsml(file: \"t.xml\")", 1);
+    let mut xml = String::from(
+        "<trajectorys xmlns=\"http://www.witsml.org/schemas/1series\" version=\"1.4.1.1\">\n<trajectory uid=\"t\">\n",
+    );
+    for (k, (md, inc, azi)) in stations.iter().enumerate() {
+        xml.push_str(&format!(
+            "<trajectoryStation uid=\"s{k}\"><md uom=\"m\">{md}</md><incl uom=\"dega\">{inc}</incl><azi uom=\"dega\">{azi}</azi></trajectoryStation>\n"
+        ));
+    }
+    xml.push_str("</trajectory>\n</trajectorys>\n");
+    vec![("s.ron", study), ("t.xml", xml)]
+}
+
+fn witsml_text(xml: &str) -> Vec<(&'static str, String)> {
+    let mut files = witsml(&[]);
+    files[1].1 = xml.to_string();
+    files
 }
 
 fn weights(text: &str) -> Vec<(&'static str, String)> {
@@ -420,6 +447,69 @@ const CASES: &[Case] = &[
     ),
     case(
         I::Study,
+        UnknownField,
+        "field-nearest",
+        Study(
+            "    restore_fraction: 0.666667,",
+            "    hydraulics: (plastic_visc: \"30 cP\"),\n    restore_fraction: 0.666667,",
+        ),
+        &[
+            "`hydraulics` has no field `plastic_visc`",
+            "did you mean `plastic_viscosity`?",
+        ],
+    ),
+    case(
+        I::Study,
+        UnknownField,
+        "option-nearest",
+        Study("windows: Exact,", "windows: Exactly,"),
+        &["`Exactly` is not an option", "did you mean `Exact`?"],
+    ),
+    case(
+        I::Study,
+        Malformed,
+        "missing-section",
+        Study(
+            "    steel: (youngs_modulus: \"200 GPa\", shear_modulus: \"79.3 GPa\", density: \"7850 kg/m3\"),\n",
+            "",
+        ),
+        &[
+            "the study is missing `steel`",
+            "after `string`",
+            "steel: (youngs_modulus: ",
+            "Study(",
+        ],
+    ),
+    case(
+        I::Study,
+        WrongUnit,
+        "bare-number",
+        Study("buoyancy_factor: 0.82,", "mud_density: 1.45,"),
+        &["mud_density", "write it with its unit, e.g. \"1.45 sg\""],
+    ),
+    case(
+        I::Study,
+        HardRange,
+        "mud-too-heavy",
+        Study("buoyancy_factor: 0.82,", "mud_density: \"14.5 sg\","),
+        &["mud_density", "is too high (121.0 ppg)", "[0, 40] ppg"],
+    ),
+    case(
+        I::Study,
+        WrongUnit,
+        "section-make-up-torque",
+        Study("contact_od: \"7 in\"),\n        (name: \"DP\"", "contact_od: \"7 in\", make_up_torque: \"30000 ft\"),\n        (name: \"DP\""),
+        &["string.0.make_up_torque", "\"30000 ft\"", "torque"],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "simulation-rao",
+        Study("    restore_fraction: 0.666667,", "    simulation: (rao: [(\"10 s\", 1.0)]),\n    restore_fraction: 0.666667,"),
+        &["simulation.rao", "operability.rao"],
+    ),
+    case(
+        I::Study,
         Impossible,
         "sweep-too-short",
         Study("\"8000 ft\", \"10000 ft\"", "\"5000 ft\", \"10000 ft\""),
@@ -575,7 +665,7 @@ const CASES: &[Case] = &[
         "set-criteria-file",
         Cli(
             none,
-            &["mechanics", "--set", "scoring.criteria=\"nowhere.ron\""],
+            &["score", "--set", "scoring.criteria=\"nowhere.ron\""],
         ),
         &[
             "--set scoring.criteria=\"nowhere.ron\"",
@@ -825,7 +915,7 @@ const CASES: &[Case] = &[
             || weights("Weights(wieghts: {\"Cost\": 3})"),
             &["score", "--weights", "w.ron"],
         ),
-        &["w.ron:1:16", "wieghts", "`weights` or `ahp`"],
+        &["w.ron:1:16", "`Weights(…)` has no field `wieghts`", "did you mean `weights`?"],
     ),
     case(
         I::Weights,
@@ -1003,23 +1093,44 @@ const CASES: &[Case] = &[
         I::Hindcast,
         UnknownField,
         "hindcast-column",
-        Site(
-            Reader::Hindcast,
-            "time,hs_m,tp_s,dir\n",
-            (1, 4, "header", "dir"),
+        Cli(
+            || vec![("f.csv", "when,Hs [m],Tp [s]\n2001-01-01T00:00Z,1,7\n".to_string())],
+            &["operability", "--hindcast", "f.csv"],
         ),
-        &["a column name out of"],
+        &["--hindcast f.csv", "no `time` column", "`when` could not be placed", "`year,month,day,hour`"],
     ),
     case(
         I::Hindcast,
         WrongUnit,
-        "hindcast-minutes",
+        "hindcast-unit",
         Site(
             Reader::Hindcast,
-            "time,hs_m,tp_min\n2001-01-01T00:00Z,1,0.1\n",
-            (1, 3, "header", "tp_min"),
+            "time,hs_m,tp [kg]\n2001-01-01T00:00Z,1,0.1\n",
+            (1, 3, "header", "tp [kg]"),
         ),
-        &["`tp_s`"],
+        &["time unit"],
+    ),
+    case(
+        I::Hindcast,
+        Malformed,
+        "hindcast-delimiter",
+        Site(
+            Reader::Hindcast,
+            "time;hs;tp\n2001-01-01T00:00Z,1,7\n",
+            (2, 1, "time", "2001-01-01T00:00Z,1,7"),
+        ),
+        &["`;` (semicolon)", "`,` (comma)"],
+    ),
+    case(
+        I::Hindcast,
+        HardRange,
+        "hindcast-month",
+        Site(
+            Reader::Hindcast,
+            "year,month,day,hour,hs,tp\n2001,13,1,0,1,7\n",
+            (2, 2, "month", "13"),
+        ),
+        &["a month from 1 to 12"],
     ),
     case(
         I::Hindcast,
@@ -1091,23 +1202,72 @@ const CASES: &[Case] = &[
         I::Rao,
         UnknownField,
         "rao-column",
-        Site(
-            Reader::Rao,
-            "period_s,heave_rao,pitch\n5,0.1,0\n",
-            (1, 3, "header", "pitch"),
+        Cli(
+            || vec![("f.csv", "periode,heave_rao,pitch\n5,0.1,0\n".to_string())],
+            &["operability", "--rao", "f.csv"],
         ),
-        &["a column name out of"],
+        &["--rao f.csv", "no `period_s` column", "`periode`, `pitch` could not be placed"],
+    ),
+    case(
+        I::Rao,
+        Impossible,
+        "rao-heading",
+        Cli(
+            || {
+                let mut f = site_study("rao", "heading_deg,period_s,heave_rao\n0,10,0.2\n0,20,1.2\n180,10,0.3\n180,20,1.4\n");
+                f[0].1 = f[0].1.replacen("rao: \"f.csv\"", "rao: \"f.csv\", rao_heading: \"90 deg\"", 1);
+                f
+            },
+            &["operability", "s.ron"],
+        ),
+        &["`operability.rao` = \"f.csv\"", "\"90 deg\"", "its headings are 0, 180 deg"],
     ),
     case(
         I::Rao,
         WrongUnit,
-        "rao-hertz",
+        "rao-heading-unit",
+        Cli(
+            || {
+                let mut f = site_study("rao", "period_s,heave_rao\n5,0.1\n");
+                f[0].1 = f[0].1.replacen("rao: \"f.csv\"", "rao: \"f.csv\", rao_heading: \"180 m\"", 1);
+                f
+            },
+            &["operability", "s.ron"],
+        ),
+        &["operability.rao_heading", "\"180 m\"", "angle"],
+    ),
+    case(
+        I::Rao,
+        WrongUnit,
+        "rao-frequency-unit",
         Site(
             Reader::Rao,
-            "frequency_hz,heave_rao\n0.1,0.5\n",
-            (1, 1, "header", "frequency_hz"),
+            "frequency,heave_rao\n0.1,0.5\n",
+            (1, 1, "header", "frequency"),
         ),
-        &["`period_s`"],
+        &["[rad/s]", "[Hz]"],
+    ),
+    case(
+        I::Rao,
+        ZeroOrNegative,
+        "rao-zero-frequency",
+        Site(
+            Reader::Rao,
+            "frequency [Hz],heave_rao\n0,0.5\n",
+            (2, 1, "frequency [Hz]", "0"),
+        ),
+        &["greater than 0"],
+    ),
+    case(
+        I::Rao,
+        Impossible,
+        "rao-frequency-order",
+        Site(
+            Reader::Rao,
+            "heading,frequency [rad/s],heave_rao\n180,0.3,1.2\n180,0.6,0.2\n180,0.5,0.3\n",
+            (4, 2, "frequency [rad/s]", "0.5"),
+        ),
+        &["greater than 0.6 rad/s (line 3 of the same heading (180.0 deg))"],
     ),
     case(
         I::Rao,
@@ -1202,7 +1362,129 @@ const CASES: &[Case] = &[
         Cli(|| site_study("rao", "").into_iter().take(1).collect(), &["operability", "s.ron"]),
         &["`operability.rao` = \"f.csv\"", "cannot read f.csv"],
     ),
+    // ------------------------------------------------------------------ WITSML trajectories
+    case(
+        I::Witsml,
+        Malformed,
+        "witsml-xml",
+        Cli(|| witsml_text("<trajectorys><trajectory>"), &["mechanics", "s.ron"]),
+        &["`well.file` = \"t.xml\"", "t.xml:1:", "well-formed XML"],
+    ),
+    case(
+        I::Witsml,
+        UnknownField,
+        "witsml-no-trajectory",
+        Cli(|| witsml_text("<wells><well uid=\"w\"/></wells>"), &["mechanics", "s.ron"]),
+        &["t.xml:1:1: `<wells>`", "a WITSML trajectory"],
+    ),
+    case(
+        I::Witsml,
+        UnknownField,
+        "witsml-no-azi",
+        Cli(
+            || witsml_text("<trajectorys><trajectory uid=\"t\">\n<trajectoryStation uid=\"s7\"><md uom=\"m\">100</md><incl uom=\"dega\">3</incl></trajectoryStation></trajectory></trajectorys>"),
+            &["mechanics", "s.ron"],
+        ),
+        &["t.xml:2:1: `<trajectoryStation uid=\"s7\">`", "a <azi> (azimuth) in every station"],
+    ),
+    case(
+        I::Witsml,
+        WrongUnit,
+        "witsml-uom",
+        Cli(
+            || witsml_text("<trajectorys><trajectory uid=\"t\">\n<trajectoryStation uid=\"s1\"><md uom=\"furlong\">100</md><incl uom=\"dega\">3</incl><azi uom=\"dega\">3</azi></trajectoryStation></trajectory></trajectorys>"),
+            &["mechanics", "s.ron"],
+        ),
+        &["`<md> of <trajectoryStation uid=\"s1\">` = \"uom=\"furlong\"\"", "m, ft, ftUS"],
+    ),
+    case(
+        I::Witsml,
+        ZeroOrNegative,
+        "witsml-negative",
+        Cli(|| witsml(&[("0", "0", "0"), ("-5", "1", "0")]), &["mechanics", "s.ron"]),
+        &["t.xml:4:", "<md> of <trajectoryStation uid=\"s1\">", "\"-5\"", "at least 0"],
+    ),
+    case(
+        I::Witsml,
+        NotFinite,
+        "witsml-nan",
+        Cli(|| witsml(&[("0", "0", "0"), ("500", "NaN", "0")]), &["mechanics", "s.ron"]),
+        &["<incl> of <trajectoryStation uid=\"s1\">", "\"NaN\"", "finite number"],
+    ),
+    case(
+        I::Witsml,
+        HardRange,
+        "witsml-deep",
+        Cli(|| witsml(&[("0", "0", "0"), ("1e6", "1", "0")]), &["mechanics", "s.ron"]),
+        &["\"1e6\"", "hard range of `well.total_depth`"],
+    ),
+    case(
+        I::Witsml,
+        HardRange,
+        "witsml-inclination",
+        Cli(|| witsml(&[("0", "0", "0"), ("500", "190", "0")]), &["mechanics", "s.ron"]),
+        &["\"190\"", "0 to 180 deg"],
+    ),
+    case(
+        I::Witsml,
+        Impossible,
+        "witsml-order",
+        Cli(
+            || witsml(&[("0", "0", "0"), ("500", "1", "0"), ("400", "2", "0")]),
+            &["mechanics", "s.ron"],
+        ),
+        &["\"400\"", "increasing depth", "line 4"],
+    ),
+    case(
+        I::Witsml,
+        Unreadable,
+        "witsml-missing",
+        Cli(|| witsml(&[]).into_iter().take(1).collect(), &["mechanics", "s.ron"]),
+        &["`well.file` = \"t.xml\"", "cannot read"],
+    ),
+    case(
+        I::Witsml,
+        Plausible,
+        "witsml-long",
+        Cli(
+            || witsml(&[("0", "0", "0"), ("16000", "0", "0")]),
+            &["mechanics", "s.ron"],
+        ),
+        &["warning:", "well.total_depth"],
+    ),
+    // ------------------------------------------------------------------ the study's catalogues
+    case(
+        I::PumpCatalogue,
+        Unreadable,
+        "study-pumps-missing",
+        Cli(
+            || vec![("s.ron", DEFAULT_STUDY.replacen("pumps_available: 3,", "pumps_available: 3, pump_catalog: \"p.ron\",", 1))],
+            &["concepts", "s.ron"],
+        ),
+        &["`concepts.pdm_tool.pump_catalog` = \"p.ron\"", "cannot read"],
+    ),
+    case(
+        I::PumpCatalogue,
+        UnknownField,
+        "study-pumps-field",
+        Cli(
+            || {
+                let mut f = pumps("rated_spm:", "rated_spd:");
+                f.push(("s.ron", DEFAULT_STUDY.replacen("pumps_available: 3,", "pumps_available: 3, pump_catalog: \"p.ron\",", 1)));
+                f
+            },
+            &["pump-size", "s.ron"],
+        ),
+        &["`concepts.pdm_tool.pump_catalog` = \"p.ron\"", "rated_spd", "did you mean `rated_spm`?"],
+    ),
     // ------------------------------------------------------------------ flags
+    case(
+        I::Flag,
+        UnknownField,
+        "reference-field",
+        Cli(none, &["reference", "stand_lenght"]),
+        &["reference stand_lenght", "did you mean `concepts.connection.stand_length`?"],
+    ),
     case(
         I::Flag,
         Malformed,
@@ -1618,7 +1900,7 @@ fn coverage_of_every_input_path_and_class() {
 
 /// The number of (input path, class) pairs the cases cover; the README's reliability section
 /// quotes it.
-const COVERED: usize = 88;
+const COVERED: usize = 97;
 
 #[test]
 fn three_mistakes_are_three_messages_each_with_its_line_and_caret() {
