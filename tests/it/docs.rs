@@ -271,3 +271,201 @@ fn the_envelope_reference_equals_the_envelope_data() {
         );
     }
 }
+
+/// One example of the book: the command it shows and the lines it quotes as its output.
+#[derive(Debug)]
+struct Example {
+    page: String,
+    line: usize,
+    command: String,
+    quoted: Vec<String>,
+}
+
+/// The book's example outputs: a ```` ```text ```` block whose first line is `$ stickslip …`
+/// (the command and, below it, what it prints), or a block right after an
+/// `<!-- output: stickslip … -->` comment (what that command prints). A line `…` or `...`
+/// stands for lines left out; a line ending in ` \` continues the command.
+fn examples(page: &Path) -> Vec<Example> {
+    let text = read(page);
+    let shown = page
+        .strip_prefix(root())
+        .unwrap_or(page)
+        .display()
+        .to_string();
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = Vec::new();
+    let mut pending: Option<String> = None;
+    let mut i = 0;
+    while i < lines.len() {
+        let l = lines[i].trim();
+        if let Some(c) = l
+            .strip_prefix("<!-- output:")
+            .and_then(|c| c.strip_suffix("-->"))
+        {
+            pending = Some(c.trim().to_string());
+            i += 1;
+            continue;
+        }
+        if l == "```text" {
+            let start = i + 1;
+            let mut end = start;
+            while end < lines.len() && lines[end].trim() != "```" {
+                end += 1;
+            }
+            let body: Vec<&str> = lines[start..end.min(lines.len())].to_vec();
+            if let Some(c) = pending.take() {
+                out.push(Example {
+                    page: shown.clone(),
+                    line: start,
+                    command: c,
+                    quoted: body.iter().map(|l| l.trim_end().to_string()).collect(),
+                });
+            } else if body.first().is_some_and(|f| f.starts_with("$ stickslip")) {
+                // one example per `$` line: the command, then what it prints up to the next
+                let mut k = 0;
+                while k < body.len() {
+                    let mut c = body[k].trim_start_matches("$ ").to_string();
+                    let line = start + k;
+                    k += 1;
+                    while c.ends_with('\\') && k < body.len() {
+                        c.pop();
+                        c.push(' ');
+                        c.push_str(body[k].trim());
+                        k += 1;
+                    }
+                    let from = k;
+                    while k < body.len() && !body[k].starts_with("$ stickslip") {
+                        k += 1;
+                    }
+                    out.push(Example {
+                        page: shown.clone(),
+                        line,
+                        command: c,
+                        quoted: body[from..k]
+                            .iter()
+                            .map(|l| l.trim_end().to_string())
+                            .collect(),
+                    });
+                }
+            }
+            i = end + 1;
+            continue;
+        }
+        if !l.is_empty() {
+            pending = pending.filter(|_| l.starts_with("<!--"));
+        }
+        i += 1;
+    }
+    out
+}
+
+/// Split a command line as a POSIX shell would for the book's examples: words, `"…"` and
+/// `'…'` quoting.
+fn words(command: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut word = String::new();
+    let mut quote: Option<char> = None;
+    let mut any = false;
+    for c in command.chars() {
+        match (quote, c) {
+            (Some(q), c) if c == q => quote = None,
+            (Some(_), c) => word.push(c),
+            (None, '"' | '\'') => {
+                quote = Some(c);
+                any = true;
+            }
+            (None, c) if c.is_whitespace() => {
+                if any || !word.is_empty() {
+                    out.push(std::mem::take(&mut word));
+                }
+                any = false;
+            }
+            (None, c) => {
+                word.push(c);
+                any = true;
+            }
+        }
+    }
+    if any || !word.is_empty() {
+        out.push(word);
+    }
+    out
+}
+
+/// The quoted lines that are not, in order, lines of `actual` (stdout then stderr, each line
+/// trimmed at the end); `…` skips.
+fn missing_lines(quoted: &[String], actual: &str) -> Vec<String> {
+    let lines: Vec<&str> = actual.lines().map(str::trim_end).collect();
+    let mut at = 0;
+    let mut missing = Vec::new();
+    for q in quoted {
+        let bare = q.trim().trim_start_matches("- ").trim();
+        if bare.is_empty() || bare == "…" || bare == "..." {
+            continue;
+        }
+        match lines[at..].iter().position(|l| l == q) {
+            Some(k) => at += k + 1,
+            None => missing.push(q.clone()),
+        }
+    }
+    missing
+}
+
+#[test]
+fn the_example_parser_reads_commands_and_quoted_lines() {
+    assert_eq!(
+        words(
+            "stickslip mechanics --set heave.height=\"1e9 m\" --set 'well=Survey(file: \"s.csv\")'"
+        ),
+        [
+            "stickslip",
+            "mechanics",
+            "--set",
+            "heave.height=1e9 m",
+            "--set",
+            "well=Survey(file: \"s.csv\")"
+        ]
+    );
+    let quoted: Vec<String> = ["a", "…", "c"].iter().map(|s| s.to_string()).collect();
+    assert!(missing_lines(&quoted, "a\nb\nc\n").is_empty());
+    assert_eq!(missing_lines(&quoted, "c\na\n"), ["c"]);
+}
+
+#[test]
+fn the_book_s_example_outputs_are_what_the_program_prints() {
+    // every example of the book run in the repository's root, as a reader would: each line
+    // it quotes must be a line of the output, in order
+    let pages = markdown_files(&root().join("docs/src"));
+    let all: Vec<Example> = pages.iter().flat_map(|p| examples(p)).collect();
+    assert!(all.len() >= 15, "only {} examples found", all.len());
+    let failures = std::sync::Mutex::new(Vec::new());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(e) = all.get(k) else { break };
+                let args = words(&e.command);
+                assert_eq!(args.first().map(String::as_str), Some("stickslip"), "{e:?}");
+                let (_, out, err) = crate::util::stickslip(&args[1..]);
+                let missing = missing_lines(&e.quoted, &format!("{out}{err}"));
+                if !missing.is_empty() {
+                    failures.lock().unwrap().push(format!(
+                        "{}:{}: `{}` does not print:\n  {}\n--- it prints:\n{out}{err}",
+                        e.page,
+                        e.line,
+                        e.command,
+                        missing.join("\n  ")
+                    ));
+                }
+            });
+        }
+    });
+    let failures = failures.into_inner().unwrap();
+    assert!(
+        failures.is_empty(),
+        "{} example(s) of the book differ from the program:\n\n{}",
+        failures.len(),
+        failures.join("\n\n")
+    );
+}
