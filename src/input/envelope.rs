@@ -168,23 +168,24 @@ impl Range {
         } else {
             format!("{in_unit:.1}")
         };
+        // the value in the row's unit, where that differs from what the user sees anyway
         let shown = if self.unit.label.is_empty() {
-            super::check::format_number(in_unit)
+            String::new()
         } else {
-            format!("{number} {}", self.unit.label)
+            format!(" ({number} {})", self.unit.label)
         };
         if !lo.below_ok(si) {
             if si < 0.0 && matches!(self.hard_low, Bound::Closed(0.0) | Bound::Open(0.0)) {
                 format!("is negative: {range}")
             } else {
-                format!("is too low ({shown}): {range}")
+                format!("is too low{shown}: {range}")
             }
         } else {
             // the side it is on, without "not negative" or "greater than zero" beside it
             let range = range
                 .replace(", not negative", "")
                 .replace(", greater than zero", "");
-            format!("is too high ({shown}): {range}")
+            format!("is too high{shown}: {range}")
         }
     }
 
