@@ -19,8 +19,8 @@ pub fn distance(a: &str, b: &str) -> usize {
     for (i, row) in d.iter_mut().enumerate() {
         row[0] = i;
     }
-    for j in 0..=m {
-        d[0][j] = j;
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
     }
     for i in 1..=n {
         for j in 1..=m {
@@ -235,7 +235,7 @@ pub fn message(code: &RonError, text: &str, pos: Option<usize>, path: &str) -> S
             let mut m = format!("{} is missing `{field}`", section_name(path, text));
             match required_example(field) {
                 Some((example, after)) => {
-                    m.push_str(&format!(": add it"));
+                    m.push_str(": add it");
                     if !after.is_empty() {
                         m.push_str(&format!(" after `{after}`"));
                     }

@@ -548,9 +548,9 @@ pub fn parse_rao_at(text: &str, heading: Option<f64>) -> Result<Parsed<Rao>, Sit
     } else {
         format!("a wave period in {x_unit} greater than 0")
     };
-    // per heading [rad] (0 without a heading column): (period [s], ratio, line), and the
-    // previous row's abscissa as written
-    let mut tables: Vec<(f64, usize, Vec<(f64, f64)>, Option<(f64, usize)>)> = Vec::new();
+    // per heading [rad] (0 without a heading column): its first line, (period [s], ratio)
+    // and the previous row's abscissa as written with its line
+    let mut tables: Vec<HeadingTable> = Vec::new();
     let mut fields: Vec<&str> = Vec::new();
     while let Some(line) = lines.next_row(&mut fields) {
         let row = Row {
@@ -610,15 +610,10 @@ pub fn parse_rao_at(text: &str, heading: Option<f64>) -> Result<Parsed<Rao>, Sit
     if tables.is_empty() {
         return Err(lines.no_rows(&header));
     }
-    let list = |tables: &[(f64, usize, Vec<(f64, f64)>, Option<(f64, usize)>)]| {
+    let list = |tables: &[HeadingTable]| {
         tables
             .iter()
-            .map(|t| {
-                format!(
-                    "{}",
-                    crate::input::check::format_number((t.0.to_degrees() * 1e6).round() / 1e6)
-                )
-            })
+            .map(|t| crate::input::check::format_number((t.0.to_degrees() * 1e6).round() / 1e6))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -681,6 +676,10 @@ pub fn parse_rao_at(text: &str, heading: Option<f64>) -> Result<Parsed<Rao>, Sit
         warnings,
     })
 }
+
+/// One heading's rows of an RAO table: the heading [rad], its first line, its points
+/// (period [s], ratio) and the previous row's abscissa as written with its line.
+type HeadingTable = (f64, usize, Vec<(f64, f64)>, Option<(f64, usize)>);
 
 /// Two headings [rad, in 0..2π) within a millionth of a degree, across north too.
 fn angle_close(a: f64, b: f64) -> bool {

@@ -85,7 +85,7 @@ fn own_pumps() -> String {
     text.replacen(name, "name: \"Shetland 7500\"", 1)
 }
 
-fn pdm<'a>(concepts: &'a Value) -> &'a Value {
+fn pdm(concepts: &Value) -> &Value {
     concepts["concepts"]
         .as_array()
         .and_then(|a| a.iter().find(|c| c["name"] == "PDM tool"))
