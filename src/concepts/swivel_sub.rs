@@ -239,6 +239,14 @@ impl ConceptModel for SwivelSub {
         let operating_speed = x.requirement.speed;
         let mut settings = s.swivel.clone();
         settings.operating_speed = Some(operating_speed);
+        // the locked sub holds at the make-up torque of the connection it sits in
+        if !s.swivel.locked_torque_rating_given {
+            settings.locked_torque_rating = study.weakest_make_up_torque(
+                x.interval.top_md_m,
+                x.interval.bottom_md_m,
+                s.make_up_torque,
+            );
+        }
         let r = evaluate(
             &settings,
             x.interval.clone(),
@@ -262,7 +270,7 @@ impl ConceptModel for SwivelSub {
             checks: r.checks.clone(),
             capacity: Capacity {
                 speed_rpm: top_drive / RPM,
-                torque_nm: s.swivel.locked_torque_rating,
+                torque_nm: r.locked_torque_rating_nm,
                 power_w: None,
             },
             // the top drive turns the string: its rating is the limit
