@@ -585,3 +585,25 @@ fn the_default_study_says_what_differs_from_the_thesis_and_why() {
     let t = input::load(Source::File(&file("thesis-base.ron")), &[]).unwrap();
     assert!(differences(&t.study, &t.file, false, &thesis).is_empty());
 }
+
+#[test]
+fn the_default_vessel_is_the_one_rao_of_simulator_and_operability() {
+    use stickslip::domain::sea::Rao;
+    let d = input::load(Source::File(&file("default.ron")), &[]).unwrap();
+    let table = default_vessel_table();
+    assert_eq!(d.study.operability.rao, Rao::Table(table.clone()));
+    // the irregular sea of the simulator reaches the rig floor through the same table
+    assert_eq!(d.study.simulation.rao, d.study.operability.rao);
+    assert_eq!(
+        d.study.operability.rao_file.as_deref(),
+        Some("vessels/mss-semisub-heave.csv")
+    );
+    // study.json shows the default vessel: operability.rao.curve at 12 s is the table's 0.4068
+    let r = default_study();
+    let curve = &r.operability.rao.curve;
+    let (_, at12) = curve
+        .iter()
+        .find(|(t, _)| (*t - 12.0).abs() < 1e-9)
+        .expect("the curve has 12 s");
+    assert!((at12 - 0.4068).abs() < 1e-4, "{at12}");
+}
