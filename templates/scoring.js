@@ -8,13 +8,33 @@
 //   anti-ideal the best and worst r_ij of each criterion, D+ and D- the Euclidean distances of
 //   the weighted r (sum_i w_i^2 (r+_i - r_ij)^2), closeness D- / (D+ + D-), 0.5 when both are 0;
 // - ranking best first, ties (relative 1e-12) keep the file order and share the better rank.
-// A URL fragment #weight=NAME:W,NAME:W moves the sliders on load (a link that shares weights;
-// names as in the table, case-insensitive, or their start).
+// A URL fragment #weight=NAME:W,NAME:W moves the sliders on load (a link that shares weights).
+// A name is matched as `stickslip score --weight` matches it: case-insensitive, exact or an
+// unambiguous start; an unknown or ambiguous name, or a weight that is not a finite number
+// >= 0, is listed as ignored, as the command would refuse it. Moving a slider writes the
+// fragment back and shows the `stickslip score --weight` command with the same weights (the
+// weights that differ from the report's).
 (function () {
   var data = JSON.parse(document.getElementById("scoring-data").textContent);
   var sliders = Array.prototype.slice.call(document.querySelectorAll("input.weight"));
   if (sliders.length === 0) { return; }
-  var names = sliders.map(function (s) { return s.getAttribute("data-criterion").toLowerCase(); });
+  var display = sliders.map(function (s) { return s.getAttribute("data-criterion"); });
+  var names = display.map(function (x) { return x.toLowerCase(); });
+  var initial = sliders.map(function (s) { return s.value; });
+  // the command and the ignored link entries, placed after the live ranking's table
+  var anchor = document.getElementById("live-recommendation");
+  var host = (anchor.closest && anchor.closest("table")) || anchor.parentNode;
+  function place(id, tag, after) {
+    var e = document.getElementById(id);
+    if (e) { return e; }
+    e = document.createElement(tag);
+    e.id = id;
+    after.parentNode.insertBefore(e, after.nextSibling);
+    return e;
+  }
+  var command = place("live-command", "pre", host);
+  var ignored = place("live-ignored", "p", command);
+  ignored.hidden = true;
   var n = data.scores.length;
   var m = data.concepts.length;
   function tied(a, b) { return Math.abs(a - b) <= 1e-12 * Math.max(Math.abs(a), Math.abs(b), 1); }
@@ -64,7 +84,39 @@
     return out;
   }
 
+  // the weights that differ from the report's, as `--weight "NAME=W"` and as the fragment
+  function share() {
+    var args = [], pairs = [];
+    sliders.forEach(function (s, i) {
+      if (s.value === initial[i]) { return; }
+      args.push("--weight \"" + display[i] + "=" + s.value + "\"");
+      pairs.push(encodeURIComponent(display[i]) + ":" + s.value);
+    });
+    command.textContent = ["stickslip score"].concat(args).join(" ");
+    var fragment = pairs.length ? "#weight=" + pairs.join(",") : "";
+    var url = window.location.href.split("#")[0] + fragment;
+    if (url === window.location.href) { return; }
+    try {
+      window.history.replaceState(null, "", url);
+    } catch (e) {
+      window.location.replace(fragment || "#");
+    }
+  }
+
+  // the index of the criterion `query` names (exact, else the one whose name starts with
+  // it), or why it names none
+  function lookup(query) {
+    var i = names.indexOf(query);
+    if (i >= 0) { return { index: i }; }
+    var starts = [];
+    names.forEach(function (x, k) { if (x.indexOf(query) === 0) { starts.push(k); } });
+    if (starts.length === 1) { return { index: starts[0] }; }
+    if (starts.length === 0) { return { why: "no such criterion" }; }
+    return { why: "ambiguous: " + starts.map(function (k) { return display[k]; }).join(", ") };
+  }
+
   function update() {
+    share();
     var raw = sliders.map(function (s) { return parseFloat(s.value); });
     var w = normalise(raw);
     raw.forEach(function (v, i) {
@@ -99,13 +151,26 @@
   var hash = decodeURIComponent(window.location.hash || "");
   var match = hash.match(/^#weight=(.*)$/);
   if (match) {
+    var skipped = [];
     match[1].split(",").forEach(function (pair) {
-      var kv = pair.split(":");
-      var query = kv[0].trim().toLowerCase();
-      var i = names.indexOf(query);
-      if (i < 0) { i = names.findIndex(function (x) { return x.indexOf(query) === 0; }); }
-      if (i >= 0) { sliders[i].value = kv[1]; sliders[i].dispatchEvent(new Event("input")); }
+      if (pair.trim() === "") { return; }
+      var colon = pair.lastIndexOf(":");
+      var query = (colon < 0 ? pair : pair.slice(0, colon)).trim();
+      var value = colon < 0 ? "" : pair.slice(colon + 1).trim();
+      var found = lookup(query.toLowerCase());
+      var w = Number(value);
+      if (found.why) {
+        skipped.push("\u201c" + query + "\u201d (" + found.why + ")");
+      } else if (value === "" || !isFinite(w) || w < 0) {
+        skipped.push("\u201c" + pair.trim() + "\u201d (the weight must be a number of 0 or more)");
+      } else {
+        sliders[found.index].value = value;
+      }
     });
+    if (skipped.length) {
+      ignored.textContent = "Ignored in the link: " + skipped.join("; ") + ".";
+      ignored.hidden = false;
+    }
   }
   update();
 })();

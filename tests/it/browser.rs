@@ -233,6 +233,12 @@ impl Browser {
         );
     }
 
+    /// The address the page shows now (its fragment included).
+    fn url(&self) -> String {
+        let v = self.call("GET", &self.session_path("/url"), None);
+        v.as_str().unwrap_or_default().to_string()
+    }
+
     fn find_all(&self, css: &str) -> Vec<String> {
         let found = self.call(
             "POST",
@@ -573,6 +579,91 @@ fn moving_a_weight_slider_ranks_like_stickslip_score() {
             &format!("{method}, link"),
         );
     }
+    drop(b);
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// The `--weight "NAME=W"` arguments of the command the page shows.
+fn weights_of_command(command: &str) -> Vec<String> {
+    command
+        .split("--weight \"")
+        .skip(1)
+        .map(|rest| rest.split('"').next().unwrap_or_default().to_string())
+        .collect()
+}
+
+#[test]
+#[ignore] // needs chromium and chromedriver: .ci/run installs them
+fn a_moved_slider_is_shared_as_a_link_and_as_the_command_that_ranks_the_same() {
+    let root = scratch("sliders-share");
+    let b = Browser::start(root.join("profile"));
+    let method = "weighted-sum";
+    let (url, criteria) = open_report(&root, method, &b);
+    let slider = |name: &str| b.find(&format!("input.weight[data-criterion=\"{name}\"]"));
+
+    // as loaded: nothing moved, no fragment, the command is the study's own ranking
+    assert_eq!(b.text("#live-command"), "stickslip score");
+    assert!(!b.url().contains('#'), "{}", b.url());
+
+    // Cost 1 -> 2.5 and Consequence of Failure 1 -> 3 (step 0.5)
+    b.send_keys(&slider("Cost"), &ARROW_RIGHT.repeat(3));
+    b.send_keys(&slider("Consequence of Failure"), &ARROW_RIGHT.repeat(4));
+    let command = b.text("#live-command");
+    assert_eq!(
+        command,
+        "stickslip score --weight \"Cost=2.5\" --weight \"Consequence of Failure=3\""
+    );
+    assert!(
+        b.url()
+            .ends_with("#weight=Cost:2.5,Consequence%20of%20Failure:3"),
+        "{}",
+        b.url()
+    );
+    // the command, run, ranks as the page does
+    let page = read_page(&b, &criteria);
+    let mut args: Vec<String> = ["score", "--json", "--samples", "0", "--method", method]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    for w in weights_of_command(&command) {
+        args.push("--weight".into());
+        args.push(w);
+    }
+    let out = stickslip(&args, &root);
+    assert_eq!(out.status.code(), Some(0), "{args:?}");
+    let score: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_page_is_score(&page, &score, "the shown command");
+
+    // the link opened afresh gives the same page
+    let shared = b.url();
+    b.navigate("about:blank");
+    b.navigate(&shared);
+    assert_eq!(read_page(&b, &criteria).scores, page.scores);
+
+    // a link with names the command would refuse: `s` starts Simplicity, Safety and
+    // Stability; `zzz` names nothing; a negative weight is not a weight. Each is listed as
+    // ignored and leaves its slider alone; `cost:3` is applied.
+    b.navigate("about:blank");
+    b.navigate(&format!("{url}#weight=s:2,zzz:1,maint:-1,cost:3"));
+    let ignored = b.text("#live-ignored");
+    assert!(ignored.starts_with("Ignored in the link: "), "{ignored}");
+    assert!(
+        ignored.contains("\u{201c}s\u{201d} (ambiguous: Simplicity, Safety, Stability)"),
+        "{ignored}"
+    );
+    assert!(
+        ignored.contains("\u{201c}zzz\u{201d} (no such criterion)"),
+        "{ignored}"
+    );
+    assert!(ignored.contains("maint:-1"), "{ignored}");
+    let page = read_page(&b, &criteria);
+    let raw: Vec<&str> = page.weights.iter().map(|(_, w)| w.as_str()).collect();
+    assert_eq!(raw[0], "3", "Cost from the link");
+    assert!(raw[1..].iter().all(|w| *w == "1"), "{raw:?}");
+    assert_eq!(
+        b.text("#live-command"),
+        "stickslip score --weight \"Cost=3\""
+    );
     drop(b);
     let _ = std::fs::remove_dir_all(&root);
 }
