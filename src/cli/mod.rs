@@ -157,6 +157,14 @@ impl StudyArgs {
 
     /// [`StudyArgs::load`], reading only the files the command uses.
     pub fn load_reading(&self, reads: Reads) -> Result<Loaded, CliError> {
+        let loaded = self.load_quietly(reads)?;
+        print_warnings(&loaded.warnings);
+        Ok(loaded)
+    }
+
+    /// [`StudyArgs::load_reading`] without printing the warnings (the caller prints them once
+    /// it knows which files it reads).
+    pub fn load_quietly(&self, reads: Reads) -> Result<Loaded, CliError> {
         let source = match &self.study {
             Some(p) => Source::File(p),
             None => Source::Default,
@@ -165,7 +173,6 @@ impl StudyArgs {
         if let Some(w) = self.windows {
             loaded.study.windows = w.into();
         }
-        print_warnings(&loaded.warnings);
         Ok(loaded)
     }
 }

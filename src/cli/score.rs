@@ -12,7 +12,7 @@ use serde::Serialize;
 use super::output::Table;
 use super::{emit, emitln, to_json, CliError, StudyArgs};
 use crate::input::scoring as scoring_input;
-use crate::input::InputError;
+use crate::input::{InputError, Reads};
 use crate::present::text;
 use crate::scoring::{self, Method, ScoreResult, ScoreSource, ScoringExtras, WeightDistribution};
 
@@ -169,7 +169,17 @@ pub fn compute(args: &ScoreArgs) -> Result<(ScoreResult, String, String), CliErr
                 .replace('"', "\\\"")
         ));
     }
-    let loaded = study_args.load()?;
+    // the criteria file always; the site, the vessel and the catalogues only when a derived
+    // criterion needs the concept models (the subjective scores need none of them)
+    let criteria_only = Reads {
+        criteria: true,
+        ..Reads::WELL
+    };
+    let mut loaded = study_args.load_quietly(criteria_only)?;
+    if scoring::needs_models(&loaded.study.scoring, args.derived) {
+        loaded = study_args.load_quietly(Reads::ALL)?;
+    }
+    super::print_warnings(&loaded.warnings);
     let study = &loaded.study;
     let mut settings = study.scoring.clone();
     let names = settings.criteria.criterion_names();

@@ -160,9 +160,15 @@ fn the_study_s_own_catalogues_reach_every_command() {
         err.contains("concepts.pdm_tool.pump_catalog") && err.contains("pumps.ron"),
         "{err}"
     );
-    // and no error for one that does not size (`mechanics` reads only what it needs)
+    // and no error for one that does not size (`mechanics` reads only what it needs), nor
+    // for the subjective scoring; scoring the derived criteria sizes the PDM tool
     let (code, _, err) = stickslip_in(&["mechanics", "s.ron"], &d);
     assert_eq!(code, 0, "{err}");
+    let (code, _, err) = stickslip_in(&["score", "s.ron", "--samples", "0"], &d);
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = stickslip_in(&["score", "s.ron", "--samples", "0", "--derived"], &d);
+    assert_eq!(code, 1);
+    assert!(err.contains("pumps.ron"), "{err}");
     std::fs::remove_dir_all(&d).unwrap();
 }
 
