@@ -1,7 +1,8 @@
 //! Speed targets of the operability analysis: the default 720-cell Kvitebjørn site for all
 //! three concepts ≤ 20 ms (the spot check off: it is the simulator's cost, benchmarked
-//! there), and a 30-year hourly hindcast (about 263,000 hours) ≤ 1 s for the whole run,
-//! reading and checking the file included.
+//! there), a 30-year hourly hindcast (about 263,000 hours) ≤ 1 s for the whole run,
+//! reading and checking the file included, and the persistence scan of such a record alone
+//! (one pass, linear in its length) ≤ 5 ms.
 
 use std::fmt::Write as _;
 
@@ -90,4 +91,14 @@ fn hindcast_30_years_read_and_analysed(bencher: divan::Bencher) {
         stickslip::results::operability::analyse(&study, &mech, &concepts).unwrap()
     });
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The weather-window scan alone: 263,000 hourly steps (30 years), operable for hours 0–9 of
+/// each day, a 6 h window (the record of `persistence.rs`'s hand-checked test).
+#[divan::bench]
+fn persistence_30_years_hourly(bencher: divan::Bencher) {
+    use stickslip::metocean::persistence::{mean_wait, Record};
+    let flags: Vec<bool> = (0..263_000usize).map(|k| k % 24 < 10).collect();
+    let record = Record::contiguous(3600.0, flags);
+    bencher.bench(|| mean_wait(divan::black_box(&record), 6).unwrap());
 }

@@ -310,7 +310,7 @@ mod tests {
     }
 
     #[test]
-    fn thirty_years_hourly_is_linear_and_fast() {
+    fn thirty_years_hourly_by_hand() {
         // 263,000 hourly steps in a repeating 24-hour pattern: operable for hours 0–9 of each
         // day. With W = 6, windows start at hours 0–4 of each day. Waits within a day:
         // hours 0–4 → 0; hours 5–23 → 24 − h (to the next day's hour 0): Σ_{h=5}^{23} (24 − h)
@@ -319,9 +319,7 @@ mod tests {
         let n = 263_000usize;
         let flags: Vec<bool> = (0..n).map(|k| k % 24 < 10).collect();
         let r = Record::contiguous(3600.0, flags);
-        let start = std::time::Instant::now();
         let p = mean_wait(&r, 6).unwrap();
-        let elapsed = start.elapsed();
         // 263,000 = 10,958 days + 8 h: the last 8 hours (0–7 of an unfinished day) contain
         // windows at 0–2 only (a run from 3 would need hours 3–8), so hours 3–7 have none
         let days = (n / 24) as f64;
@@ -331,7 +329,7 @@ mod tests {
             (p.mean_wait_h.unwrap() - expected).abs() < 1e-9,
             "{p:?} vs {expected}"
         );
-        // generous for an unoptimised test build; the scan itself is a few ms
-        assert!(elapsed.as_millis() < 500, "{elapsed:?}");
+        // how long the scan takes is measured in `benches/operability.rs`
+        // (`persistence_30_years_hourly`), not here
     }
 }
