@@ -75,14 +75,32 @@ fn read_flag<T>(
 }
 
 /// A progress indicator for the whole run on stderr: only when stderr is a terminal (never
-/// on a pipe or in a file), and only once the run has taken more than a second, so that a
-/// quick run does not flicker. A bar over the steps (site files, mechanics, concepts, the
-/// site analysis) with a spinner that keeps turning through the long last step.
+/// on a pipe or in a file), and only once the run has taken longer than [`progress_delay`]
+/// (a second), so that a quick run does not flicker. A bar over the steps (site files,
+/// mechanics, concepts, the site analysis) with a spinner that keeps turning through the
+/// long last step.
 struct Progress {
     bar: Option<indicatif::ProgressBar>,
     /// tells the thread that shows the bar after a second that the run is over
     done: Option<std::sync::mpsc::Sender<()>>,
     shower: Option<std::thread::JoinHandle<()>>,
+}
+
+/// The environment variable that sets how long a run goes before its progress indicator
+/// shows, in milliseconds (0: at once); the tests set it, so that what they check does not
+/// depend on how fast the machine is.
+pub const PROGRESS_DELAY_VAR: &str = "STICKSLIP_PROGRESS_DELAY_MS";
+
+/// How long a run goes before its progress indicator shows: [`PROGRESS_DELAY_VAR`] when it
+/// is a whole number of milliseconds, one second otherwise.
+fn progress_delay() -> std::time::Duration {
+    std::env::var(PROGRESS_DELAY_VAR)
+        .ok()
+        .and_then(|v| v.trim().parse::<u64>().ok())
+        .map_or(
+            std::time::Duration::from_secs(1),
+            std::time::Duration::from_millis,
+        )
 }
 
 impl Progress {
@@ -105,12 +123,21 @@ impl Progress {
         ) {
             bar.set_style(style.progress_chars("=> "));
         }
+        let delay = progress_delay();
+        if delay.is_zero() {
+            // shown from the start, each step drawn as it begins
+            bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            bar.enable_steady_tick(std::time::Duration::from_millis(120));
+            return Progress {
+                bar: Some(bar),
+                done: None,
+                shower: None,
+            };
+        }
         let (tx, rx) = std::sync::mpsc::channel::<()>();
         let shown = bar.clone();
         let shower = std::thread::spawn(move || {
-            if let Err(std::sync::mpsc::RecvTimeoutError::Timeout) =
-                rx.recv_timeout(std::time::Duration::from_secs(1))
-            {
+            if let Err(std::sync::mpsc::RecvTimeoutError::Timeout) = rx.recv_timeout(delay) {
                 shown.set_draw_target(indicatif::ProgressDrawTarget::stderr());
                 shown.enable_steady_tick(std::time::Duration::from_millis(120));
             }
