@@ -16,7 +16,8 @@
 //!   the time domain), [`scoring`] (the trade study);
 //! * [`results`]: the one orchestrator, a study → one typed [`results::StudyResult`];
 //! * [`present`]: units, sentences and CSV layouts for people;
-//! * [`report`] (HTML, PDF, JSON, CSV) and [`cli`] render a finished result.
+//! * [`report`] (HTML, PDF, JSON, CSV) and [`cli`] render a finished result;
+//! * [`fuzzing`]: the fuzz targets' bodies, run by cargo-fuzz and by the stable test suite.
 //!
 //! The book (`docs/`, `mdbook build docs`) describes every layer, the study file and the
 //! verification against the thesis.
@@ -68,6 +69,7 @@
 pub mod cli;
 pub mod concepts;
 pub mod domain;
+pub mod fuzzing;
 pub mod hydraulics;
 pub mod input;
 pub mod mechanics;
