@@ -1,24 +1,17 @@
 //! The decision the study leads to: speed band, cost–benefit against today's practice, the
 //! swivel-sub string's reliability, the assumptions and review questions, checked against
-//! hand calculations written out here.
+//! hand calculations written out here, on the thesis base case read from its file.
 
-use std::sync::OnceLock;
-
-use stickslip::input::{load, Source};
 use stickslip::results::assessment::{
     series_reliability, Answer, AssumptionSource, BenefitBasis, ReviewQuestion, Verdict,
 };
-use stickslip::results::{self, StudyResult};
+use stickslip::results::StudyResult;
 
-use crate::util::{scratch, stickslip_in};
+use crate::util::{fails, json, scratch_with, thesis_result, THESIS_BASE};
 
-/// The embedded thesis base case, run once for this file.
+/// The thesis base case's whole result, shared by the test binary.
 fn base() -> &'static StudyResult {
-    static R: OnceLock<StudyResult> = OnceLock::new();
-    R.get_or_init(|| {
-        let loaded = load(Source::Default, &[]).expect("the embedded study loads");
-        results::run(&loaded, &mut |_| {}).expect("the embedded study runs")
-    })
+    thesis_result()
 }
 
 const RIG_RATE_PER_H: f64 = 500_000.0 / 24.0;
@@ -58,23 +51,15 @@ fn pdm_tool_cost_includes_installation() {
 fn a_study_that_is_not_the_thesis_uses_triple_stands() {
     // the thesis's own study keeps chapter 8's 30 ft; any other study defaults to a triple
     // of about 93 ft (28.35 m): 18,000 ft of trip is 194 connections, not 600
-    let d = scratch("assess-stand");
-    let text = stickslip::input::DEFAULT_STUDY.replacen("stand_length: \"30 ft\",", "", 1);
-    assert_ne!(
-        text,
-        stickslip::input::DEFAULT_STUDY,
-        "test setup: stand length line"
-    );
-    std::fs::write(d.join("s.ron"), text).unwrap();
-    let (code, out, err) = stickslip_in(&["concepts", "s.ron", "--json"], &d);
-    assert_eq!(code, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let text = THESIS_BASE.replacen("stand_length: \"30 ft\",", "", 1);
+    assert_ne!(text, THESIS_BASE, "test setup: stand length line");
+    let d = scratch_with("assess-stand", &[("s.ron", &text)]);
+    let v = json(&["concepts", "s.ron"], &d);
     let stand = v["stand_length_m"].as_f64().unwrap();
     assert!((stand - 93.0 * 0.3048).abs() < 1e-9, "{stand}");
     assert_eq!((18_000.0_f64 / 93.0).ceil(), 194.0);
     // the swivel sub then needs one sub per triple over the same 14,719 ft: 158.3 → 159
     assert_eq!(v["swivel_sub"]["subs"].as_u64(), Some(159));
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -83,9 +68,11 @@ fn swivel_string_reliability_is_the_series_product() {
     let s = &r.assessment.swivel_string;
     assert_eq!(s.subs, 491);
     assert_eq!(s.failure_probability_per_sub, 1e-3);
-    // ln R = 491 · ln(0.999) = 491 × (−0.00100050) = −0.491246 → R = 0.61190
+    // R = 0.999^491: ln R = 491 · ln 0.999 = 491 × (−0.001000500) = −0.491246,
+    // R = e^(−0.491246) = 0.611864
+    assert!((0.999f64.powi(491) - 0.611_864).abs() < 5e-7);
     assert!(
-        (s.string_reliability - 0.61190).abs() < 5e-5,
+        (s.string_reliability - 0.999f64.powi(491)).abs() < 1e-12,
         "{}",
         s.string_reliability
     );
@@ -137,18 +124,29 @@ fn speed_band_starts_at_the_interval_requirement_and_skips_resonance() {
     // RKB and the top drive is rated 250 rpm too: 230 rpm
     assert_eq!(irn.deliverable_rpm, 230.0);
     assert_eq!(irn.reaches_band, irn.deliverable_rpm >= rec.low_rpm);
-    // each resonance band is a mode's speed ± the margin (chapter 6: ±10 %), so the
-    // band holding the interval's 209 rpm ends at its mode's rpm × 1.1
+    // each resonance band is a mode's speed ± the margin (chapter 6: ±10 %): the interval's
+    // 209 rpm lies in the band of the third mode (211.5 rpm, Table 9's 208.6 rpm with the
+    // thesis's steel), 190.3–232.6 rpm, so the recommended band starts at 1.1 × 211.5 rpm
     let m = r.vibration.resonance_margin;
-    let holding = r
+    assert_eq!(m, 0.1);
+    let holding: Vec<(usize, f64)> = r
         .vibration
         .modes
         .iter()
-        .map(|k| (k.rpm * (1.0 - m), k.rpm * (1.0 + m)))
-        .find(|(lo, hi)| *lo <= interval && interval <= *hi);
-    if let Some((_, hi)) = holding {
-        assert!((rec.low_rpm - hi).abs() < 1e-9, "{} vs {hi}", rec.low_rpm);
-    }
+        .enumerate()
+        .filter(|(_, k)| k.rpm * (1.0 - m) <= interval && interval <= k.rpm * (1.0 + m))
+        .map(|(n, k)| (n + 1, k.rpm))
+        .collect();
+    assert_eq!(holding.len(), 1, "{holding:?}");
+    let (mode, mode_rpm) = holding[0];
+    assert_eq!(mode, 3);
+    assert!((mode_rpm - 211.5).abs() < 0.1, "{mode_rpm}");
+    assert!(
+        (rec.low_rpm - 1.1 * mode_rpm).abs() < 1e-9,
+        "{} vs {}",
+        rec.low_rpm,
+        1.1 * mode_rpm
+    );
     // the swivel sub keeps the top drive on the string, rated 250 rpm: it reaches any band
     let swivel = b.concepts.iter().find(|c| c.name == "Swivel sub").unwrap();
     assert!(swivel.reaches_band);
@@ -190,16 +188,17 @@ fn cost_benefit_by_hand_and_the_decision() {
     }
     // the IRN's 230 rpm falls short of the band's lower end (the top of the resonance band
     // around the interval's requirement): the verdict carries that design change
+    // (232.6 rpm, the speed-band test's 1.1 × 211.5 rpm)
     let band = a.speed_band.recommended.unwrap();
-    match &a.decision.speed_shortfall {
-        Some(s) => {
-            assert_eq!(s.concept, "Rotating IRN");
-            assert_eq!(s.deliverable_rpm, 230.0);
-            assert_eq!(s.needed_rpm, band.low_rpm);
-            assert!(s.deliverable_rpm < s.needed_rpm);
-        }
-        None => assert!(band.low_rpm <= 230.0),
-    }
+    assert!(band.low_rpm > 230.0, "{band:?}");
+    let s = a
+        .decision
+        .speed_shortfall
+        .as_ref()
+        .expect("the IRN's 230 rpm is short of the band");
+    assert_eq!(s.concept, "Rotating IRN");
+    assert_eq!(s.deliverable_rpm, 230.0);
+    assert_eq!(s.needed_rpm, band.low_rpm);
     for name in ["PDM tool", "Swivel sub"] {
         assert!(
             a.decision.fixes.iter().any(|f| f.concept == name),
@@ -267,7 +266,7 @@ fn review_of_the_irn_make_up_on_a_turning_string() {
 
 #[test]
 fn bad_new_fields_are_named() {
-    let d = scratch("assess-bad");
+    let d = crate::util::scratch("assess-bad");
     for (set, needles) in [
         (
             "concepts.connection.lost_time_per_event=\"-1 h\"",
@@ -282,14 +281,9 @@ fn bad_new_fields_are_named() {
             &["concepts.rotating_irn.conventional_spin_speed", "60 m"][..],
         ),
     ] {
-        let (code, out, err) = stickslip_in(&["concepts", "--set", set], &d);
-        assert_eq!(code, 1, "{set}: {out}{err}");
-        for n in needles {
-            assert!(err.contains(n), "{set}: no {n:?} in {err}");
-        }
+        fails(&["concepts", "--set", set], &d, needles);
     }
     assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0, "nothing written");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -307,9 +301,10 @@ fn harm_is_judged_on_slips_energy_speed_and_pressure() {
     assert_eq!(none.axial_slips, n.axial_slips);
     assert!(none.axial_slips > 0);
     assert!(none.max_slip_energy_j > 0.0);
-    // continuous rotation at eq. 5.30's 141 rpm, above the ~100 rpm where the simulator
-    // stops slipping (the RPM sweep): no slip, so no energy released, which is what the
-    // verdict rests on even where the peak BHA speed stays near the heave's
+    // continuous rotation at eq. 5.30's 141 rpm, above the speed from which the simulator's
+    // RPM sweep no longer slips (100 rpm): no slip, so no energy released, which is what the
+    // verdict rests on even where the peak BHA speed stays near the heave's. Both numbers are
+    // the simulator's; they are asserted, not assumed, so that a change in it shows here.
     let irn = h
         .concepts
         .iter()
@@ -319,11 +314,17 @@ fn harm_is_judged_on_slips_energy_speed_and_pressure() {
     let k = case(&|p| matches!(p, RotationPattern::Continuous));
     assert_eq!(m.axial_slips, k.axial_slips);
     assert_eq!(m.max_bha_axial_velocity_m_s, k.max_bha_axial_velocity_m_s);
-    if k.axial_slips == 0 {
-        assert_eq!(irn.slips, Change::Lower);
-        assert_eq!(irn.slip_energy, Change::Lower);
-        assert_ne!(irn.verdict, HarmVerdict::DoesNotReduce);
-    }
+    let slip_free = r
+        .assessment
+        .speed_band
+        .simulated_slip_free_rpm
+        .expect("the RPM sweep ran");
+    assert!(slip_free <= 141.0, "{slip_free}");
+    assert_eq!(k.axial_slips, 0, "{k:?}");
+    assert_eq!(m.max_slip_energy_j, 0.0);
+    assert_eq!(irn.slips, Change::Lower);
+    assert_eq!(irn.slip_energy, Change::Lower);
+    assert_ne!(irn.verdict, HarmVerdict::DoesNotReduce);
     // a measure within 5 % of no rotation's is "the same"
     let within = (m.max_bha_axial_velocity_m_s - none.max_bha_axial_velocity_m_s).abs()
         <= 0.05 * none.max_bha_axial_velocity_m_s;

@@ -11,8 +11,8 @@ use std::path::Path;
 
 use crate::util::{scratch, stickslip_in};
 
+use crate::util::THESIS_BASE as DEFAULT_STUDY;
 use stickslip::input::site::{parse_hindcast, parse_rao, parse_scatter};
-use stickslip::input::DEFAULT_STUDY;
 
 /// What kind of mistake.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -1202,6 +1202,112 @@ const CASES: &[Case] = &[
         Cli(|| site_study("rao", "").into_iter().take(1).collect(), &["operability", "s.ron"]),
         &["`operability.rao` = \"f.csv\"", "cannot read f.csv"],
     ),
+    // the same readers behind `operability`'s flags, and its settings
+    case(
+        I::Scatter,
+        ZeroOrNegative,
+        "flag-scatter-negative-hs",
+        Cli(
+            || vec![("s.csv", "hs_m,tp_s,probability\n1.25,8.5,0.5\n-1,9.5,0.5\n".into())],
+            &["operability", "--scatter", "s.csv"],
+        ),
+        &["--scatter s.csv: s.csv:3: column 1 (`hs_m`) = \"-1\"", "greater than 0"],
+    ),
+    case(
+        I::Scatter,
+        Malformed,
+        "flag-scatter-probability-word",
+        Cli(
+            || vec![("s.csv", "hs_m,tp_s,probability\n1.25,8.5,abc\n".into())],
+            &["operability", "--scatter", "s.csv"],
+        ),
+        &["s.csv:2: column 3 (`probability`) = \"abc\""],
+    ),
+    case(
+        I::Scatter,
+        Malformed,
+        "flag-scatter-missing-column",
+        Cli(
+            || vec![("s.csv", "hs_m,probability\n1.25,0.5\n".into())],
+            &["operability", "--scatter", "s.csv"],
+        ),
+        &["s.csv:1: no `tp_s` column"],
+    ),
+    case(
+        I::Scatter,
+        Unreadable,
+        "flag-scatter-missing-file",
+        Cli(none, &["operability", "--scatter", "nowhere.csv"]),
+        &["--scatter nowhere.csv", "cannot read nowhere.csv", "operability.scatter"],
+    ),
+    case(
+        I::Rao,
+        Impossible,
+        "flag-rao-order",
+        Cli(
+            || vec![("r.csv", "period_s,heave_rao\n10,0.5\n8,0.4\n".into())],
+            &["operability", "--rao", "r.csv"],
+        ),
+        &["--rao r.csv: r.csv:3: column 1 (`period_s`) = \"8\"", "increase strictly"],
+    ),
+    case(
+        I::Hindcast,
+        Impossible,
+        "flag-hindcast-backwards",
+        Cli(
+            || vec![("h.csv", "time,hs_m,tp_s\n2001-01-01T01:00:00Z,1,8\n2001-01-01T00:00:00Z,1,8\n".into())],
+            &["operability", "--hindcast", "h.csv"],
+        ),
+        &["--hindcast h.csv: h.csv:3: column 1 (`time`)", "times must increase"],
+    ),
+    case(
+        I::Hindcast,
+        Impossible,
+        "flag-hindcast-repeat",
+        Cli(
+            || vec![("h.csv", "time,hs_m,tp_s\n2001-01-01T00:00:00Z,1,8\n2001-01-01T00:00:00Z,1,8\n".into())],
+            &["operability", "--hindcast", "h.csv"],
+        ),
+        &["--hindcast h.csv: h.csv:3: column 1 (`time`)", "without repeats"],
+    ),
+    case(
+        I::Flag,
+        Impossible,
+        "operability-both-sites",
+        Cli(
+            || vec![("s.csv", "hs_m,tp_s,probability\n1,8,1\n".into())],
+            &["operability", "--scatter", "s.csv", "--hindcast", "s.csv"],
+        ),
+        &["--scatter or --hindcast, not both"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "operability-zero-time-in-slips",
+        Cli(none, &["operability", "--set", "operability.time_in_slips=\"0 s\""]),
+        &["--set operability.time_in_slips", "\"0 s\"", "greater than zero"],
+    ),
+    case(
+        I::Set,
+        WrongUnit,
+        "operability-window-unit",
+        Cli(none, &["operability", "--set", "operability.window=\"6 kg\""]),
+        &["operability.window", "6 kg"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "operability-negative-damping",
+        Cli(none, &["operability", "--set", "operability.damping_ratio=-0.1"]),
+        &["operability.damping_ratio", "-0.1"],
+    ),
+    case(
+        I::Set,
+        UnknownField,
+        "operability-unknown-field",
+        Cli(none, &["operability", "--set", "operability.bogus=1"]),
+        &["bogus"],
+    ),
     // ------------------------------------------------------------------ flags
     case(
         I::Flag,
@@ -1442,7 +1548,6 @@ fn check_cli(c: &Case, files: Vec<(&'static str, String)>, args: &[&str]) {
     for n in c.needles {
         assert!(err.contains(n), "{what}: `{n}` not in:\n{err}");
     }
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 fn check_study(c: &Case, from: &str, to: &str) {
@@ -1471,7 +1576,6 @@ fn check_study(c: &Case, from: &str, to: &str) {
         "{}: one {kind}, got: {err}",
         c.name
     );
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 fn check_site(c: &Case, reader: Reader, text: &str, at: (usize, usize, &str, &str)) {
@@ -1675,7 +1779,6 @@ fn three_mistakes_are_three_messages_each_with_its_line_and_caret() {
         );
     }
     assert!(!d.join("p.csv").exists());
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -1708,7 +1811,6 @@ fn the_concepts_json_counts_the_trip_and_the_tool_apart() {
         }
     }
     assert_eq!(found, 3, "one connection block per concept: {out}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -1730,7 +1832,6 @@ fn a_criteria_file_error_names_the_flag_the_user_gave() {
         "the user wrote --criteria, not --set: {err}"
     );
     assert!(!err.contains(", got "), "{err}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -1739,7 +1840,6 @@ fn a_mode_shape_beyond_the_envelope_is_an_error() {
     let (code, _, err) = stickslip_in(&["vibration", "--shape", "1e9"], &d);
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("--shape"), "{err}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -1776,7 +1876,6 @@ fn plausible_range_warnings_outside_the_study_file() {
             err.contains("warning") && err.contains(field),
             "{args:?}: no warning: {err}"
         );
-        std::fs::remove_dir_all(&d).unwrap();
     }
 }
 
@@ -1796,5 +1895,4 @@ fn nothing_is_written_when_the_study_is_bad() {
     let (code, _, _) = stickslip_in(&["profile", "s.ron", "--csv", "keep.csv"], &d);
     assert_eq!(code, 1);
     assert_eq!(std::fs::read(d.join("keep.csv")).unwrap(), b"previous");
-    std::fs::remove_dir_all(&d).unwrap();
 }

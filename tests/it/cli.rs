@@ -1,6 +1,14 @@
-//! The binary end to end: every mechanics subcommand, its JSON contract, CSV files, init.
+//! The binary end to end on the thesis base case (read from its file): every mechanics
+//! subcommand, its JSON contract, CSV files, init.
 
-use crate::util::{scratch as tmp, stickslip_in as stickslip};
+use std::path::Path;
+
+use crate::util::{on_thesis, scratch as tmp, stickslip_in};
+
+/// `stickslip ARGS THESIS-BASE` in `dir`.
+fn stickslip(args: &[&str], dir: &Path) -> (i32, String, String) {
+    stickslip_in(&on_thesis(args), dir)
+}
 
 #[test]
 fn mechanics_json_has_the_contract_keys() {
@@ -36,7 +44,6 @@ fn mechanics_json_has_the_contract_keys() {
     assert_eq!(v["window_regime"], "t2_unbounded");
     // Table 2 surface tension 904.1 kN (±0.5 %)
     assert!((v["surface_tension_hoist_n"].as_f64().unwrap() / 904_100.0 - 1.0).abs() < 0.005);
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -53,7 +60,6 @@ fn human_output_shows_both_unit_systems_and_the_thesis_comparison() {
         .find(|l| l.starts_with("Surface tension, hoisting"))
         .unwrap();
     assert!(first_force_line.find("kN").unwrap() < first_force_line.find("klbf").unwrap());
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -75,7 +81,6 @@ fn set_overrides_change_the_study() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!((v["surface_torque_nm"].as_f64().unwrap() / 12_674.0 - 1.0).abs() < 0.002);
     assert_eq!(v["heave_height_m"].as_f64().unwrap(), 4.0);
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -117,7 +122,6 @@ fn sweeps_write_csv_and_json() {
             .count(),
         1 + 4 * 9
     );
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -131,25 +135,23 @@ fn profile_csv_has_every_step() {
     assert_eq!(csv.lines().count(), 1 + 5491);
     let last = csv.lines().last().unwrap();
     assert!(last.starts_with("5486.4"), "{last}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn init_writes_an_editable_copy_that_runs() {
     let d = tmp("init");
-    let (code, _, err) = stickslip(&["init", "mywell"], &d);
+    let (code, _, err) = stickslip_in(&["init", "mywell"], &d);
     assert_eq!(code, 0, "{err}");
     let study = d.join("mywell/thesis-base.ron");
     assert!(study.exists());
-    let (code, _, err) = stickslip(&["mechanics", study.to_str().unwrap()], &d);
+    let (code, _, err) = stickslip_in(&["mechanics", study.to_str().unwrap()], &d);
     assert_eq!(code, 0, "{err}");
     // a second init refuses to overwrite
-    let (code, _, err) = stickslip(&["init", "mywell"], &d);
+    let (code, _, err) = stickslip_in(&["init", "mywell"], &d);
     assert_eq!(code, 1);
     assert!(err.contains("--force"));
-    let (code, _, _) = stickslip(&["init", "mywell", "--force"], &d);
+    let (code, _, _) = stickslip_in(&["init", "mywell", "--force"], &d);
     assert_eq!(code, 0);
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]

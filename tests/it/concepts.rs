@@ -2,7 +2,7 @@
 //! the 12-P-160 table, breakout, swivel-sub count, connection cost, the design-space search,
 //! property tests, the CLI's JSON contracts and every bad-input path.
 
-use crate::util::stickslip as run;
+use crate::util::{on_thesis, scratch, scratch_with, stickslip, thesis_study, THESIS_BASE};
 
 use proptest::prelude::*;
 use stickslip::concepts::pdm_tool::{
@@ -13,6 +13,16 @@ use stickslip::concepts::{self, connection, CheckKind};
 use stickslip::domain::catalog::{displacement_per_stroke, Catalogs};
 use stickslip::input::catalog::{parse_motors, MOTORS_RON};
 use stickslip::input::{self, Source};
+
+/// The binary on `args` in the crate's root.
+fn run(args: &[&str]) -> (i32, String, String) {
+    stickslip(args)
+}
+
+/// The binary on `args` with the thesis base case's file as the study.
+fn run_thesis(args: &[&str]) -> (i32, String, String) {
+    stickslip(&on_thesis(args))
+}
 use stickslip::units::{M3_PER_GAL, M_PER_FT, M_PER_IN, PA_PER_PSI};
 
 const GPM: f64 = M3_PER_GAL / 60.0;
@@ -265,7 +275,7 @@ fn chapter_8_connection_cost_example() {
 
 #[test]
 fn base_case_concepts_swivel_count_and_costs() {
-    let study = input::load_study(Source::Default, &[]).unwrap();
+    let study = thesis_study(&[]);
     let mech = stickslip::mechanics::analyse(&study).unwrap();
     let r = concepts::evaluate(&study, &mech).unwrap();
     // Interval: kick-off 1,000 m to TD 5,486.4 m (x_crit 1.84 m < 2A = 3 m at TD).
@@ -472,8 +482,19 @@ fn erd_study_mechanics_beside_the_thesis_47000_nm() {
         "{}",
         mech.surface_torque_rotating_nm
     );
+    // both against the soft-string model written out in `soft_string.rs` (same string, 70°
+    // sail, 10,050 m): 47,215 N·m off bottom and 56,855 N·m hoisting, to the program's grid (2e-4)
+    let well = crate::soft_string::thesis_string(70.0, 10_050.0);
+    let (statik, hoisting) = (well.surface(false), well.surface(true));
+    assert!((statik.torque - 47_215.0).abs() < 2.0, "{statik:?}");
+    assert!((hoisting.torque - 56_855.0).abs() < 2.0, "{hoisting:?}");
     assert!(
-        mech.surface_torque_nm > 55_000.0 && mech.surface_torque_nm < 59_000.0,
+        close(mech.surface_torque_rotating_nm, statik.torque, 2e-4),
+        "{}",
+        mech.surface_torque_rotating_nm
+    );
+    assert!(
+        close(mech.surface_torque_nm, hoisting.torque, 2e-4),
         "{}",
         mech.surface_torque_nm
     );
@@ -561,7 +582,7 @@ proptest! {
 
 #[test]
 fn concepts_json_contract() {
-    let (code, out, err) = run(&["concepts", "--json"]);
+    let (code, out, err) = run_thesis(&["concepts", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let list = v["concepts"].as_array().unwrap();
@@ -634,7 +655,7 @@ fn pump_size_json_contract_fixed_stack_and_search() {
     assert!((v["output_torque_nm"].as_f64().unwrap() - 2.0 * 5400.0 * 3.0).abs() < 1e-6);
     assert!((v["total_flow_m3_s"].as_f64().unwrap() - 500.0 * GPM).abs() < 1e-12);
     // the base case: a search, infeasible, power
-    let (code, out, _) = run(&["pump-size", "--json"]);
+    let (code, out, _) = run_thesis(&["pump-size", "--json"]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["feasible"], false);
@@ -644,13 +665,13 @@ fn pump_size_json_contract_fixed_stack_and_search() {
 
 #[test]
 fn human_output_and_catalog_listing() {
-    let (code, out, _) = run(&["concepts"]);
+    let (code, out, _) = run_thesis(&["concepts"]);
     assert_eq!(code, 0);
     assert!(
         out.contains("Swivel sub") && out.contains("491 subs") && out.contains("power"),
         "{out}"
     );
-    let (code, out, _) = run(&["pump-size"]);
+    let (code, out, _) = run_thesis(&["pump-size"]);
     assert_eq!(code, 0);
     assert!(
         out.contains("Nothing is feasible") && out.contains("power check"),
@@ -670,8 +691,8 @@ fn human_output_and_catalog_listing() {
 
 #[test]
 fn init_writes_catalogues_and_a_user_motor_can_be_added() {
-    let dir = std::env::temp_dir().join(format!("stickslip-concepts-init-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let root = scratch("concepts-init");
+    let dir = root.join("init");
     let (code, _, err) = run(&["init", dir.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let motors = dir.join("catalog/motors.ron");
@@ -714,7 +735,6 @@ fn init_writes_catalogues_and_a_user_motor_can_be_added() {
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!((v["output_torque_nm"].as_f64().unwrap() - 21_600.0).abs() < 1e-6);
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 // ------------------------------------------------------------------ bad input
@@ -742,10 +762,8 @@ fn motor_with_zero_rev_per_gal_is_rejected() {
             && e.contains("greater than zero"),
         "{e}"
     );
-    let dir = std::env::temp_dir().join(format!("stickslip-bad-motor-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_with("bad-motor", &[("motors.ron", &bad)]);
     let p = dir.join("motors.ron");
-    std::fs::write(&p, bad).unwrap();
     fails_with(
         &["catalog", "motors", "--motor-catalog", p.to_str().unwrap()],
         &["speed_to_flow", "0 rev/gal"],
@@ -754,7 +772,6 @@ fn motor_with_zero_rev_per_gal_is_rejected() {
         &["concepts", "--motor-catalog", p.to_str().unwrap()],
         &["speed_to_flow"],
     );
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -894,7 +911,7 @@ fn speed_envelope_over_the_slip_interval() {
     // Section 5.3.2 / Table 5: the minimum RPM falls as the string gets longer, so the
     // shallowest connections of the interval need the most speed. The envelope samples the bit
     // depths from the end of the build (2,200 m) to TD; its maximum is at the shallow end.
-    let study = input::load_study(Source::Default, &[]).unwrap();
+    let study = thesis_study(&[]);
     let mech = stickslip::mechanics::analyse(&study).unwrap();
     let r = concepts::evaluate(&study, &mech).unwrap();
     let e = &r.speed_envelope;
@@ -921,11 +938,7 @@ fn speed_envelope_over_the_slip_interval() {
         .iter()
         .any(|f| matches!(f, concepts::ConceptFinding::SizedForTotalDepthOnly { .. })));
     // with the interval basis every concept is sized for the envelope
-    let study_i = input::load_study(
-        Source::Default,
-        &["concepts.requirement_basis=interval".into()],
-    )
-    .unwrap();
+    let study_i = thesis_study(&["concepts.requirement_basis=interval"]);
     let ri = concepts::evaluate(&study_i, &mech).unwrap();
     assert!(close(ri.requirements.required_rpm, at_eob, 1e-12));
     assert!(close(ri.rotating_irn.operating_rpm, at_eob, 1e-12));
@@ -939,7 +952,7 @@ fn speed_envelope_over_the_slip_interval() {
     assert!(close(ri.requirements.power_w / 1e3, by_hand, 1e-12));
     assert!(close(e.max_power_w.unwrap() / 1e3, by_hand, 1e-12));
     assert!(ri.requirements.power_w / 1e3 < mech.surface_torque_nm * at_eob * RPM / 1e3);
-    let (code, out, err) = run(&[
+    let (code, out, err) = run_thesis(&[
         "pump-size",
         "--set",
         "concepts.requirement_basis=interval",
@@ -954,13 +967,14 @@ fn speed_envelope_over_the_slip_interval() {
 fn survey_wells_work_a_slant_well_has_contact_from_the_surface() {
     // A straight 60° slant from the surface (survey) touches the wall everywhere: the slip
     // interval starts at 0 m; 2,000 m of 9.144 m stands is 219 subs (2000/9.144 = 218.7).
-    let dir = std::env::temp_dir().join(format!("stickslip-concepts-slant-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("slant.csv"), "md,inc,azi\n0,60,45\n2000,60,45\n").unwrap();
+    let dir = scratch_with(
+        "concepts-slant",
+        &[("slant.csv", "md,inc,azi\n0,60,45\n2000,60,45\n")],
+    );
     let study = input::load_text(
-        input::DEFAULT_STUDY,
+        THESIS_BASE,
         "slant",
-        Some(dir.clone()),
+        Some(dir.to_path_buf()),
         &["well=Survey(file: \"slant.csv\")".to_string()],
     )
     .unwrap()
@@ -980,19 +994,18 @@ fn survey_wells_work_a_slant_well_has_contact_from_the_surface() {
     );
     assert_eq!(r.swivel_sub.subs, 219);
     assert!(!r.speed_envelope.samples.is_empty());
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn metric_units_print_bar_and_litres_per_minute() {
     // the Norwegian shelf's units: flow in l/min (1 m³/s = 60,000 l/min), pressure in bar
     // (1 bar = 1e5 Pa), beside the SI numbers of --json
-    let (code, json, err) = crate::util::stickslip(&["pump-size", "--json"]);
+    let (code, json, err) = run_thesis(&["pump-size", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     let flow = v["total_flow_m3_s"].as_f64().unwrap() * 60_000.0;
     let standpipe = v["standpipe_pressure_pa"].as_f64().unwrap() / 1e5;
-    let (code, text, err) = crate::util::stickslip(&["pump-size", "--units", "metric"]);
+    let (code, text, err) = run_thesis(&["pump-size", "--units", "metric"]);
     assert_eq!(code, 0, "{err}");
     let flow_shown = format!("{flow:.0} l/min total");
     let standpipe_shown = format!("standpipe {standpipe:.1} bar");

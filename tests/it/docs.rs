@@ -271,3 +271,26 @@ fn the_envelope_reference_equals_the_envelope_data() {
         );
     }
 }
+
+#[test]
+fn the_tests_page_lists_every_module_of_the_integration_tests() {
+    // each `mod NAME;` of tests/it/main.rs is named on the book's tests page as `NAME`, and
+    // the page names no module that is not there
+    let main = read(&root().join("tests/it/main.rs"));
+    let modules: BTreeSet<&str> = main
+        .lines()
+        .filter_map(|l| l.strip_prefix("mod "))
+        .filter_map(|l| l.strip_suffix(';'))
+        .collect();
+    assert!(modules.len() > 10, "{modules:?}");
+    let page = read(&root().join("docs/src/contributing/tests.md"));
+    let listed: BTreeSet<&str> = page
+        .lines()
+        .filter_map(|l| l.strip_prefix("| `"))
+        .filter_map(|l| l.split('`').next())
+        .collect();
+    assert_eq!(
+        listed, modules,
+        "the module table of docs/src/contributing/tests.md against tests/it/main.rs"
+    );
+}

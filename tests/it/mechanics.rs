@@ -2,20 +2,23 @@
 //! and against independent hand calculations.
 
 use stickslip::domain::{Study, WindowMethod};
-use stickslip::input::{self, Source};
+use stickslip::input;
 use stickslip::mechanics::heave::WindowRegime;
 use stickslip::mechanics::{self, analyse};
 use stickslip::present::text::point_label;
 
+use crate::util::{scratch_with, thesis_study, THESIS_BASE};
+
 const FT: f64 = 0.3048;
 
+/// The thesis base case, read from its file.
 fn base() -> Study {
-    input::load_study(Source::Default, &[]).unwrap()
+    thesis_study(&[])
 }
 
+/// The thesis base case with `--set` overrides.
 fn with(sets: &[&str]) -> Study {
-    let s: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    input::load_study(Source::Default, &s).unwrap()
+    thesis_study(sets)
 }
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -104,11 +107,26 @@ fn example_of_eqs_5_17_and_5_21() {
             r.critical_displacement_m
         ) < 1e-9
     );
-    // Off-bottom rotation with static normal forces is about 18.3 kN·m
+    // Off-bottom rotation with static normal forces (no drag in the tension), against the
+    // soft-string model written out in `soft_string.rs`: 18,317 N·m (the hoisting basis
+    // above gives 22,443 N·m there), to the program's grid (2e-4)
+    let well = crate::soft_string::thesis_string(80.0, 18_000.0 * FT);
+    let (statik, hoisting) = (well.surface(false), well.surface(true));
+    assert!((statik.torque - 18_317.0).abs() < 1.0, "{statik:?}");
     assert!(
-        (r.surface_torque_rotating_nm / 1e3 - 18.3).abs() < 0.1,
-        "{}",
-        r.surface_torque_rotating_nm
+        rel(r.surface_torque_rotating_nm, statik.torque) < 2e-4,
+        "{} against {}",
+        r.surface_torque_rotating_nm,
+        statik.torque
+    );
+    assert!(
+        rel(r.surface_torque_nm, hoisting.torque) < 2e-4,
+        "{hoisting:?}"
+    );
+    assert!(rel(r.total_drag_n, hoisting.drag) < 2e-4, "{hoisting:?}");
+    assert!(
+        rel(r.surface_tension_hoist_n, hoisting.tension) < 2e-4,
+        "{hoisting:?}"
     );
 }
 
@@ -462,14 +480,15 @@ fn straight_inclined_well_matches_the_closed_form() {
     // A slant well from the surface (kick-off 0, build instantly irrelevant: 60° survey).
     // For a straight hole at θ: N = w·sin θ per metre, F(L) = w·L·(cos θ ± μ sin θ),
     // M = μ·r·w·L·sin θ, twist = μ·r·w·sin θ·L²/(2·J·G).
-    let dir = std::env::temp_dir().join(format!("stickslip-slant-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("slant.csv"), "md,inc,azi\n0,60,45\n2000,60,45\n").unwrap();
-    let text = input::DEFAULT_STUDY.replace(
+    let dir = scratch_with(
+        "slant",
+        &[("slant.csv", "md,inc,azi\n0,60,45\n2000,60,45\n")],
+    );
+    let text = THESIS_BASE.replace(
         "well: JShape(kick_off: \"1000 m\", build_rate: \"2 deg/30 m\", sail_angle: \"80 deg\", total_depth: \"18000 ft\")",
         "well: Survey(file: \"slant.csv\")",
     );
-    let study = input::load_text(&text, "slant", Some(dir.clone()), &["string=[(name: \"DP\", length: \"rest\", od: \"5.5 in\", id: \"4.778 in\", weight: \"32.59 kg/m\", contact_od: \"7 in\")]".to_string(), "vibration=None".to_string()]).unwrap().study;
+    let study = input::load_text(&text, "slant", Some(dir.to_path_buf()), &["string=[(name: \"DP\", length: \"rest\", od: \"5.5 in\", id: \"4.778 in\", weight: \"32.59 kg/m\", contact_od: \"7 in\")]".to_string(), "vibration=None".to_string()]).unwrap().study;
     let r = analyse(&study).unwrap();
     let w = 32.59 * 9.81 * 0.82;
     let th = 60f64.to_radians();
@@ -491,14 +510,11 @@ fn straight_inclined_well_matches_the_closed_form() {
     let j = std::f64::consts::PI / 32.0 * ((5.5f64 * 0.0254).powi(4) - (4.778f64 * 0.0254).powi(4));
     let twist = mu * 0.0889 * w * th.sin() * l * l / (2.0 * j * 79.3e9);
     assert!(rel(r.twist_rad, twist) < 1e-9, "{} vs {twist}", r.twist_rad);
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn a_survey_of_the_j_shape_reproduces_it() {
     // Stations every 30 m along the base-case J-shape, read back by minimum curvature.
-    let dir = std::env::temp_dir().join(format!("stickslip-jsurvey-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
     let mut csv = String::from("md [ft],inc [deg],azi [deg]\n");
     let mut md = 0.0;
     while md < 18000.0 {
@@ -520,11 +536,11 @@ fn a_survey_of_the_j_shape_reproduces_it() {
         md += 100.0;
     }
     csv.push_str("18000,80,0\n");
-    std::fs::write(dir.join("j.csv"), csv).unwrap();
+    let dir = scratch_with("jsurvey", &[("j.csv", &csv)]);
     let survey = input::load_text(
-        input::DEFAULT_STUDY,
+        THESIS_BASE,
         "j",
-        Some(dir.clone()),
+        Some(dir.to_path_buf()),
         &["well=Survey(file: \"j.csv\")".to_string()],
     )
     .unwrap()
@@ -543,30 +559,30 @@ fn a_survey_of_the_j_shape_reproduces_it() {
     ] {
         assert!(rel(x, y) < 0.001, "{what}: survey {x} vs J-shape {y}");
     }
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn azimuth_turn_adds_normal_force() {
     // Eq. 4.5: a turn at constant inclination (Δφ ≠ 0) adds F·Δφ·sin θ to the normal force,
     // so a turning survey has more drag than the same inclinations without the turn.
-    let dir = std::env::temp_dir().join(format!("stickslip-turn-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(
-        dir.join("flat.csv"),
-        "md,inc,azi\n0,0,0\n500,0,0\n1500,60,0\n3000,60,0\n",
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join("turn.csv"),
-        "md,inc,azi\n0,0,0\n500,0,0\n1500,60,0\n2000,60,0\n2500,60,60\n3000,60,60\n",
-    )
-    .unwrap();
+    let dir = scratch_with(
+        "turn",
+        &[
+            (
+                "flat.csv",
+                "md,inc,azi\n0,0,0\n500,0,0\n1500,60,0\n3000,60,0\n",
+            ),
+            (
+                "turn.csv",
+                "md,inc,azi\n0,0,0\n500,0,0\n1500,60,0\n2000,60,0\n2500,60,60\n3000,60,60\n",
+            ),
+        ],
+    );
     let load = |f: &str| {
         input::load_text(
-            input::DEFAULT_STUDY,
+            THESIS_BASE,
             f,
-            Some(dir.clone()),
+            Some(dir.to_path_buf()),
             &[format!("well=Survey(file: \"{f}\")")],
         )
         .unwrap()
@@ -580,7 +596,6 @@ fn azimuth_turn_adds_normal_force() {
         turn.total_drag_n,
         flat.total_drag_n
     );
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

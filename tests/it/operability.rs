@@ -1,16 +1,17 @@
-//! Operability at a site through `stickslip operability`: the JSON contract, a sea state
-//! checked by hand through the criterion, the persistence of a hand-made hindcast, the
-//! distributed critical displacement, the overrides the contract names, and every bad
-//! site, vessel and hindcast file.
+//! Operability at a site through `stickslip operability` on the thesis base case (read from
+//! its file): the JSON contract, a sea state checked by hand through the criterion, the
+//! persistence of a hand-made hindcast, the distributed critical displacement against an
+//! independent soft-string integration, and the overrides the contract names. The bad site,
+//! vessel and hindcast files are in `bad_input`'s table.
 
-use crate::util::{scratch, stickslip_in};
+use crate::util::{json, num, scratch, scratch_with, stickslip_in, thesis_arg};
 
-fn json(args: &[&str], dir: &std::path::Path) -> serde_json::Value {
-    let mut all = vec!["operability", "--json"];
+/// `stickslip operability THESIS-BASE ARGS --json` in `dir`.
+fn op(args: &[&str], dir: &std::path::Path) -> serde_json::Value {
+    let thesis = thesis_arg();
+    let mut all = vec!["operability", thesis.as_str()];
     all.extend(args);
-    let (code, out, err) = stickslip_in(&all, dir);
-    assert_eq!(code, 0, "{err}");
-    serde_json::from_str(&out).unwrap()
+    json(&all, dir)
 }
 
 const NO_SPOT: &str = "operability.spot_check_connections=0";
@@ -18,7 +19,7 @@ const NO_SPOT: &str = "operability.spot_check_connections=0";
 #[test]
 fn the_json_contract_and_the_default_site() {
     let d = scratch("op-contract");
-    let v = json(&["--set", NO_SPOT], &d);
+    let v = op(&["--set", NO_SPOT], &d);
     assert_eq!(v["site"]["kind"], "kvitebjorn");
     // Kvitebjørn: Hs cells of 0.5 m from 0 to 15 m × Tp cells of 1 s from 2 to 26 s
     assert_eq!(v["sea_states"].as_array().unwrap().len(), 30 * 24);
@@ -76,16 +77,21 @@ fn the_json_contract_and_the_default_site() {
 #[test]
 fn one_sea_state_by_hand_through_the_criterion() {
     // One cell, Hs 4.25 m / Tp 10.5 s, through an RAO of 1 everywhere: the rig heaves with the
-    // wave, so m₀ = (Hs/4)² exactly (the spectrum is scaled to 4√m₀ = Hs). With T_z as
-    // printed (the one number that needs the spectral integration), by hand:
+    // wave, so m₀ = (Hs/4)² exactly (the spectrum is scaled to 4√m₀ = Hs). By hand:
+    //   γ = 1 (DNV's rule: T_p/√H_s = 5.09 ≥ 5), T_z = 0.714850·T_p = 7.5059 s (`metocean.rs`)
     //   N = D/T_z, a = √(2·m₀·ln N)                       (Longuet-Higgins 1952)
     //   2a > x_crit = 1.8416 m (eq. 5.17 of the base case) → a window
     //   T₁ = (2/ω)·asin(x_crit/(2a)), ω = 2π/T_z            (eq. 5.24, exact)
     //   RPM = f·θ/(2π)·60/T₁, f = 2/3, θ = 55.93 rad        (eq. 5.30)
-    let d = scratch("op-by-hand");
-    std::fs::write(d.join("one.csv"), "hs_m,tp_s,probability\n4.25,10.5,1\n").unwrap();
-    std::fs::write(d.join("unit.csv"), "period_s,heave_rao\n1,1\n60,1\n").unwrap();
-    let v = json(
+    // a ≈ 2.50 m, T₁ ≈ 0.90 s and RPM ≈ 395: more than any concept turns (250 rpm at most)
+    let d = scratch_with(
+        "op-by-hand",
+        &[
+            ("one.csv", "hs_m,tp_s,probability\n4.25,10.5,1\n"),
+            ("unit.csv", "period_s,heave_rao\n1,1\n60,1\n"),
+        ],
+    );
+    let v = op(
         &[
             "--scatter",
             "one.csv",
@@ -98,36 +104,39 @@ fn one_sea_state_by_hand_through_the_criterion() {
     );
     let s = &v["sea_states"][0];
     let hs: f64 = 4.25;
-    assert!(
-        (s["heave_significant_m"].as_f64().unwrap() - hs).abs() < 1e-9,
-        "{s}"
-    );
-    let tz = s["heave_tz_s"].as_f64().unwrap();
+    assert!((num(&s["heave_significant_m"]) - hs).abs() < 1e-9, "{s}");
+    let (tz, gamma) = crate::metocean::tz_by_hand(hs, 10.5);
+    assert_eq!(gamma, 1.0);
+    assert_eq!(num(&s["gamma"]), 1.0, "{s}");
+    assert!((tz - 7.5059).abs() < 1e-4, "{tz}");
+    assert!((num(&s["heave_tz_s"]) / tz - 1.0).abs() < 1e-9, "{s}");
     let m0 = (hs / 4.0).powi(2);
     let n: f64 = 120.0 / tz;
     let a = (2.0 * m0 * n.ln()).sqrt();
-    assert!((s["design_amplitude_m"].as_f64().unwrap() - a).abs() < 1e-9);
-    let x = v["critical_displacement_m"].as_f64().unwrap();
+    assert!((num(&s["design_amplitude_m"]) - a).abs() < 1e-9);
+    let x = num(&v["critical_displacement_m"]);
     assert!((x - 1.8416).abs() < 1e-3);
     let omega = 2.0 * std::f64::consts::PI / tz;
     let t1 = 2.0 / omega * (x / (2.0 * a)).asin();
-    let theta = v["twist_rad"].as_f64().unwrap();
+    let theta = num(&v["twist_rad"]);
     let rpm = 2.0 / 3.0 * theta / (2.0 * std::f64::consts::PI) * 60.0 / t1;
-    let printed = s["required_rpm"].as_f64().unwrap();
+    assert!((390.0..400.0).contains(&rpm), "{rpm}");
+    let printed = num(&s["required_rpm"]);
     assert!((printed - rpm).abs() < 1e-6 * rpm, "{printed} vs {rpm}");
-    // the cell is the whole year: a concept is 100 % or 0 % operable, by its speed
-    for c in v["concepts"].as_array().unwrap() {
-        let cap = c["rpm_capacity"].as_f64().unwrap();
-        let op = c["operability"].as_f64().unwrap();
-        if cap < rpm {
-            assert_eq!(op, 0.0, "{c}");
-        }
+    // the cell is the whole year, and every concept turns slower than it needs: none of
+    // them is operable in it
+    let concepts = v["concepts"].as_array().unwrap();
+    assert_eq!(concepts.len(), 3);
+    for c in concepts {
+        let cap = num(&c["rpm_capacity"]);
+        assert!(cap < rpm, "{c}");
+        assert_eq!(num(&c["operability"]), 0.0, "{c}");
     }
     assert_eq!(v["no_rotation_operability"], 0.0);
     // the curve steps from 0 to 1 at the required speed
     for p in v["operability_vs_rpm"].as_array().unwrap() {
-        let r = p["rpm"].as_f64().unwrap();
-        let o = p["operability"].as_f64().unwrap();
+        let r = num(&p["rpm"]);
+        let o = num(&p["operability"]);
         assert_eq!(o, if r >= rpm { 1.0 } else { 0.0 }, "{p}");
     }
 }
@@ -150,7 +159,7 @@ fn the_persistence_of_a_hand_made_hindcast() {
         ));
     }
     std::fs::write(d.join("h.csv"), csv).unwrap();
-    let v = json(
+    let v = op(
         &[
             "--hindcast",
             "h.csv",
@@ -172,7 +181,7 @@ fn the_persistence_of_a_hand_made_hindcast() {
         assert!(c["mean_wait_h"].is_number(), "{c}");
     }
     // the time in slips is an override too
-    let v = json(
+    let v = op(
         &[
             "--hindcast",
             "h.csv",
@@ -199,9 +208,11 @@ fn a_gap_in_a_hindcast_is_a_warning_and_no_window_spans_it() {
         ));
     }
     std::fs::write(d.join("g.csv"), csv).unwrap();
+    let thesis = thesis_arg();
     let (code, out, err) = stickslip_in(
         &[
             "operability",
+            &thesis,
             "--hindcast",
             "g.csv",
             "--set",
@@ -224,142 +235,46 @@ fn a_gap_in_a_hindcast_is_a_warning_and_no_window_spans_it() {
 
 #[test]
 fn the_distributed_critical_displacement_of_the_base_case() {
-    // x_d = ∫₀ᴸ F_below(z)/(E·A(z)) dz: 1.068 m with the hoisting normal forces, 0.975 m with
-    // the static ones (the connection simulator's measured slip front, the operability
-    // issue's numbers), against eq. 5.17's lumped 1.842 m
+    // x_d = ∫₀ᴸ F_below(z)/(E·A(z)) dz, each element carrying the drag of the string below
+    // it, against eq. 5.17's lumped 1.842 m: by the soft-string model written out in
+    // `soft_string.rs`, 1.0678 m with the hoisting normal forces and 0.9743 m with the
+    // static ones, to the program's grid (2e-4)
     let d = scratch("op-distributed");
-    let (code, out, err) = stickslip_in(&["mechanics", "--json"], &d);
-    assert_eq!(code, 0, "{err}");
-    let m: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let x = m["critical_displacement_distributed_m"].as_f64().unwrap();
-    let xs = m["critical_displacement_distributed_static_m"]
-        .as_f64()
-        .unwrap();
-    assert!((x - 1.068).abs() < 1e-3, "{x}");
-    assert!((xs - 0.975).abs() < 2e-3, "{xs}");
+    let thesis = thesis_arg();
+    let m = json(&["mechanics", &thesis], &d);
+    let x = num(&m["critical_displacement_distributed_m"]);
+    let xs = num(&m["critical_displacement_distributed_static_m"]);
+    let well = crate::soft_string::thesis_string(80.0, 18_000.0 * 0.3048);
+    let hoisting = well.surface(true).distributed_critical_displacement;
+    let statik = well.surface(false).distributed_critical_displacement;
+    assert!(
+        (hoisting - 1.0678).abs() < 1e-4 && (statik - 0.9743).abs() < 1e-4,
+        "{hoisting} {statik}"
+    );
+    assert!(
+        (x / hoisting - 1.0).abs() < 2e-4,
+        "{x} against {hoisting} by hand"
+    );
+    assert!(
+        (xs / statik - 1.0).abs() < 2e-4,
+        "{xs} against {statik} by hand"
+    );
     // the distributed basis lowers the threshold: fewer sea states need no rotation
-    let lumped = json(&["--set", NO_SPOT], &d);
-    let dist = json(
+    let lumped = op(&["--set", NO_SPOT], &d);
+    let dist = op(
         &["--set", NO_SPOT, "--set", "operability.basis=Distributed"],
         &d,
     );
-    assert!((dist["critical_displacement_m"].as_f64().unwrap() - x).abs() < 1e-12);
-    assert!(
-        dist["no_rotation_operability"].as_f64().unwrap()
-            < lumped["no_rotation_operability"].as_f64().unwrap()
-    );
+    assert!((num(&dist["critical_displacement_m"]) - x).abs() < 1e-12);
+    assert!(num(&dist["no_rotation_operability"]) < num(&lumped["no_rotation_operability"]));
     for (a, b) in lumped["concepts"]
         .as_array()
         .unwrap()
         .iter()
         .zip(dist["concepts"].as_array().unwrap())
     {
-        assert!(
-            (a["operability_other_basis"].as_f64().unwrap() - b["operability"].as_f64().unwrap())
-                .abs()
-                < 1e-12
-        );
+        assert!((num(&a["operability_other_basis"]) - num(&b["operability"])).abs() < 1e-12);
     }
-}
-
-/// `files` in a fresh directory, `args` after `operability`; exit 1 with every needle, and
-/// nothing on stdout.
-fn fails(name: &str, files: &[(&str, &str)], args: &[&str], needles: &[&str]) {
-    let d = scratch(name);
-    for (f, text) in files {
-        std::fs::write(d.join(f), text).unwrap();
-    }
-    let mut all = vec!["operability"];
-    all.extend(args);
-    let (code, out, err) = stickslip_in(&all, &d);
-    assert_eq!(code, 1, "{name}: {err}");
-    assert!(out.is_empty(), "{name}: {out}");
-    for n in needles {
-        assert!(err.contains(n), "{name}: `{n}` not in {err}");
-    }
-}
-
-#[test]
-fn bad_site_vessel_and_hindcast_files() {
-    fails(
-        "op-negative-hs",
-        &[("s.csv", "hs_m,tp_s,probability\n1.25,8.5,0.5\n-1,9.5,0.5\n")],
-        &["--scatter", "s.csv"],
-        &["s.csv:3", "hs_m", "-1"],
-    );
-    fails(
-        "op-nan-probability",
-        &[("s.csv", "hs_m,tp_s,probability\n1.25,8.5,abc\n")],
-        &["--scatter", "s.csv"],
-        &["s.csv:2", "probability", "abc"],
-    );
-    fails(
-        "op-missing-column",
-        &[("s.csv", "hs_m,probability\n1.25,0.5\n")],
-        &["--scatter", "s.csv"],
-        &["s.csv:1", "tp_s"],
-    );
-    fails(
-        "op-rao-order",
-        &[("r.csv", "period_s,heave_rao\n10,0.5\n8,0.4\n")],
-        &["--rao", "r.csv"],
-        &["r.csv:3", "period_s", "8"],
-    );
-    fails(
-        "op-hindcast-backwards",
-        &[(
-            "h.csv",
-            "time,hs_m,tp_s\n2001-01-01T01:00:00Z,1,8\n2001-01-01T00:00:00Z,1,8\n",
-        )],
-        &["--hindcast", "h.csv"],
-        &["h.csv:3", "time"],
-    );
-    fails(
-        "op-hindcast-repeat",
-        &[(
-            "h.csv",
-            "time,hs_m,tp_s\n2001-01-01T00:00:00Z,1,8\n2001-01-01T00:00:00Z,1,8\n",
-        )],
-        &["--hindcast", "h.csv"],
-        &["h.csv:3", "time"],
-    );
-    fails(
-        "op-missing-file",
-        &[],
-        &["--scatter", "nowhere.csv"],
-        &["operability.scatter", "nowhere.csv", "cannot read"],
-    );
-    fails(
-        "op-both-sites",
-        &[("s.csv", "hs_m,tp_s,probability\n1,8,1\n")],
-        &["--scatter", "s.csv", "--hindcast", "s.csv"],
-        &["not both"],
-    );
-    // the settings' envelopes
-    fails(
-        "op-zero-time",
-        &[],
-        &["--set", "operability.time_in_slips=\"0 s\""],
-        &["--set operability.time_in_slips", "greater than zero"],
-    );
-    fails(
-        "op-window-unit",
-        &[],
-        &["--set", "operability.window=\"6 kg\""],
-        &["operability.window", "6 kg"],
-    );
-    fails(
-        "op-damping",
-        &[],
-        &["--set", "operability.damping_ratio=-0.1"],
-        &["operability.damping_ratio", "-0.1"],
-    );
-    fails(
-        "op-unknown",
-        &[],
-        &["--set", "operability.bogus=1"],
-        &["bogus"],
-    );
 }
 
 /// A J-shaped well to 2000 m MD (kick-off 500 m, 3°/30 m to 60°) with one section of 5.5 in
@@ -388,12 +303,17 @@ fn one_sea_state_by_hand_through_the_pressure_window() {
     use std::f64::consts::PI;
     // one cell, Hs 2 m / Tp 10 s, through an RAO of 1: the rig heaves with the wave
     let run = |name: &str, pore: &str, fracture: &str| {
-        let d = scratch(name);
-        std::fs::write(d.join("s.ron"), j_well(pore, fracture)).unwrap();
-        std::fs::write(d.join("one.csv"), "hs_m,tp_s,probability\n2,10,1\n").unwrap();
-        std::fs::write(d.join("unit.csv"), "period_s,heave_rao\n1,1\n60,1\n").unwrap();
-        let v = json(
+        let d = scratch_with(
+            name,
             &[
+                ("s.ron", &j_well(pore, fracture)),
+                ("one.csv", "hs_m,tp_s,probability\n2,10,1\n"),
+                ("unit.csv", "period_s,heave_rao\n1,1\n60,1\n"),
+            ],
+        );
+        json(
+            &[
+                "operability",
                 "s.ron",
                 "--scatter",
                 "one.csv",
@@ -403,9 +323,7 @@ fn one_sea_state_by_hand_through_the_pressure_window() {
                 NO_SPOT,
             ],
             &d,
-        );
-        std::fs::remove_dir_all(&d).unwrap();
-        v
+        )
     };
     // a wide window first: 1.0 sg pore, 2.5 sg fracture
     let wide = run("op-pressure-wide", "1.0 sg", "2.5 sg");
@@ -473,7 +391,8 @@ fn the_text_shows_the_share_lost_to_pressure_where_the_study_sets_a_window() {
     // the thesis base sets no pore or fracture pressure: the placeholders limit nothing and
     // the column is left out
     let d = scratch("op-pressure-text");
-    let (code, out, err) = stickslip_in(&["operability", "--set", NO_SPOT], &d);
+    let thesis = thesis_arg();
+    let (code, out, err) = stickslip_in(&["operability", &thesis, "--set", NO_SPOT], &d);
     assert_eq!(code, 0, "{err}");
     assert!(!out.contains("lost to pressure"), "{out}");
     // a study with both sides: the column is there, and a 1.0–2.5 sg window around 1.4 sg
@@ -497,5 +416,4 @@ fn the_text_shows_the_share_lost_to_pressure_where_the_study_sets_a_window() {
         out.contains("out of the study's window in 0.0 % of the year for no rotation"),
         "{out}"
     );
-    std::fs::remove_dir_all(&d).unwrap();
 }

@@ -6,41 +6,30 @@
 //! edge of each concept's operable region, the flags' file errors and the progress
 //! indicator's silence on a pipe.
 //!
-//! The hand calculations share one basis, the thesis base case (the embedded default study)
-//! and an RAO of 1 everywhere, so that the rig heaves with the wave: m₀ = (H_s/4)² (the
-//! spectrum is scaled to 4√m₀ = H_s), N = D/T_z with D = 120 s, the design amplitude
-//! a = √(2·m₀·ln N) (Longuet-Higgins 1952), a window T₁ = (2/ω)·asin(x_crit/(2a)) with
-//! ω = 2π/T_z (eq. 5.24, exact) where 2a > x_crit = 1.8416 m (eq. 5.17), and the minimum speed
-//! RPM = f·θ/(2π)·60/T₁ with f = 2/3 and the printed twist θ (eq. 5.30). T_z is the one
-//! number taken from the output: it needs the spectral integral, which the metocean unit
-//! tests check against Pierson–Moskowitz.
+//! The hand calculations share one basis, the thesis base case (read from its file,
+//! `concepts/thesis-base.ron`) and an RAO of 1 everywhere, so that the rig heaves with the
+//! wave: m₀ = (H_s/4)² (the spectrum is scaled to 4√m₀ = H_s), γ by DNV's rule, T_z from
+//! DNV's JONSWAP integrated in `metocean.rs` (0.714850·T_p at γ = 1), N = D/T_z with
+//! D = 120 s, the design amplitude a = √(2·m₀·ln N) (Longuet-Higgins 1952), a window
+//! T₁ = (2/ω)·asin(x_crit/(2a)) with ω = 2π/T_z (eq. 5.24, exact) where 2a > x_crit =
+//! 1.8416 m (eq. 5.17), and the minimum speed RPM = f·θ/(2π)·60/T₁ with f = 2/3 and the
+//! printed twist θ (eq. 5.30).
 
 use std::f64::consts::PI;
 use std::path::Path;
 
-use crate::util::{scratch, stickslip_in};
+use crate::util::{json, num, scratch_with, stickslip_in, thesis_arg, Scratch};
 
 const NO_SPOT: &str = "operability.spot_check_connections=0";
 /// An RAO of 1 at every period.
 const UNIT_RAO: &str = "period_s,heave_rao\n1,1\n60,1\n";
 
-/// `stickslip operability --json ARGS` in `dir`: the parsed result.
-fn json(args: &[&str], dir: &Path) -> serde_json::Value {
-    let mut all = vec!["operability", "--json"];
+/// `stickslip operability THESIS-BASE ARGS --json` in `dir`: the parsed result.
+fn op(args: &[&str], dir: &Path) -> serde_json::Value {
+    let thesis = thesis_arg();
+    let mut all = vec!["operability", thesis.as_str()];
     all.extend(args);
-    let (code, out, err) = stickslip_in(&all, dir);
-    assert_eq!(code, 0, "{err}");
-    match serde_json::from_str(&out) {
-        Ok(v) => v,
-        Err(e) => panic!("not JSON ({e}): {out}"),
-    }
-}
-
-fn num(v: &serde_json::Value) -> f64 {
-    match v.as_f64() {
-        Some(x) => x,
-        None => panic!("not a number: {v}"),
-    }
+    json(&all, dir)
 }
 
 fn concept<'a>(v: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
@@ -54,14 +43,21 @@ fn concept<'a>(v: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
 }
 
 /// The hand calculation of the module docs for one printed sea state: (a, T₁, RPM), or
-/// `None` for the RPM where 2a ≤ x_crit.
+/// `None` for the RPM where 2a ≤ x_crit. γ by DNV's rule and T_z from DNV's spectrum
+/// integrated in `metocean.rs` (the closed form for γ = 1), each asserted against the
+/// printed one.
 fn by_hand(v: &serde_json::Value, s: &serde_json::Value) -> (f64, Option<f64>) {
     let hs = num(&s["hs_m"]);
-    let tz = num(&s["heave_tz_s"]);
+    let (tz, gamma) = crate::metocean::tz_by_hand(hs, num(&s["tp_s"]));
+    assert!((num(&s["gamma"]) - gamma).abs() < 1e-12, "γ {gamma}: {s}");
+    assert!(
+        (num(&s["heave_tz_s"]) / tz - 1.0).abs() < 1e-5,
+        "T_z {tz} s: {s}"
+    );
     let m0 = (hs / 4.0).powi(2);
     let a = (2.0 * m0 * (num(&v["time_in_slips_s"]) / tz).ln()).sqrt();
     assert!(
-        (num(&s["design_amplitude_m"]) - a).abs() < 1e-9 * a.max(1.0),
+        (num(&s["design_amplitude_m"]) - a).abs() < 1e-7 * a.max(1.0),
         "{s}"
     );
     let x = num(&v["critical_displacement_m"]);
@@ -74,13 +70,10 @@ fn by_hand(v: &serde_json::Value, s: &serde_json::Value) -> (f64, Option<f64>) {
 }
 
 /// A fresh directory with the unit RAO and the given files.
-fn site_dir(name: &str, files: &[(&str, &str)]) -> std::path::PathBuf {
-    let d = scratch(name);
-    std::fs::write(d.join("unit.csv"), UNIT_RAO).unwrap();
-    for (f, text) in files {
-        std::fs::write(d.join(f), text).unwrap();
-    }
-    d
+fn site_dir(name: &str, files: &[(&str, &str)]) -> Scratch {
+    let mut all = vec![("unit.csv", UNIT_RAO)];
+    all.extend_from_slice(files);
+    scratch_with(name, &all)
 }
 
 /// A fixed PDM stack: 3 DuraMax motors in parallel on a 4:1 planetary stage at 285 gpm each.
@@ -110,7 +103,7 @@ fn each_concepts_rotary_speed_from_its_own_limits() {
         NO_SPOT,
     ];
     args.extend(PDM_STACK);
-    let v = json(&args, &d);
+    let v = op(&args, &d);
     // PDM tool, the stack's output speed (section 7.1.1: speed = speed-to-flow × flow ÷ i):
     //   0.27 rev/gal × 285 gpm ÷ 4 = 19.2375 rpm (motor data: Baker Hughes 2016, p. 108).
     //   Its power, 3 × 47 kW = 141 kW, caps the speed only above a torque of
@@ -129,7 +122,7 @@ fn each_concepts_rotary_speed_from_its_own_limits() {
     // a slower RKB takes over: min(200, 230) = 200 rpm
     let mut slow = args.clone();
     slow.extend(["--set", "concepts.rotating_irn.rkb_max_speed=\"200 rpm\""]);
-    let v = json(&slow, &d);
+    let v = op(&slow, &d);
     let irn = num(&concept(&v, "Rotating IRN")["rpm_capacity"]);
     assert!((irn - 200.0).abs() < 1e-9, "{irn}");
     // and a faster top drive lifts the swivel sub's: 300 rpm
@@ -138,7 +131,7 @@ fn each_concepts_rotary_speed_from_its_own_limits() {
         "--set",
         "concepts.rotating_irn.top_drive_max_speed=\"300 rpm\"",
     ]);
-    let v = json(&fast, &d);
+    let v = op(&fast, &d);
     let swivel = num(&concept(&v, "Swivel sub")["rpm_capacity"]);
     assert!((swivel - 300.0).abs() < 1e-9, "{swivel}");
 }
@@ -161,7 +154,7 @@ fn one_sea_state_is_operable_where_the_speed_suffices_and_not_where_it_falls_sho
         NO_SPOT,
     ];
     args.extend(PDM_STACK);
-    let v = json(&args, &d);
+    let v = op(&args, &d);
     let s = &v["sea_states"][0];
     let (_, rpm) = by_hand(&v, s);
     let rpm = match rpm {
@@ -185,7 +178,7 @@ fn one_sea_state_is_operable_where_the_speed_suffices_and_not_where_it_falls_sho
     // a slower RKB, 150 rpm < RPM: the IRN loses the state too
     let mut slow = args.clone();
     slow.extend(["--set", "concepts.rotating_irn.rkb_max_speed=\"150 rpm\""]);
-    let v = json(&slow, &d);
+    let v = op(&slow, &d);
     assert_eq!(num(&concept(&v, "Rotating IRN")["operability"]), 0.0);
 }
 
@@ -204,7 +197,7 @@ fn the_swivel_subs_activation_budget_is_a_quarter_of_each_sea_states_heave_perio
         ],
     );
     for (file, operable) in [("short.csv", false), ("long.csv", true)] {
-        let v = json(
+        let v = op(
             &["--scatter", file, "--rao", "unit.csv", "--set", NO_SPOT],
             &d,
         );
@@ -260,7 +253,7 @@ fn a_concept_failing_a_check_the_sea_does_not_change_is_operable_only_without_ro
         "--set",
         NO_SPOT,
     ];
-    let v = json(&args, &d);
+    let v = op(&args, &d);
     let calm = &v["sea_states"][0];
     assert_eq!(by_hand(&v, calm).1, None);
     assert!(calm["required_rpm"].is_null() && calm["requirement"] == "no_rotation");
@@ -271,7 +264,7 @@ fn a_concept_failing_a_check_the_sea_does_not_change_is_operable_only_without_ro
         "--set",
         "concepts.rotating_irn.tong_make_up=\"1000 ft*lbf\"",
     ]);
-    let v = json(&weak, &d);
+    let v = op(&weak, &d);
     let irn = concept(&v, "Rotating IRN");
     let failing = irn["failing_sea_independent_checks"].to_string();
     assert!(failing.contains("tong"), "{failing}");
@@ -316,7 +309,7 @@ fn the_waiting_on_weather_saved_per_well_and_its_cost_by_hand() {
         "operability.window=\"6 h\"",
     ];
     args.extend(PDM_STACK);
-    let v = json(&args, &d);
+    let v = op(&args, &d);
     assert_eq!(num(&v["trips_per_well"]), 6.0);
     assert_eq!(num(&v["rig_rate_usd_per_day"]), 500_000.0);
     let none = 120.0 / 43.0;
@@ -342,7 +335,7 @@ fn the_waiting_on_weather_saved_per_well_and_its_cost_by_hand() {
     }
     // more trips, more saved: 3 trips halve it
     args.extend(["--set", "operability.trips_per_well=3"]);
-    let v = json(&args, &d);
+    let v = op(&args, &d);
     let irn = concept(&v, "Rotating IRN");
     assert!((num(&irn["wait_saved_h_per_well"]) - none * 3.0).abs() < 1e-9);
 }
@@ -379,12 +372,12 @@ fn a_derived_criterion_on_operability_scores_by_its_linear_scale() {
             ("c.ron", criteria),
         ],
     );
-    let study_dir = d.display().to_string();
     let c_path = d.join("c.ron").display().to_string();
     let s_path = d.join("two.csv").display().to_string();
     let r_path = d.join("unit.csv").display().to_string();
     let mut args = vec![
         "score".to_string(),
+        thesis_arg(),
         "--json".to_string(),
         "--set".to_string(),
         format!("scoring.criteria=\"{c_path}\""),
@@ -396,7 +389,7 @@ fn a_derived_criterion_on_operability_scores_by_its_linear_scale() {
     for a in PDM_STACK {
         args.push(a.to_string());
     }
-    let (code, out, err) = stickslip_in(&args, Path::new(&study_dir));
+    let (code, out, err) = stickslip_in(&args, &d);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = match serde_json::from_str(&out) {
         Ok(v) => v,
@@ -464,7 +457,7 @@ fn the_time_domain_spot_check_at_each_concepts_edge() {
             "hs_m,tp_s,probability\n0.5,10.5,0.3\n14,10.5,0.3\n0.5,12.5,0.2\n14,12.5,0.2\n",
         )],
     );
-    let v = json(
+    let v = op(
         &[
             "--scatter",
             "s.csv",
@@ -490,29 +483,66 @@ fn the_time_domain_spot_check_at_each_concepts_edge() {
         "{}",
         v["spot_check_skipped"]
     );
+    // the edge, and the quasi-static verdict on each side of it, for every concept; the
+    // simulator's verdict beside it, which for a turning string is the simulator's own finding
+    // (it may disagree: that is what the check is for), recorded consistently in `agrees`
     let checks = v["spot_checks"].as_array().unwrap();
     assert_eq!(checks.len(), 6, "{checks:?}");
+    let edges = |checks: &[serde_json::Value], name: &str| -> Vec<(bool, f64)> {
+        let mut mine: Vec<(bool, f64)> = checks
+            .iter()
+            .filter(|c| c["concept"] == name)
+            .map(|c| {
+                assert_eq!(num(&c["tp_s"]), 10.5, "{c}");
+                assert_eq!(num(&c["probability"]), 0.3, "{c}");
+                assert_eq!(c["connections"], 1, "{c}");
+                let hs = num(&c["hs_m"]);
+                // inside the region (H_s 0.5 m, no rotation needed), outside it (H_s 14 m,
+                // more speed than the concept has)
+                assert_eq!(c["operable"], hs == 0.5, "{c}");
+                let share = num(&c["connections_with_slip"]);
+                assert!(share == 0.0 || share == 1.0, "{c}");
+                let agrees = if hs == 0.5 { share == 0.0 } else { share > 0.0 };
+                assert_eq!(c["agrees"], agrees, "{c}");
+                (agrees, hs)
+            })
+            .collect();
+        mine.sort_by(|a, b| a.1.total_cmp(&b.1));
+        assert_eq!(
+            mine.iter().map(|m| m.1).collect::<Vec<_>>(),
+            [0.5, 14.0],
+            "{name}: one check inside, one outside"
+        );
+        mine
+    };
     for name in ["PDM tool", "Swivel sub", "Rotating IRN"] {
-        let mine: Vec<&serde_json::Value> =
-            checks.iter().filter(|c| c["concept"] == name).collect();
-        assert_eq!(mine.len(), 2, "{name}: {mine:?}");
-        for c in mine {
-            assert_eq!(num(&c["tp_s"]), 10.5, "{c}");
-            assert_eq!(num(&c["probability"]), 0.3, "{c}");
-            assert_eq!(c["connections"], 1, "{c}");
-            let share = num(&c["connections_with_slip"]);
-            let inside = c["operable"] == true;
-            assert_eq!(num(&c["hs_m"]), if inside { 0.5 } else { 14.0 }, "{c}");
-            // the simulator's verdict beside the quasi-static one, whatever it is (it is the
-            // simulator's finding, not a hand number): a share of the one connection, and
-            // agreement is no slip where operable and a slip where not
-            assert!(share == 0.0 || share == 1.0, "{c}");
-            let agrees = if inside { share == 0.0 } else { share > 0.0 };
-            assert_eq!(c["agrees"] == true, agrees, "{c}");
-        }
+        edges(checks, name);
     }
+    // A concept that cannot turn the string (an IRN whose tong makes up 1000 ft·lbf against
+    // the 59.09 kN·m make-up torque fails a check no sea changes) is simulated without
+    // rotation, and there the simulator's verdict is physics, not a finding: at H_s 0.5 m the
+    // heave's 2a ≈ 0.4 m is well short of the 1.07 m at which the distributed slip front
+    // reaches the bit (and of x_crit = 1.84 m), so the BHA never slips; at 14 m 2a ≈ 11 m is
+    // six times x_crit and it does. Both sides agree.
+    let weak = op(
+        &[
+            "--scatter",
+            "s.csv",
+            "--rao",
+            "unit.csv",
+            "--set",
+            "operability.spot_check_connections=1",
+            "--set",
+            "operability.time_in_slips=\"30 s\"",
+            "--set",
+            "concepts.rotating_irn.tong_make_up=\"1000 ft*lbf\"",
+        ],
+        &d,
+    );
+    let checks = weak["spot_checks"].as_array().unwrap();
+    assert_eq!(edges(checks, "Rotating IRN"), [(true, 0.5), (true, 14.0)]);
     // turned off, it says so
-    let v = json(
+    let v = op(
         &["--scatter", "s.csv", "--rao", "unit.csv", "--set", NO_SPOT],
         &d,
     );
@@ -616,8 +646,8 @@ fn a_bad_file_given_by_a_flag_names_the_flag_as_typed() {
 
 #[test]
 fn no_progress_indicator_on_a_pipe() {
-    // the test harness's stderr is a pipe: a run with the spot check on (seconds of
-    // simulation) writes no spinner, bar or carriage return there
+    // the test harness's stderr is a pipe: even with no delay before the indicator, a run
+    // writes no spinner, bar or carriage return there
     let d = site_dir(
         "opc-quiet",
         &[(
@@ -625,35 +655,64 @@ fn no_progress_indicator_on_a_pipe() {
             "hs_m,tp_s,probability\n0.5,10.5,0.5\n14,10.5,0.5\n",
         )],
     );
-    let (code, _, err) = stickslip_in(
-        &[
+    let o = crate::util::bin()
+        .args([
             "operability",
             "--scatter",
             "s.csv",
             "--rao",
             "unit.csv",
             "--set",
-            "operability.spot_check_connections=1",
-            "--set",
-            "operability.time_in_slips=\"30 s\"",
-        ],
-        &d,
-    );
+            NO_SPOT,
+        ])
+        .env(stickslip::cli::operability::PROGRESS_DELAY_VAR, "0")
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    let (code, _, err) = crate::util::split(o);
     assert_eq!(code, 0, "{err}");
     assert!(err.is_empty(), "{err:?}");
 }
 
-#[test]
-fn a_progress_indicator_on_a_terminal_for_a_long_run() {
-    // `script` (util-linux) runs the binary on a pseudo-terminal; without it there is no
-    // terminal to test on
+/// The output of `stickslip ARGS > /dev/null` run in `dir` on a pseudo-terminal by `script`
+/// (util-linux), with the progress indicator's delay set to `delay_ms`: what the terminal
+/// showed. `None` where there is no `script`, which fails the test where `CI` is set.
+fn on_a_terminal(args: &str, dir: &Path, delay_ms: u64) -> Option<String> {
     let script = std::process::Command::new("script")
         .arg("--version")
         .output();
     if !script.is_ok_and(|o| o.status.success()) {
-        eprintln!("skipped: no `script` to give the run a terminal");
-        return;
+        let ci = std::env::var_os("CI").is_some_and(|v| !v.is_empty());
+        assert!(
+            !ci,
+            "CI is set and there is no `script` (util-linux) to give the run a terminal: install it"
+        );
+        eprintln!("skipped: no `script` (util-linux) to give the run a terminal");
+        return None;
     }
+    let cmd = format!("{} {args} > /dev/null", env!("CARGO_BIN_EXE_stickslip"));
+    let o = match std::process::Command::new("script")
+        .args(["-qec", &cmd, "/dev/null"])
+        .env(
+            stickslip::cli::operability::PROGRESS_DELAY_VAR,
+            delay_ms.to_string(),
+        )
+        .current_dir(dir)
+        .output()
+    {
+        Ok(o) => o,
+        Err(e) => panic!("cannot run script: {e}"),
+    };
+    let tty = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(o.status.success(), "{tty}");
+    Some(tty)
+}
+
+#[test]
+fn a_progress_indicator_on_a_terminal_once_its_delay_has_passed() {
+    // The indicator shows once a run has gone on for its delay (a second by default, so
+    // that a quick run does not flicker). The delay is set here instead of making the run
+    // long, so that the test means the same on a slow and a fast machine.
     let d = site_dir(
         "opc-tty",
         &[(
@@ -661,24 +720,19 @@ fn a_progress_indicator_on_a_terminal_for_a_long_run() {
             "hs_m,tp_s,probability\n0.5,10.5,0.5\n14,10.5,0.5\n",
         )],
     );
-    // the spot check's simulations (3 connections of 120 s in each of 6 sea states) take
-    // more than the second after which the indicator shows
-    let cmd = format!(
-        "{} operability --scatter s.csv --rao unit.csv --set operability.spot_check_connections=3 > /dev/null",
-        env!("CARGO_BIN_EXE_stickslip")
-    );
-    let o = match std::process::Command::new("script")
-        .args(["-qec", &cmd, "/dev/null"])
-        .current_dir(&d)
-        .output()
-    {
-        Ok(o) => o,
-        Err(e) => panic!("cannot run script: {e}"),
+    let thesis = thesis_arg();
+    let args = format!("operability {thesis} --scatter s.csv --rao unit.csv --set {NO_SPOT}");
+    // no delay: shown from the start, each step drawn as it begins, up to the last, the
+    // site analysis (step 4 of 4, drawn as 3/4 done)
+    let Some(tty) = on_a_terminal(&args, &d, 0) else {
+        return;
     };
-    let tty = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{tty}");
-    // the steps as they pass, and the last one, the site analysis
     assert!(tty.contains("operability ["), "{tty:?}");
     assert!(tty.contains("3/4"), "{tty:?}");
     assert!(tty.contains("sea states"), "{tty:?}");
+    // a delay of an hour: no run here lasts that long, so nothing shows
+    let Some(tty) = on_a_terminal(&args, &d, 3_600_000) else {
+        return;
+    };
+    assert!(!tty.contains("operability ["), "{tty:?}");
 }

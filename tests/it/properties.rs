@@ -322,7 +322,6 @@ proptest! {
         let (mu_b, _) = at("friction", b);
         let xa = analyse(&straight_study(&dir, inc, length, mu_a)).unwrap().critical_displacement_m;
         let xb = analyse(&straight_study(&dir, inc, length, mu_b)).unwrap().critical_displacement_m;
-        std::fs::remove_dir_all(&dir).unwrap();
         prop_assert!(xa > 0.0 && xb > 0.0);
         prop_assert!((xa / xb - mu_a / mu_b).abs() <= 1e-9 * (mu_a / mu_b), "{xa} / {xb} vs {mu_a} / {mu_b}");
     }
@@ -409,14 +408,15 @@ proptest! {
 /// On an inclined straight hole the normal force is w·sin θ whatever μ is: x_crit ∝ μ.
 #[test]
 fn x_crit_is_proportional_to_mu_on_a_slant_hole() {
-    let dir = std::env::temp_dir().join(format!("stickslip-prop-slant-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("slant.csv"), "md,inc,azi\n0,45,0\n3000,45,0\n").unwrap();
+    let dir = crate::util::scratch_with(
+        "prop-slant",
+        &[("slant.csv", "md,inc,azi\n0,45,0\n3000,45,0\n")],
+    );
     let x = |mu: f64| {
         let s = input::load_text(
-            input::DEFAULT_STUDY,
+            crate::util::THESIS_BASE,
             "slant",
-            Some(dir.clone()),
+            Some(dir.to_path_buf()),
             &[
                 "well=Survey(file: \"slant.csv\")".into(),
                 format!("friction={mu}"),
@@ -430,5 +430,4 @@ fn x_crit_is_proportional_to_mu_on_a_slant_hole() {
     for mu in [0.05, 0.2, 0.35, 0.6] {
         assert!((x(mu) / base - mu / 0.1).abs() < 1e-9);
     }
-    std::fs::remove_dir_all(&dir).unwrap();
 }

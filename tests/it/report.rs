@@ -83,10 +83,10 @@ const CHARTS: &[&str] = &[
     "validation_xcrit",
 ];
 
-/// The default study's result, computed once.
+/// The thesis base case's result (read from its file), computed once for the whole test
+/// binary (`util::thesis_result`, shared with the assessment tests).
 fn default_result() -> &'static StudyResult {
-    static RESULT: std::sync::OnceLock<StudyResult> = std::sync::OnceLock::new();
-    RESULT.get_or_init(|| result_with(&[]))
+    crate::util::thesis_result()
 }
 
 /// The default study's page, rendered once.

@@ -3,7 +3,7 @@
 // Hand calculations over matrices read best with explicit indices.
 #![allow(clippy::needless_range_loop)]
 
-use crate::util::{bin, scratch as temp_dir};
+use crate::util::{bin, scratch as temp_dir, thesis_arg, THESIS_BASE};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -818,9 +818,16 @@ fn criterion_names_case_insensitive_with_unambiguous_prefixes() {
 
 // ------------------------------------------------------------------ CLI
 
+/// `stickslip score THESIS-BASE ARGS --json`.
 fn score_json(args: &[&str]) -> serde_json::Value {
+    score_json_with(&thesis_arg(), args)
+}
+
+/// `stickslip score STUDY ARGS --json`.
+fn score_json_with(study: &str, args: &[&str]) -> serde_json::Value {
     let out = bin()
         .arg("score")
+        .arg(study)
         .args(args)
         .arg("--json")
         .output()
@@ -899,6 +906,7 @@ fn cli_weights_methods_and_prefixes() {
 fn cli_text_output_states_normalisation() {
     let out = bin()
         .args(["score", "--method", "topsis", "--samples", "2000"])
+        .arg(thesis_arg())
         .output()
         .unwrap();
     assert!(out.status.success());
@@ -935,7 +943,6 @@ fn cli_weights_file_and_ahp() {
         .unwrap()
         .iter()
         .any(|n| n.as_str().unwrap().contains("above Saaty's limit")));
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -986,7 +993,7 @@ fn cli_derived_inputs() {
 }
 
 fn study_with_scoring(dir: &std::path::Path, scoring: &str) -> PathBuf {
-    let base = stickslip::input::DEFAULT_STUDY;
+    let base = THESIS_BASE;
     let end = base.rfind(')').unwrap();
     let text = format!("{}    scoring: {scoring},\n)\n", &base[..end]);
     let p = dir.join("study.ron");
@@ -1004,7 +1011,7 @@ fn cli_study_scoring_section() {
         &d,
         r#"(criteria: "mine.ron", concepts: ["Rotating IRN", "pdm tool", "Swivel Sub"], weights: {"cost": 2}, method: Topsis, samples: 3000, seed: 5)"#,
     );
-    let v = score_json(&[p.to_str().unwrap()]);
+    let v = score_json_with(p.to_str().unwrap(), &[]);
     // columns follow the study's concept order
     assert_eq!(
         v["concepts"],
@@ -1018,7 +1025,6 @@ fn cli_study_scoring_section() {
     assert_eq!(v["method"], "topsis");
     assert_eq!(v["monte_carlo"]["samples"], 3000);
     assert_eq!(v["monte_carlo"]["seed"], 5);
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -1144,7 +1150,6 @@ fn bad_criteria_files() {
         &["--criteria", d.join("missing.ron").to_str().unwrap()],
         &["cannot read", "missing.ron"],
     );
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -1184,13 +1189,10 @@ fn criteria_concepts_must_match_the_study() {
         ],
     );
     let p = study_with_scoring(&d, r#"(concepts: ["lubricant", "roller centralizer"])"#);
-    let v = score_json(&[
+    let v = score_json_with(
         p.to_str().unwrap(),
-        "--criteria",
-        other.to_str().unwrap(),
-        "--samples",
-        "1000",
-    ]);
+        &["--criteria", other.to_str().unwrap(), "--samples", "1000"],
+    );
     assert_eq!(
         v["concepts"],
         serde_json::json!(["Lubricant", "Roller centralizer"])
@@ -1198,7 +1200,6 @@ fn criteria_concepts_must_match_the_study() {
     assert_eq!(v["ranking"][0], "Lubricant");
     let p = study_with_scoring(&d, r#"(spread: 2.0)"#);
     score_fails(&[p.to_str().unwrap()], &["scoring.spread"]);
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -1234,14 +1235,17 @@ fn bad_weights_files() {
         r#"Weights(weights: {"cost": }"#,
         &["syntax.ron:1:27"],
     );
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn cli_derived_from_the_concept_models() {
     // `stickslip concepts --json` for the same study gives the numbers; the default scales are
     // 0 s → 9 … 30 s → 3 (added connection time) and 0 kg → 9 … 2000 kg → 3 (gross weight).
-    let out = bin().args(["concepts", "--json"]).output().unwrap();
+    let out = bin()
+        .args(["concepts", "--json"])
+        .arg(thesis_arg())
+        .output()
+        .unwrap();
     assert!(
         out.status.success(),
         "{}",

@@ -1,15 +1,18 @@
-//! `stickslip sensitivity`: the JSON contract, the sourced default ranges, the linearity of
-//! eq. 5.30 in the restored share of twist f, the friction and heave ends against
-//! `stickslip mechanics` run by hand at the same values, and bad ranges.
+//! `stickslip sensitivity` on the thesis base case (read from its file): the JSON contract,
+//! the sourced default ranges, the linearity of eq. 5.30 in the restored share of twist f,
+//! hand values at the ends of the heave period and the stand length, the friction and heave
+//! ends against `stickslip mechanics` run by hand at the same values, and bad ranges.
 
-use crate::util::{scratch, stickslip_in};
+use std::f64::consts::PI;
 
-fn json(cmd: &str, args: &[&str], dir: &std::path::Path) -> serde_json::Value {
-    let mut all = vec![cmd, "--json"];
+use crate::util::{fails, json, num, scratch, thesis_arg};
+
+/// `stickslip CMD THESIS-BASE ARGS --json` in `dir`.
+fn run(cmd: &str, args: &[&str], dir: &std::path::Path) -> serde_json::Value {
+    let thesis = thesis_arg();
+    let mut all = vec![cmd, thesis.as_str()];
     all.extend(args);
-    let (code, out, err) = stickslip_in(&all, dir);
-    assert_eq!(code, 0, "{err}");
-    serde_json::from_str(&out).unwrap()
+    json(&all, dir)
 }
 
 fn output<'a>(v: &'a serde_json::Value, input: &str) -> &'a serde_json::Value {
@@ -30,14 +33,19 @@ fn range<'a>(v: &'a serde_json::Value, input: &str) -> &'a serde_json::Value {
         .unwrap_or_else(|| panic!("no input {input}"))
 }
 
-fn num(v: &serde_json::Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+fn concept<'a>(o: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
+    o["concepts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == name)
+        .unwrap_or_else(|| panic!("no concept {name} in {o}"))
 }
 
 #[test]
 fn contract_defaults_and_eq_5_30() {
     let d = scratch("sens-contract");
-    let v = json("sensitivity", &[], &d);
+    let v = run("sensitivity", &[], &d);
     let names: Vec<&str> = v["inputs"]
         .as_array()
         .unwrap()
@@ -75,7 +83,7 @@ fn contract_defaults_and_eq_5_30() {
 
     // eq. 5.30: RPM = f·θ/(2π)·60/T1 is proportional to f, at TD and at every depth of the
     // slip interval (so also their largest)
-    let mech = json("mechanics", &[], &d);
+    let mech = run("mechanics", &[], &d);
     let (theta, t1) = (num(&mech["twist_rad"]), num(&mech["t1_s"]));
     let f = output(&v, "restore_fraction");
     let base_f = num(&range(&v, "restore_fraction")["base"]);
@@ -106,13 +114,58 @@ fn contract_defaults_and_eq_5_30() {
             assert_eq!(o[end]["concepts"].as_array().unwrap().len(), 3, "{o}");
         }
     }
-    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn hand_values_at_an_8_s_period_and_a_93_ft_stand() {
+    let d = scratch("sens-hand");
+    let v = run("sensitivity", &[], &d);
+    let mech = run("mechanics", &[], &d);
+    let (x, theta) = (
+        num(&mech["critical_displacement_m"]),
+        num(&mech["twist_rad"]),
+    );
+    // the heave period's low end is the study's 12 s − 4 s = 8 s. x_crit and the twist do
+    // not depend on the wave; with A = 3 m / 2, eq. 5.24's window T₁ = (2/ω)·asin(x_crit/2A)
+    // = (8 s/π)·asin(x_crit/3 m), and eq. 5.30 RPM = f·θ/(2π)·60/T₁ with the file's
+    // f = 0.666667: about 2/3 · 55.9/2π · 60/(2.546·0.6607) ≈ 212 rpm
+    assert_eq!(num(&range(&v, "heave_period")["low"]), 8.0);
+    let t1 = 8.0 / PI * (x / 3.0).asin();
+    let by_hand = 0.666_667 * theta / (2.0 * PI) * 60.0 / t1;
+    let at_8 = num(&output(&v, "heave_period")["low"]["min_rpm_t1_at_td"]);
+    assert!(
+        (at_8 / by_hand - 1.0).abs() < 1e-9,
+        "{at_8} against {by_hand} by hand"
+    );
+    assert!((200.0..225.0).contains(&by_hand), "{by_hand}");
+    // the stand length's high end is a triple of 93 ft = 28.3464 m. The rotating IRN adds
+    // 2 × 2.5 s of hand-over, its 10 s make-up and two spins 12 s longer than today's
+    // (6 turns at 20 rpm against 60 rpm), 39 s a connection (section 7.3, Table 10); the
+    // slip interval, kick-off 1000 m to TD 18,000 ft = 5486.4 m, is 4486.4 m / 28.3464 m
+    // = 158.27 → 159 connections; at 500,000 USD/day:
+    //   39 s × 159 / 3600 × 500,000/24 USD/h = 35,885.42 USD a trip (30 ft: 110,816 USD)
+    assert!((num(&range(&v, "stand_length")["high"]) - 28.3464).abs() < 1e-9);
+    let connections = (4486.4_f64 / 28.3464).ceil();
+    assert_eq!(connections, 159.0);
+    let usd = 39.0 * connections / 3600.0 * 500_000.0 / 24.0;
+    assert!((usd - 35_885.416_666_7).abs() < 1e-6, "{usd}");
+    let irn = concept(&output(&v, "stand_length")["high"], "Rotating IRN");
+    assert!(
+        (num(&irn["added_cost_per_trip_usd"]) - usd).abs() < 1e-9 * usd,
+        "{irn} against {usd} by hand"
+    );
+    let base = 39.0 * 491.0 / 3600.0 * 500_000.0 / 24.0;
+    let irn = concept(&output(&v, "stand_length")["low"], "Rotating IRN");
+    assert!(
+        (num(&irn["added_cost_per_trip_usd"]) - base).abs() < 1e-9 * base,
+        "{irn}"
+    );
 }
 
 #[test]
 fn friction_and_heave_ends_match_mechanics_at_the_same_values() {
     let d = scratch("sens-fd");
-    let v = json(
+    let v = run(
         "sensitivity",
         &[
             "--set",
@@ -127,7 +180,7 @@ fn friction_and_heave_ends_match_mechanics_at_the_same_values() {
         for s in sets {
             args.extend(["--set", s]);
         }
-        num(&json("mechanics", &args, &d)["min_rpm_t1"])
+        num(&run("mechanics", &args, &d)["min_rpm_t1"])
     };
     let (lo, hi) = (at(&["friction=0.15"]), at(&["friction=0.25"]));
     let mu = output(&v, "friction");
@@ -145,12 +198,12 @@ fn friction_and_heave_ends_match_mechanics_at_the_same_values() {
     let heave = output(&v, "heave_height");
     let h4 = at(&[r#"heave.height="4 m""#]);
     assert!((num(&heave["high"]["min_rpm_t1_at_td"]) - h4).abs() < 1e-9);
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn bad_ranges_are_named() {
     let d = scratch("sens-bad");
+    let thesis = thesis_arg();
     for (set, needles) in [
         (
             "sensitivity.friction=(0.5, 0.2)",
@@ -181,12 +234,6 @@ fn bad_ranges_are_named() {
             &["sensitivity.friction.1", "NaN"][..],
         ),
     ] {
-        let (code, out, err) = stickslip_in(&["sensitivity", "--set", set], &d);
-        assert_eq!(code, 1, "{set}: {err}");
-        assert!(out.is_empty(), "{set}: {out}");
-        for n in needles {
-            assert!(err.contains(n), "{set}: `{n}` not in {err}");
-        }
+        fails(&["sensitivity", &thesis, "--set", set], &d, needles);
     }
-    std::fs::remove_dir_all(&d).unwrap();
 }

@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use serde_json::Value;
 
-use crate::util::{scratch, stickslip, stickslip_in};
+use crate::util::{on_thesis, scratch, scratch_with, stickslip, thesis_study};
 use stickslip::hydraulics::connection;
 use stickslip::hydraulics::transient::{NodeVelocities, VelocitySign};
 use stickslip::hydraulics::PipeEnd;
@@ -33,14 +33,10 @@ fn vertical_study(td: &str, heave: &str, hydraulics: &str) -> String {
 
 /// Write `study` to a scratch directory and run `stickslip surge s.ron --json ARGS`.
 fn surge_json(name: &str, study: &str, args: &[&str]) -> Value {
-    let d = scratch(name);
-    std::fs::write(d.join("s.ron"), study).unwrap();
-    let mut all = vec!["surge", "s.ron", "--json"];
+    let d = scratch_with(name, &[("s.ron", study)]);
+    let mut all = vec!["surge", "s.ron"];
     all.extend_from_slice(args);
-    let (code, out, err) = stickslip_in(&all, &d);
-    assert_eq!(code, 0, "{name}: {err}");
-    std::fs::remove_dir_all(&d).unwrap();
-    serde_json::from_str(&out).unwrap()
+    crate::util::json(&all, &d)
 }
 
 fn num(v: &Value, path: &[&str]) -> f64 {
@@ -66,6 +62,53 @@ fn steady<'a>(v: &'a Value, pipe_end: &str) -> &'a Value {
 }
 
 const SINGLE_INTERVAL: &str = r#"(hole: [(to: "2000 m", diameter: "8.5 in")], plastic_viscosity: "30 cP", yield_point: "15 lbf/100ft2", pipe_end: Closed)"#;
+
+#[test]
+fn the_laminar_clinging_constant_from_the_annulus_solved_here() {
+    // Burkhardt's (1961) clinging constant of a closed-end pipe in laminar Newtonian flow,
+    // derived here from the concentric annulus rather than from the program's closed form.
+    // Pipe (radius a) moving down at V in a hole (radius b): with G = −dp/dz,
+    //   μ·(1/r)·d/dr(r·du/dr) = −G  →  u = −G·r²/(4μ) + A·ln r + B,  u(a) = V, u(b) = 0,
+    // and the closed end makes the mud carry what the pipe displaces: Q = ∫ 2πr·u dr =
+    // −π·a²·V. Q is linear in G, which fixes G. The annular velocity "effective for
+    // friction" v_a is the mean velocity of a still-walled annulus with that same gradient,
+    // Q_s = (π·G/8μ)·((b⁴ − a⁴) − (b² − a²)²/ln(b/a)), taken positive up, and
+    // K_c = v_a/V − a²/(b² − a²) (v_a = V·(d²/(D² − d²) + K_c)).
+    let k_c = |alpha: f64| {
+        let (a, b, v, mu) = (alpha, 1.0_f64, 1.0, 1.0);
+        let q = |g: f64| {
+            let aa = (v + g * a * a / (4.0 * mu) - g * b * b / (4.0 * mu)) / (a.ln() - b.ln());
+            let bb = g * b * b / (4.0 * mu) - aa * b.ln();
+            // ∫ r·u dr = −G·r⁴/(16μ) + A·(r²·ln r/2 − r²/4) + B·r²/2
+            let i = |r: f64| {
+                -g * r.powi(4) / (16.0 * mu)
+                    + aa * (r * r * r.ln() / 2.0 - r * r / 4.0)
+                    + bb * r * r / 2.0
+            };
+            2.0 * PI * (i(b) - i(a))
+        };
+        let (q0, q1) = (q(0.0), q(1.0) - q(0.0));
+        let g = (-PI * a * a * v - q0) / q1;
+        let q_still = PI * g / (8.0 * mu)
+            * ((b.powi(4) - a.powi(4)) - (b * b - a * a).powi(2) / (b / a).ln());
+        let down = q_still / (PI * (b * b - a * a));
+        -down / v - a * a / (b * b - a * a)
+    };
+    // 5.5 in pipe in an 8.5 in hole: 0.428347
+    assert!(
+        (k_c(5.5 / 8.5) - 0.428_347).abs() < 1e-6,
+        "{}",
+        k_c(5.5 / 8.5)
+    );
+    for alpha in [0.3, 0.5, 5.5 / 8.5, 0.8, 0.95] {
+        let program = stickslip::hydraulics::laws::clinging_constant_laminar(alpha);
+        assert!(
+            (program - k_c(alpha)).abs() < 1e-8,
+            "α = {alpha}: {program} against {} from the annulus",
+            k_c(alpha)
+        );
+    }
+}
 
 #[test]
 fn closed_end_surge_by_hand_through_the_study_file() {
@@ -155,7 +198,7 @@ fn open_end_lies_between_still_mud_and_the_closed_end() {
     let swab_open = num(open, &["swab_pressure_pa"]);
     assert!((swab_open + surge_open).abs() < 1e-6 * surge_open);
     // the base case (collars under drill pipe): strictly inside, interval by interval
-    let (code, out, err) = stickslip(&["surge", "--json"]);
+    let (code, out, err) = stickslip(&on_thesis(&["surge", "--json"]));
     assert_eq!(code, 0, "{err}");
     let base: Value = serde_json::from_str(&out).unwrap();
     let (closed, open) = (steady(&base, "Closed"), steady(&base, "Open"));
@@ -265,7 +308,7 @@ fn a_velocity_step_through_the_study_sends_the_joukowsky_pulse() {
 
 #[test]
 fn the_json_contract() {
-    let (code, out, err) = stickslip(&["surge", "--json"]);
+    let (code, out, err) = stickslip(&on_thesis(&["surge", "--json"]));
     assert_eq!(code, 0, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
     let steady = v["steady"].as_array().unwrap();
@@ -324,7 +367,7 @@ fn the_json_contract() {
 
 #[test]
 fn metric_units_print_bar() {
-    let (code, out, err) = stickslip(&["surge", "--units", "metric"]);
+    let (code, out, err) = stickslip(&on_thesis(&["surge", "--units", "metric"]));
     assert_eq!(code, 0, "{err}");
     assert!(out.contains(" bar"), "{out}");
     assert!(out.contains("bar/m"), "{out}");
@@ -334,27 +377,24 @@ fn metric_units_print_bar() {
         out.contains("no rotation") && out.contains("Swivel sub"),
         "{out}"
     );
-    let (_, oilfield, _) = stickslip(&["surge"]);
+    let (_, oilfield, _) = stickslip(&on_thesis(&["surge"]));
     assert!(
         oilfield.contains(" psi") && !oilfield.contains(" bar "),
         "{oilfield}"
     );
 }
 
-/// Run `surge` on the default study with `set`, expect exit 1 and every needle in stderr.
+/// Run `surge` on the thesis base case with `set`: a user's mistake, with every needle in
+/// stderr.
 fn expect_error(name: &str, set: &[&str], needles: &[&str]) {
     let d = scratch(name);
-    let mut args = vec!["surge"];
+    let thesis = crate::util::thesis_arg();
+    let mut args = vec!["surge", thesis.as_str()];
     for s in set {
         args.push("--set");
         args.push(s);
     }
-    let (code, _, err) = stickslip_in(&args, &d);
-    assert_eq!(code, 1, "{name}: {err}");
-    for n in needles {
-        assert!(err.contains(n), "{name}: `{n}` not in: {err}");
-    }
-    std::fs::remove_dir_all(&d).unwrap();
+    crate::util::fails(&args, &d, needles);
 }
 
 #[test]
@@ -433,7 +473,7 @@ fn wrong_units_are_errors() {
 #[test]
 fn the_report_result_carries_the_patterns_for_the_trade_study() {
     // the derived Safety and Stability criteria find each concept's number
-    let (code, out, err) = stickslip(&["score", "--derived", "--json"]);
+    let (code, out, err) = stickslip(&on_thesis(&["score", "--derived", "--json"]));
     assert_eq!(code, 0, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
     let text = v.to_string();
@@ -446,11 +486,10 @@ fn the_report_result_carries_the_patterns_for_the_trade_study() {
     }
 }
 
-/// The embedded thesis base case, its quasi-static required speed (eq. 5.30, T1) and the
+/// The thesis base case (read from its file), its quasi-static required speed (eq. 5.30, T1) and the
 /// swivel sub's activation stop, through the library.
 fn base_case() -> (stickslip::domain::Study, Option<f64>, f64) {
-    let study =
-        stickslip::input::load_study(stickslip::input::Source::Default, &[]).expect("base case");
+    let study = thesis_study(&[]);
     let mech = stickslip::mechanics::analyse(&study).expect("mechanics");
     let stop = study.concepts.swivel.activation_stop;
     (study, mech.min_rpm_t1, stop)

@@ -7,11 +7,11 @@ use std::f64::consts::PI;
 use std::path::Path;
 
 use stickslip::domain::well::{dogleg, Station, Trajectory};
-use stickslip::input::{self, survey::parse_survey, DEFAULT_STUDY};
+use stickslip::input::{self, survey::parse_survey};
 use stickslip::mechanics::analyse;
 
 use crate::bad_input::Class::{self, *};
-use crate::util::{scratch, stickslip_in};
+use crate::util::{scratch, stickslip_in, THESIS_BASE as DEFAULT_STUDY};
 
 const J_SHAPE: &str = "well: JShape(kick_off: \"1000 m\", build_rate: \"2 deg/30 m\", sail_angle: \"80 deg\", total_depth: \"18000 ft\")";
 
@@ -122,7 +122,6 @@ fn a_turn_across_north_drags_like_the_same_turn_elsewhere() {
         added > 0.0 && added <= bound,
         "added drag {added} N, bound {bound} N"
     );
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// The straight 60° hole from the surface (section 4.1.3 with Δθ = Δφ = 0): per metre
@@ -191,7 +190,6 @@ fn a_total_depth_beyond_the_last_station_extends_it_straight() {
         let rpm = r.min_rpm_t1.expect("a finite T1: x_crit < 2A");
         assert!(rel(rpm, exact.rpm) < 1e-6, "{what}: {rpm} vs {}", exact.rpm);
     }
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// Write the straight-hole study and its survey (stations to 1000 m, total depth 2000 m)
@@ -268,7 +266,6 @@ fn the_same_survey_through_mechanics_simulate_and_vibration() {
         v["min_rpm"]["min_rpm_t1"],
         exact.rpm
     );
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -285,7 +282,6 @@ fn the_same_survey_through_the_report_analysis() {
     let exact = straight_hole(2000.0);
     assert!(rel(result.mechanics.surface_tension_hoist_n, exact.hoist) < 1e-9);
     assert!(rel(result.mechanics.twist_rad, exact.twist) < 1e-9);
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// Every survey mistake, as (name, class, CSV, the `file:line:column` and the cell as quoted
@@ -428,7 +424,6 @@ fn every_survey_mistake_names_the_csv_line_column_and_value_in_every_command() {
             assert!(err.contains("^^^^^^^"), "{what}: {err}");
             assert!(!d.join("out").exists(), "{what}: wrote output");
         }
-        std::fs::remove_dir_all(&d).unwrap();
     }
 }
 
@@ -448,7 +443,6 @@ fn a_survey_deeper_than_plausible_is_a_warning() {
             && err.contains("100 to 15000 m"),
         "{err}"
     );
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]

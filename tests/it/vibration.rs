@@ -5,7 +5,14 @@
 
 use nalgebra::Complex;
 use stickslip::domain::Study;
-use stickslip::input::{load_study as load, Source, DEFAULT_STUDY};
+use stickslip::input::{load_study as load, Source};
+
+use crate::util::THESIS_BASE as DEFAULT_STUDY;
+
+/// The thesis base case's file, which every study here starts from.
+fn base() -> std::path::PathBuf {
+    crate::util::thesis_path()
+}
 use stickslip::mechanics::vibration::analysis::{
     analyse, torsional_string, AnalyticFormula, VibrationOptions, VibrationResult,
     VibrationSettings, WaveSpeedSource,
@@ -40,7 +47,7 @@ fn thesis_study(length: &str, extra: &[&str]) -> Study {
         "vibration.shear_wave_speed=\"10400 ft/s\"".to_string(),
     ];
     sets.extend(extra.iter().map(|s| s.to_string()));
-    load(Source::Default, &sets).unwrap()
+    load(Source::File(&base()), &sets).unwrap()
 }
 
 fn run(study: &Study, options: VibrationOptions) -> (VibrationSettings, VibrationResult) {
@@ -154,7 +161,7 @@ fn both_shear_wave_speeds() {
     // The thesis's c = 10,400 ft/s (Table 8) against √(G/ρ) of the study's steel
     // (79.3 GPa, 7850 kg/m³): √(79.3e9/7850) = 3178.4 m/s = 10,428 ft/s (hand calculation).
     let default = load(
-        Source::Default,
+        Source::File(&base()),
         &["well.total_depth=\"18000 ft\"".to_string()],
     )
     .unwrap();
@@ -672,7 +679,7 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
     // The default study (18,000 ft, c = √(G/ρ)): the rig's own mode √((k + JG/L)/M) ≈ 0.0064 Hz
     // (1.53 RPM) is reported apart; the chapter-5 minimum RPM (141.0) falls inside mode 2's
     // ±10 % band, and the first resonance-free RPM above it is 1.1 × mode 2.
-    let study = load(Source::Default, &[]).unwrap();
+    let study = load(Source::File(&base()), &[]).unwrap();
     let (_, r) = run(&study, VibrationOptions::default());
     assert_eq!(r.rig_modes.len(), 1);
     let k_string = 1.0
@@ -715,7 +722,7 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
     // at 10,000 ft the minimum RPM (≈ 193) is clear of the 128/256 RPM modes
     let (_, shallow) = run(
         &load(
-            Source::Default,
+            Source::File(&base()),
             &["well.total_depth=\"10000 ft\"".to_string()],
         )
         .unwrap(),
@@ -731,7 +738,11 @@ fn rig_mode_and_resonance_bands_against_the_minimum_rpm() {
 #[test]
 fn a_minimum_rpm_outside_the_range_is_not_judged() {
     // base case: min RPM 141.0; with rpm_max = 120 it lies outside the analysed range
-    let study = load(Source::Default, &["vibration.rpm_max=120".to_string()]).unwrap();
+    let study = load(
+        Source::File(&base()),
+        &["vibration.rpm_max=120".to_string()],
+    )
+    .unwrap();
     let (_, r) = run(&study, VibrationOptions::default());
     assert!(!r.min_rpm.within_rpm_range);
     assert!(!r.min_rpm.in_resonance_band);
@@ -739,7 +750,7 @@ fn a_minimum_rpm_outside_the_range_is_not_judged() {
     assert!(r.modes.iter().all(|m| m.rpm <= 120.0));
     // and inside the range it is judged
     let (_, full) = run(
-        &load(Source::Default, &[]).unwrap(),
+        &load(Source::File(&base()), &[]).unwrap(),
         VibrationOptions::default(),
     );
     assert!(full.min_rpm.within_rpm_range);
@@ -760,7 +771,7 @@ fn a_study_without_a_vibration_section_gets_table_8() {
     assert!((s.damping.damping_n_s[0] - 5.0 * N_PER_LBF).abs() < 1e-12);
     assert!((s.damping.damping_n_s[1] - 0.5 * N_PER_LBF).abs() < 1e-12);
     let (_, full) = run(
-        &load(Source::Default, &[]).unwrap(),
+        &load(Source::File(&base()), &[]).unwrap(),
         VibrationOptions::default(),
     );
     assert_eq!(r.modes.len(), full.modes.len());
@@ -796,7 +807,10 @@ fn damping_units_are_converted_not_scaled_by_144() {
 
 // ---------------------------------------------------------------- CLI
 
-use crate::util::stickslip;
+/// The binary on `args` with the thesis base case's file as the study.
+fn stickslip(args: &[&str]) -> (i32, String, String) {
+    crate::util::stickslip(&crate::util::on_thesis(args))
+}
 
 #[test]
 fn cli_json_has_the_stable_keys() {
@@ -866,7 +880,7 @@ fn cli_json_mode_shapes() {
 
 #[test]
 fn cli_human_output_and_csv() {
-    let dir = std::env::temp_dir().join(format!("stickslip-vibration-{}", std::process::id()));
+    let dir = crate::util::scratch("vibration-csv");
     let csv = dir.join("response.csv");
     let (code, out, err) = stickslip(&["vibration", "--response", "--csv", csv.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
@@ -898,7 +912,6 @@ fn cli_human_output_and_csv() {
     let text = std::fs::read_to_string(&shape_csv).unwrap();
     assert!(text.starts_with("x_m,"));
     assert_eq!(text.lines().count(), 1001);
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// A bad input: exit code 1, a message naming `needle`, and no CSV written.
@@ -908,11 +921,7 @@ fn rejects(sets: &[&str], extra: &[&str], needles: &[&str]) {
     } else {
         "--response"
     };
-    let dir = std::env::temp_dir().join(format!(
-        "stickslip-vibration-bad-{}-{}",
-        std::process::id(),
-        needles[0].len() + sets.len() * 7 + extra.len()
-    ));
+    let dir = crate::util::scratch("vibration-bad");
     let csv = dir.join("out.csv");
     let mut args = vec![
         "vibration".to_string(),
@@ -934,7 +943,6 @@ fn rejects(sets: &[&str], extra: &[&str], needles: &[&str]) {
         assert!(err.contains(n), "{sets:?}: expected `{n}` in: {err}");
     }
     assert!(!csv.exists(), "nothing may be written");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
