@@ -176,7 +176,10 @@ fn analysed(study: &crate::domain::Study) -> Result<(), Violation> {
         format!("twist {} rad", m.twist_rad)
     })?;
     let half = m.heave_period_s / 2.0;
-    for (name, t) in [("T1", m.t1_exact_s), ("T2", m.t2_exact_s)] {
+    for (name, t) in [
+        ("T1", m.windows_exact.t1.duration_s),
+        ("T2", m.windows_exact.t2.duration_s),
+    ] {
         if let Some(t) = t {
             check(
                 T,
