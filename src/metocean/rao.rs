@@ -164,7 +164,10 @@ pub fn table_amplitude(points: &[(f64, f64)], period: f64) -> f64 {
             let k = points.partition_point(|p| p.0 < period);
             let (p0, r0) = points[k - 1];
             let (p1, r1) = points[k];
-            r0 + (r1 - r0) * (period - p0) / (p1 - p0)
+            // the weight first: (r1 − r0)·(period − p0) can overflow for a ratio near f64::MAX
+            // where the interpolated value itself is finite
+            let w = (period - p0) / (p1 - p0);
+            r0 * (1.0 - w) + r1 * w
         }
     }
 }
