@@ -3,7 +3,7 @@
 //! three concepts) in `concepts`, `score`, `operability`, `surge` and `report`, with its
 //! numbers worked out by hand from the entry.
 
-use crate::util::{scratch, stickslip_in};
+use crate::util::{num, scratch, stickslip_in};
 
 /// The example's path.
 fn example() -> String {
@@ -16,12 +16,9 @@ const RPM: f64 = std::f64::consts::PI / 30.0;
 /// W per mechanical horsepower (550 ft·lbf/s)
 const W_PER_HP: f64 = 550.0 * 0.3048 * 4.448_221_615_260_5;
 
+/// `stickslip ARGS --json` in a scratch directory of its own.
 fn json(args: &[&str]) -> serde_json::Value {
-    let d = scratch("custom-json");
-    let (code, out, err) = stickslip_in(args, &d);
-    assert_eq!(code, 0, "{}: {err}", args.join(" "));
-    std::fs::remove_dir_all(&d).unwrap();
-    serde_json::from_str(&out).unwrap()
+    crate::util::json(args, &scratch("custom-json"))
 }
 
 fn by_name<'a>(list: &'a serde_json::Value, key: &str) -> &'a serde_json::Value {
@@ -32,14 +29,10 @@ fn by_name<'a>(list: &'a serde_json::Value, key: &str) -> &'a serde_json::Value 
         .unwrap_or_else(|| panic!("{NAME} not in {list}"))
 }
 
-fn num(v: &serde_json::Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
-}
-
 #[test]
 fn the_example_concept_runs_through_concepts_with_its_numbers_by_hand() {
     let path = example();
-    let v = json(&["concepts", &path, "--json"]);
+    let v = json(&["concepts", &path]);
     let names: Vec<&str> = v["concepts"]
         .as_array()
         .unwrap()
@@ -95,14 +88,13 @@ fn the_example_concept_runs_through_concepts_with_its_numbers_by_hand() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("Rotating slips — works"), "{out}");
     assert!(out.contains("limited by its power"), "{out}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn the_example_concept_is_scored_and_judged_at_the_site() {
     let path = example();
     // scoring: its own scores from its entry, equal weights: the mean of its 14 scores
-    let s = json(&["score", &path, "--json", "--samples", "0"]);
+    let s = json(&["score", &path, "--samples", "0"]);
     let k = s["concepts"]
         .as_array()
         .unwrap()
@@ -119,9 +111,9 @@ fn the_example_concept_is_scored_and_judged_at_the_site() {
     );
 
     // operability: judged with its deliverable speed
-    let op = json(&["operability", &path, "--json"]);
+    let op = json(&["operability", &path]);
     let site = by_name(&op["concepts"], "name");
-    let concepts = json(&["concepts", &path, "--json"]);
+    let concepts = json(&["concepts", &path]);
     let c = by_name(&concepts["concepts"], "name");
     assert!((num(&site["rpm_capacity"]) - num(&c["deliverable"]["rpm"])).abs() < 1e-9);
     // it turns faster than the rotating IRN's 250 rpm? No: power limits it below that, so
@@ -137,7 +129,7 @@ fn the_example_concept_is_scored_and_judged_at_the_site() {
     assert!(mine >= none && mine <= num(&irn["operability"]), "{mine}");
 
     // surge: it turns the string continuously, with the PDM tool and the rotating IRN
-    let h = json(&["surge", &path, "--json"]);
+    let h = json(&["surge", &path]);
     let continuous = h["patterns"]
         .as_array()
         .unwrap()
@@ -204,7 +196,6 @@ fn the_example_concept_is_in_the_report_and_its_assessment() {
         .unwrap()
         .iter()
         .any(|c| c["name"] == NAME));
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 /// The example with its pattern replaced by `pattern` (RON).
