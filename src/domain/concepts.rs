@@ -49,6 +49,31 @@ pub struct ConnectionSettings {
     /// rig time lost to one axial stick-slip event in the slips [s] (an assumption the
     /// user should set from their own non-productive-time records)
     pub lost_time_per_event: f64,
+    /// whether the string's torque is released before the slips are set
+    pub trapped_torque: TrappedTorque,
+    /// drilling connections per well in the slip interval; `None`: one per stand drilled
+    /// through it (the interval over the stand length)
+    pub drilling_connections: Option<u32>,
+    /// trip connections per well in the slip interval; `None`: the trips per well
+    /// (`operability.trips_per_well`) × the stands of the interval
+    pub trip_connections: Option<u32>,
+    /// the concepts used on drilling connections, by name; `None`: every concept
+    pub drilling_concepts: Option<Vec<String>>,
+    /// the concepts used on trip connections, by name; `None`: the concepts that turn the
+    /// string without the top drive (on a trip the string runs on elevators)
+    pub trip_concepts: Option<Vec<String>>,
+}
+
+/// The string's torque when the slips are set: the top drive's torque bled off first
+/// (`Released`, the drilling practice), or held in the string (`Kept`).
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum TrappedTorque {
+    /// the driller lets the string unwind before the slips are set
+    #[default]
+    Released,
+    /// the string keeps the twist of the rotation before the connection
+    Kept,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]

@@ -16,6 +16,7 @@ pub mod catalog;
 pub mod concepts;
 pub mod hydraulics;
 pub mod operability;
+pub mod operating_envelope;
 pub mod scoring;
 pub mod sea;
 pub mod sensitivity;
@@ -123,6 +124,8 @@ pub struct Study {
     pub hydraulics: hydraulics::HydraulicsSettings,
     pub operability: operability::OperabilitySettings,
     pub sensitivity: sensitivity::SensitivitySettings,
+    /// how the operating envelope per bit depth is searched (the study file's `envelope`)
+    pub operating_envelope: operating_envelope::OperatingEnvelopeSettings,
 }
 
 impl Study {
@@ -144,8 +147,26 @@ impl Study {
 
     /// The same study with another string length (vertical and build fixed, tangent varies).
     pub fn with_total_depth(&self, total_depth: f64) -> Result<Study, String> {
+        let trajectory = self.trajectory.with_total_depth(total_depth)?;
+        self.ending_at(trajectory, total_depth)
+    }
+
+    /// The same study with the bit at `bit_depth` [m] on the same well path: the string of
+    /// that length, as it hangs in the slips at one connection of a trip. It is
+    /// [`Study::with_total_depth`] wherever that applies; unlike the thesis's length sweep the
+    /// bit may also sit inside the build of a J-shaped well (the path is not cut there, the
+    /// string only ends on it).
+    pub fn with_bit_depth(&self, bit_depth: f64) -> Result<Study, String> {
+        let trajectory = self
+            .trajectory
+            .with_total_depth(bit_depth)
+            .unwrap_or_else(|_| self.trajectory.clone());
+        self.ending_at(trajectory, bit_depth)
+    }
+
+    fn ending_at(&self, trajectory: well::Trajectory, total_depth: f64) -> Result<Study, String> {
         let mut s = self.clone();
-        s.trajectory = self.trajectory.with_total_depth(total_depth)?;
+        s.trajectory = trajectory;
         s.total_depth = total_depth;
         // a default hole runs to the bit, wherever the bit is
         let h = &mut s.hydraulics;

@@ -8,7 +8,7 @@ use super::check::Checker;
 use crate::domain::catalog::Catalogs;
 use crate::domain::concepts::{
     Arrangement, ConceptSettings, ConnectionSettings, IrnSettings, PdmSettings, RequirementBasis,
-    SwivelSettings, DEFAULT_GEAR_RATIOS,
+    SwivelSettings, TrappedTorque, DEFAULT_GEAR_RATIOS,
 };
 use crate::domain::Study;
 use crate::units::{Kind, M3_PER_GAL, M_PER_IN};
@@ -71,6 +71,25 @@ pub struct ConnectionFile {
     /// default 0.5 h (an assumption: checking the string and the slips after a jolt)
     #[serde(default)]
     pub lost_time_per_event: Option<String>,
+    /// `released` (default: the driller bleeds the top drive's torque off before the slips
+    /// are set) or `kept` (the string keeps its twist)
+    #[serde(default)]
+    pub trapped_torque: Option<TrappedTorque>,
+    /// drilling connections per well in the slip interval (default: one per stand drilled
+    /// through it)
+    #[serde(default)]
+    pub drilling_connections: Option<u32>,
+    /// trip connections per well in the slip interval (default: `operability.trips_per_well`
+    /// × the stands of the interval)
+    #[serde(default)]
+    pub trip_connections: Option<u32>,
+    /// the concepts used on drilling connections, by name (default: every concept)
+    #[serde(default)]
+    pub drilling_concepts: Option<Vec<String>>,
+    /// the concepts used on trip connections, by name (default: those that turn the string
+    /// without the top drive: on a trip the string runs on elevators)
+    #[serde(default)]
+    pub trip_concepts: Option<Vec<String>>,
 }
 
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
@@ -208,6 +227,59 @@ fn count(c: &Checker, field: &str, v: Option<u32>) -> Option<Option<u32>> {
     }
 }
 
+/// The concepts a connection-practice list may name. (The concept models' registry takes
+/// this list's place once every concept lives in it.)
+const CONCEPT_NAMES: [&str; 3] = [
+    crate::concepts::PDM_TOOL,
+    crate::concepts::SWIVEL_SUB,
+    crate::concepts::ROTATING_IRN,
+];
+
+/// A list of concept names (`concepts.connection.drilling_concepts` …): each must name one
+/// of the concepts (case-insensitive, kept as the concept spells it); `Some(None)` when
+/// absent, `None` when a name is unknown.
+fn concept_names(
+    c: &Checker,
+    field: &str,
+    names: Option<&[String]>,
+) -> Option<Option<Vec<String>>> {
+    let Some(names) = names else {
+        return Some(None);
+    };
+    let known = CONCEPT_NAMES;
+    let mut out = Vec::with_capacity(names.len());
+    let mut ok = true;
+    for (i, name) in names.iter().enumerate() {
+        match known.iter().find(|k| k.eq_ignore_ascii_case(name.trim())) {
+            Some(k) if out.contains(&k.to_string()) => {
+                ok = false;
+                c.error::<()>(
+                    &format!("{field}.{i}"),
+                    format!("\"{name}\""),
+                    "is listed twice",
+                );
+            }
+            Some(k) => out.push(k.to_string()),
+            None => {
+                ok = false;
+                c.error::<()>(
+                    &format!("{field}.{i}"),
+                    format!("\"{name}\""),
+                    format!(
+                        "is not a concept; the concepts are {}",
+                        known
+                            .iter()
+                            .map(|k| format!("\"{k}\""))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                );
+            }
+        }
+    }
+    ok.then_some(Some(out))
+}
+
 /// Check a `concepts` section (absent: all defaults).
 pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings> {
     let default = ConceptsFile::default();
@@ -264,7 +336,32 @@ pub fn check(c: &Checker, file: Option<&ConceptsFile>) -> Option<ConceptSettings
             Kind::Time,
             "0.5 h",
         );
+        let drilling_connections = count(
+            c,
+            "concepts.connection.drilling_connections",
+            cf.drilling_connections,
+        );
+        let trip_connections = count(
+            c,
+            "concepts.connection.trip_connections",
+            cf.trip_connections,
+        );
+        let drilling_concepts = concept_names(
+            c,
+            "concepts.connection.drilling_concepts",
+            cf.drilling_concepts.as_deref(),
+        );
+        let trip_concepts = concept_names(
+            c,
+            "concepts.connection.trip_concepts",
+            cf.trip_concepts.as_deref(),
+        );
         Some(ConnectionSettings {
+            trapped_torque: cf.trapped_torque.unwrap_or_default(),
+            drilling_connections: drilling_connections?,
+            trip_connections: trip_connections?,
+            drilling_concepts: drilling_concepts?,
+            trip_concepts: trip_concepts?,
             lost_time_per_event: lost_time_per_event?,
             stand_length: stand_length?,
             rig_rate_usd_per_day: rig_rate?,

@@ -211,6 +211,10 @@ const SCORING: &str = "thesis section 7.4, Figure 35 (scores 0–10)";
 const BITS: &str = "standard bit sizes 3 7/8–26 in (IADC/API series; KingPDC, \"PDC drill bit sizes\"), conductor holes to 36 in; a marine riser is 18 3/4–21 in inside (thesis footnote 20: 18 3/4 in)";
 const RHEOLOGY: &str = "Rigzone, \"How to perform mud testing during drilling operations\": oil- and synthetic-based muds PV 15–35 cP, YP 10–25 lbf/100ft2; water-based muds reach PV 5 cP and YP 0, heavy muds PV 80 cP and YP 50 lbf/100ft2 (Bourgoyne et al. 1986 ch. 4 examples)";
 const COMPRESSIBILITY: &str = "Turri (2003), Drilling Fluid Compressibility: water 3.0e-6/psi (2.3 GPa), oil 5.0e-6/psi (1.4 GPa), solids 0.2e-6/psi, so muds have K ≈ 1.4–2.5 GPa; an effective modulus that includes the compliance of the casing and the rock is lower";
+const CONNECTIONS: &str = "one connection per stand: a 15 km well drilled in 27 m stands has about 550 drilling connections, and 30 trips through it about 16,500 trip connections";
+const ENVELOPE_SEARCH: &str = "a numerical setting of the envelope search (the book's operating-envelope page gives each default's reason): finer settings cost more simulated connections";
+const EXCITATION: &str = "Spanos, Chevallier, Politis & Payne (2003) Shock Vib. Dig. 35(2): a rotating string is forced once per turn (mass imbalance, a bent or eccentric BHA, whirl), a roller-cone bit three times on bottom; the thesis's 0.25 (eq. 6.40) is an assumed stick every 4th turn";
+const BIT_STICK: &str = "Kyllingstad & Halsey (1988) SPE Drilling Eng. 3(4): a bit that keeps stopping while the top turns is in full torsional stick-slip, and spins up to several times the surface speed in between; the default 1 % (about a second of a two-minute connection) tells that from one brief stop, such as the swivel sub's deliberate stop";
 const WINDOW: &str = "Bourgoyne et al. (1986) ch. 6: pore pressure from depleted (below 1 sg) through normal (0.433–0.465 psi/ft, 1.00–1.07 sg) to abnormal, and fracture pressure, both below the overburden of about 1 psi/ft (2.3 sg); rock is at most about 3 g/cm³, so no gradient reaches 3.5 sg";
 
 /// Every input with a physical meaning. Fields not listed only have to be finite.
@@ -251,6 +255,8 @@ pub const ENVELOPE: &[Range] = &[
     r("concepts.connection.transition", S, Closed(0.0), Closed(3600.0), (0.0, 120.0), CONCEPTS, ""),
     r("concepts.connection.swivel_activation", S, Closed(0.0), Closed(3600.0), (0.0, 120.0), CONCEPTS, ""),
     r("concepts.connection.irn_make_up", S, Closed(0.0), Closed(3600.0), (0.0, 120.0), CONCEPTS, ""),
+    r("concepts.connection.drilling_connections", NONE, Closed(0.0), Closed(1.0e6), (0.0, 2000.0), CONNECTIONS, "drilling connections per well in the slip interval"),
+    r("concepts.connection.trip_connections", NONE, Closed(0.0), Closed(1.0e7), (0.0, 20000.0), CONNECTIONS, "trip connections per well in the slip interval"),
     r("concepts.connection.lost_time_per_event", H, Closed(0.0), Closed(100.0), (0.0, 12.0), ASSUMPTION, "rig time lost to one stick-slip event in the slips; set it from your own NPT records"),
     r("concepts.pdm_tool.install_depth", M, Closed(0.0), Closed(25000.0), (0.0, 1000.0), "thesis 7.1.2: the tool sits in the riser, about 100 m below the rig floor", ""),
     r("concepts.pdm_tool.circulating_loss", PSI, Closed(0.0), Closed(20000.0), (0.0, 5000.0), "Bourgoyne et al. (1986) ch. 4: circulating system losses of 1000–4000 psi", ""),
@@ -286,6 +292,14 @@ pub const ENVELOPE: &[Range] = &[
     r("concepts.rotating_irn.top_drive_max_speed", RPM, Open(0.0), Closed(1000.0), (100.0, 300.0), RIG, ""),
     r("concepts.rotating_irn.mass", KG, Closed(0.0), Closed(1.0e5), (100.0, 20000.0), CONCEPTS, ""),
     r("concepts.rotating_irn.installation", H, Closed(0.0), Closed(1000.0), (0.0, 48.0), CONCEPTS, ""),
+    // the operating envelope
+    r("envelope.step", M, Open(0.0), Closed(25000.0), (50.0, 2000.0), ENVELOPE_SEARCH, "spacing of the bit depths"),
+    r("envelope.rpm_resolution", RPM, Open(0.0), Closed(100.0), (1.0, 20.0), ENVELOPE_SEARCH, "width to which the simulated speed requirement is refined"),
+    r("envelope.rpm_max", RPM, Open(0.0), Closed(1000.0), (100.0, 400.0), RIG, "the fastest surface speed searched"),
+    r("envelope.rpm_scan_step", RPM, Open(0.0), Closed(500.0), (5.0, 50.0), ENVELOPE_SEARCH, "spacing of the first scan over surface speed"),
+    r("envelope.heave_resolution", M, Open(0.0), Closed(10.0), (0.01, 0.5), ENVELOPE_SEARCH, "width to which a heave limit is refined"),
+    r("envelope.excitations_per_rotation", NONE, Open(0.0), Closed(100.0), (0.1, 10.0), EXCITATION, "torsional excitations per turn of the string, for the resonance bands"),
+    r("envelope.max_bit_stuck_share", NONE, Closed(0.0), Closed(1.0), (0.0, 0.5), BIT_STICK, "share of the connection the bit may stand still at a concept's speed"),
     // surge and swab
     r("hydraulics.hole.*.to", M, Open(0.0), Closed(25000.0), (1.0, 15000.0), DEPTH, "measured depth of the interval's bottom"),
     r("hydraulics.hole.*.diameter", IN, Open(0.0), Closed(60.0), (3.875, 36.0), BITS, "open-hole or casing inside diameter"),

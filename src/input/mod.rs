@@ -13,6 +13,7 @@ pub mod concepts;
 pub mod envelope;
 pub mod hydraulics;
 pub mod operability;
+pub mod operating_envelope;
 pub mod schema;
 pub mod scoring;
 pub mod sensitivity;

@@ -60,6 +60,10 @@ pub struct StudyFile {
     /// Ranges of the uncertain inputs the sensitivity study varies.
     #[serde(default)]
     pub sensitivity: Option<super::sensitivity::SensitivityFile>,
+    /// How the operating envelope per bit depth is searched (`stickslip envelope`): the
+    /// depth step, the speed resolution and range, the excitation order; every field optional.
+    #[serde(default)]
+    pub envelope: Option<super::operating_envelope::EnvelopeFile>,
 }
 
 fn default_gravity() -> String {

@@ -159,6 +159,8 @@ fn check_with(c: &Checker, file: &StudyFile, base_dir: Option<&Path>) -> Option<
         hydraulics::check(c, file.hydraulics.as_ref(), core)
     };
     let operability = super::operability::check(c, file.operability.as_ref(), base_dir);
+    let operating_envelope =
+        super::operating_envelope::check(c, file.envelope.as_ref(), well.as_ref().map(|w| w.1));
     let sensitivity = match (&heave, &well) {
         (Some(w), Some((_, td, _))) => {
             super::sensitivity::check(c, file.sensitivity.as_ref(), w.height, w.period, *td)
@@ -191,6 +193,7 @@ fn check_with(c: &Checker, file: &StudyFile, base_dir: Option<&Path>) -> Option<
         hydraulics: hydraulics?,
         operability: operability?,
         sensitivity: sensitivity?,
+        operating_envelope: operating_envelope?,
     };
     sections?;
     Some(study)

@@ -505,6 +505,7 @@ fn is_optional_section(parent: &str, seg: &str) -> bool {
                 | "sensitivity"
                 | "hydraulics"
                 | "sweeps"
+                | "envelope"
         ) | ("simulation", "jonswap")
             | (
                 "concepts",
