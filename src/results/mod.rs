@@ -10,6 +10,7 @@ pub mod hydraulics;
 pub mod keys;
 pub mod motor;
 pub mod operability;
+pub mod operating_envelope;
 pub mod sensitivity;
 pub mod sweep;
 pub mod table9;
@@ -86,6 +87,13 @@ pub struct StudyResult {
     /// the decision: speed band, cost–benefit against today's practice, reliability,
     /// assumptions, review questions
     pub assessment: assessment::Assessment,
+    /// `stickslip envelope --json`: the operating envelope per bit depth from the
+    /// simulator (speed requirement, torsion, pressure and heave limits, operability)
+    #[serde(default)]
+    pub envelope: Option<operating_envelope::OperatingEnvelope>,
+    /// why there is no envelope, when there is none
+    #[serde(default)]
+    pub envelope_skipped: Option<Skipped>,
 }
 
 /// The natural frequencies of the string at one length of the sweep.
@@ -359,6 +367,7 @@ pub const STAGES: &[&str] = &[
     "scoring",
     "sensitivity",
     "dynamic check and rpm sweep",
+    "operating envelope",
 ];
 
 /// The orchestrator could not finish: the layer that failed and why.
@@ -476,6 +485,12 @@ pub fn run(
             .ok()
             .map(|m| motor::curves(m, sizing))
     };
+    progress(STAGES[12]);
+    let (envelope, envelope_skipped) =
+        match operating_envelope::run(study, &mechanics, &concepts, &|_| {}) {
+            Ok(e) => (Some(e), None),
+            Err(reason) => (None, Some(Skipped::SimulatorFailed { reason })),
+        };
     let table9 = layer("table 9", table9::table9(&thesis_base))?;
     let assessment = assessment::assess(&assessment::Layers {
         study,
@@ -517,6 +532,8 @@ pub fn run(
         table9,
         hydraulics,
         assessment,
+        envelope,
+        envelope_skipped,
     })
 }
 
