@@ -3,6 +3,7 @@
 //! and writes.
 
 pub mod concepts;
+pub mod envelope;
 pub mod mechanics;
 pub mod operability;
 pub mod output;
@@ -118,6 +119,10 @@ pub enum Command {
     /// What the answer depends on: each uncertain input (friction, restored twist, torque
     /// basis, heave, bit depth, stand length) at the low and the high end of its range.
     Sensitivity(sensitivity::SensitivityArgs),
+    /// The operating envelope per bit depth: the surface speed each rotation pattern needs
+    /// by the connection simulator (eq. 5.30 beside it), the torsional check and resonance
+    /// bands, the pressure and heave limits, and each concept's verdict and operability.
+    Envelope(envelope::EnvelopeArgs),
     /// Print the physical envelope of every input (hard and plausible ranges, sources) as
     /// the Markdown table of the study-file reference.
     Reference,
@@ -261,6 +266,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Report(a) => report::run_report(&a, units),
         Command::Operability(a) => operability::run_operability(&a, units),
         Command::Sensitivity(a) => sensitivity::run_sensitivity(&a, units),
+        Command::Envelope(a) => envelope::run_envelope(&a, units),
         Command::Reference => emit(&crate::present::reference::envelope_markdown()),
     }
 }

@@ -4,6 +4,7 @@
 
 pub mod csv;
 pub mod document;
+pub mod operating_envelope;
 pub mod reference;
 pub mod text;
 pub mod units;
