@@ -108,6 +108,13 @@ pub fn compute(loaded: &Loaded) -> Result<OperatingEnvelope, CliError> {
 /// `stickslip envelope`.
 pub fn run_envelope(a: &EnvelopeArgs, units: UnitSystem) -> Result<(), CliError> {
     let loaded = a.study.load()?;
+    // a folder named as the chart is an error before the long run, not after it
+    if let Some(path) = a.svg.as_ref().filter(|p| p.is_dir()) {
+        return Err(CliError::Write {
+            path: path.display().to_string(),
+            message: "it is a directory: give a file name for the chart, e.g. envelope.svg".into(),
+        });
+    }
     let env = compute(&loaded)?;
     if let Some(path) = &a.svg {
         let svg = words::svg_document(&words::charts(&env, units)).map_err(CliError::Internal)?;
@@ -194,7 +201,15 @@ pub fn render(loaded: &Loaded, env: &OperatingEnvelope, units: UnitSystem) -> St
             row.push(cell);
         }
         row.push(words::bands_cell(&d.resonance_bands_rpm));
-        row.push(show(d.no_rotation_max_heave_m, Q::Displacement, units));
+        row.push(format!(
+            "{}{}",
+            if d.no_rotation_heave_limit_capped {
+                "≥ "
+            } else {
+                ""
+            },
+            show(d.no_rotation_max_heave_m, Q::Displacement, units)
+        ));
         row.push(match (env.pressure_check.clone(), d.bhp_limit_heave_m) {
             (PressureCheck::NoWindow, _) => "no window".into(),
             (_, Some(h)) => show(h, Q::Displacement, units),

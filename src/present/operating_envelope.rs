@@ -424,7 +424,24 @@ const PALETTE: [RGBColor; 7] = [
 ];
 
 /// Width and height of a panel [px] (as the report's charts).
-pub const SIZE: (u32, u32) = (720, 380);
+pub const SIZE: (u32, u32) = (720, 440);
+
+/// Tick labels without float noise ("4000", "2.5").
+fn tick(v: f64) -> String {
+    let a = v.abs();
+    let s = if a >= 100.0 || a == 0.0 {
+        format!("{v:.0}")
+    } else if a >= 10.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    };
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
 
 fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     values.filter(|v| v.is_finite()).fold(None, |a, v| match a {
@@ -455,7 +472,13 @@ impl EnvelopeChart {
         };
         let dx = ((x1 - x0) * 0.03).max(1.0);
         let (x0, x1) = (x0 - dx, x1 + dx);
-        let y1 = if y1 > 0.0 { y1 * 1.08 } else { 1.0 };
+        // headroom above the data for the legend in the upper left
+        let rows = self.series.len() + usize::from(!self.bands.is_empty());
+        let y1 = if y1 > 0.0 {
+            y1 * (1.08 + 0.05 * rows as f64)
+        } else {
+            1.0
+        };
         let err = |e: &dyn std::fmt::Display| e.to_string();
         let mut out = String::new();
         {
@@ -467,8 +490,12 @@ impl EnvelopeChart {
                 .y_label_area_size(64)
                 .build_cartesian_2d(x0..x1, 0.0..y1)
                 .map_err(|e| err(&e))?;
+            let fx = |v: &f64| tick(*v);
+            let fy = |v: &f64| tick(*v);
             chart
                 .configure_mesh()
+                .x_label_formatter(&fx)
+                .y_label_formatter(&fy)
                 .x_desc(self.x_label.as_str())
                 .y_desc(self.y_label.as_str())
                 .label_style(("sans-serif", 13))

@@ -29,9 +29,8 @@
 //! The simulations run on the RPM sweep's coarse elements
 //! ([`crate::results::hydraulics::driver_settings`]: 100 m, the collars as one), in parallel
 //! (rayon); each distinct connection runs once ([`search::Runner`]). The stick-slip
-//! heave-limit curves are simulated at every period ([`site::LimitCurve`]); the pressure
-//! limit carries over to other periods by the peak heave speed ([`site::LimitModel`]), exact
-//! for the steady surge.
+//! heave-limit curves are simulated at every period ([`site::LimitCurve`]), and so is the
+//! pressure limit of the pattern that binds at the study's period.
 
 pub mod bridge;
 pub mod pressure;
@@ -45,7 +44,7 @@ pub use bridge::Pattern;
 use bridge::{concept_profile, deliverable_speed_at, failing_checks, simulated_start};
 use search::{DepthModel, Runner};
 pub use search::{HeaveLimit, Requirement, Status};
-use site::{ConceptAtDepth, CurvePoint, DepthAtSite, LimitCurve, LimitModel};
+use site::{ConceptAtDepth, CurvePoint, DepthAtSite, LimitCurve};
 
 use crate::concepts::{CheckKind, ConceptResults};
 use crate::domain::concepts::TrappedTorque;
@@ -56,8 +55,8 @@ use crate::mechanics::MechanicsResult;
 use crate::metocean::operability::{heave_of_states, Criterion, StateHeave};
 use crate::units::RAD_PER_S_PER_RPM as RPM;
 
-/// Points of a heave-limit curve over the site's heave periods (the study's period comes on
-/// top).
+/// Points of a heave-limit curve over the site's heave periods (the study's period among
+/// them, or beside them).
 pub const CURVE_PERIODS: usize = 5;
 
 /// The heave searches stop at the design heave this share of the site's year stays below
@@ -115,7 +114,8 @@ pub struct OperatingEnvelope {
     pub trapped_torque: TrappedTorque,
     /// the top of the slip interval, where the depths start [m]
     pub interval_top_md_m: f64,
-    /// the periods of every heave-limit curve [s]
+    /// the periods of every heave-limit curve [s]: spread over the site's zero-crossing
+    /// periods (1st to 99th percentile), and the study's
     pub curve_periods_s: Vec<f64>,
     /// whether the pressure window was applied
     pub pressure_check: PressureCheck,
@@ -184,6 +184,8 @@ pub struct DepthEnvelope {
     pub critical_displacement_distributed_m: f64,
     /// the largest heave without an axial slip and without rotation, at the study's period [m]
     pub no_rotation_max_heave_m: f64,
+    /// no slip without rotation up to the top of the search
+    pub no_rotation_heave_limit_capped: bool,
     /// the heave at which the BHP leaves the window in any pattern, at the study's period
     /// [m]; `None` without a window, or inside it up to the search's top
     pub bhp_limit_heave_m: Option<f64>,
@@ -474,7 +476,7 @@ pub fn run(
     let states: Vec<StateHeave> = heave_of_states(&site_states, &op.rao, op.time_in_slips_s);
     let cap =
         (design_heave_quantile(&states, CAP_QUANTILE).max(2.0 * wave0.height) * 2.0).ceil() / 2.0;
-    let periods = site::curve_periods(&states, CURVE_PERIODS);
+    let all_periods = site::curve_periods(&states, CURVE_PERIODS, wave0.period);
 
     // the patterns: no rotation, then each concept's, once
     let profiles: Vec<_> = concepts
@@ -565,11 +567,6 @@ pub fn run(
     // 3. the stick-slip heave limits over the periods: no rotation, then each concept that
     //    can turn the string there
     let hres = settings.heave_resolution;
-    let mut all_periods = periods.clone();
-    if !all_periods.iter().any(|t| (t - wave0.period).abs() < 1e-9) {
-        all_periods.push(wave0.period);
-        all_periods.sort_by(f64::total_cmp);
-    }
     let to_curve = |points: Vec<(f64, HeaveLimit)>| LimitCurve {
         points: points
             .into_iter()
@@ -739,6 +736,78 @@ pub fn run(
         }
     };
 
+    // the BHP limit over the curve's periods: the pattern that binds at the study's period,
+    // simulated at each period (the transient does not follow the heave speed: the mud's
+    // compressibility weighs more at short periods), the steady answer where it cannot run
+    let bhp_curves: Vec<Option<LimitCurve>> = match &window {
+        None => vec![None; depths.len()],
+        Some(w) => {
+            let done: Vec<(Option<LimitCurve>, usize)> = (0..depths.len())
+                .into_par_iter()
+                .map(|d| -> Result<(Option<LimitCurve>, usize), String> {
+                    let binding = (0..patterns.len())
+                        .filter_map(|p| pattern_pressure(d, p).map(|h| (p, h)))
+                        .min_by(|a, b| a.1.total_cmp(&b.1));
+                    let Some((p, h0)) = binding else {
+                        return Ok((None, 0));
+                    };
+                    let model = data[d].steady.as_ref().ok_or("no steady model")?;
+                    let steady0 = pressure_limits[d][p].steady;
+                    let rpm = pressure_limits[d][p].rpm.unwrap_or(0.0);
+                    let mut runs = 0;
+                    let mut points = Vec::with_capacity(all_periods.len());
+                    for &t in &all_periods {
+                        let h = if (t - wave0.period).abs() < 1e-9 {
+                            Some(h0)
+                        } else {
+                            let guess = (h0 * t / wave0.period).clamp(hres, cap);
+                            let wave = crate::domain::Wave {
+                                height: guess,
+                                period: t,
+                            };
+                            match pressure::transient_limit(
+                                &runner.depths[d],
+                                model,
+                                w,
+                                &patterns[p],
+                                rpm,
+                                wave,
+                                duration,
+                                cap,
+                                hres,
+                            ) {
+                                Ok(l) => {
+                                    runs += l.runs;
+                                    l.max_heave_m
+                                }
+                                Err(_) => steady0.map(|v| v * t / wave0.period),
+                            }
+                        };
+                        points.push(match h {
+                            Some(h) => CurvePoint {
+                                period_s: t,
+                                heave_m: h,
+                                capped: false,
+                            },
+                            None => CurvePoint {
+                                period_s: t,
+                                heave_m: cap,
+                                capped: true,
+                            },
+                        });
+                    }
+                    Ok((Some(LimitCurve { points }), runs))
+                })
+                .collect::<Result<_, String>>()?;
+            done.into_iter()
+                .map(|(c, n)| {
+                    pressure_runs += n;
+                    c
+                })
+                .collect()
+        }
+    };
+
     // 5. assemble, depth by depth
     let c = &study.concepts.connection;
     let stands =
@@ -773,10 +842,7 @@ pub fn run(
         let bhp: Option<f64> = (0..patterns.len())
             .filter_map(|p| pattern_pressure(d, p))
             .fold(None, |a: Option<f64>, h| Some(a.map_or(h, |a| a.min(h))));
-        let bhp_model = bhp.map(|h| LimitModel {
-            heave_m: h,
-            period_s: wave0.period,
-        });
+        let bhp_curve = bhp_curves[d].as_ref();
         let pattern_rows: Vec<PatternEnvelope> = patterns
             .iter()
             .enumerate()
@@ -818,7 +884,7 @@ pub fn run(
             let own = concept_curves[d * concepts.concepts.len() + k].as_ref();
             let feasible = ch.failing.is_empty() && ch.rpm > 0.0;
             let stick: &LimitCurve = own.unwrap_or(none_curve);
-            let limit_at = |t: f64| match &bhp_model {
+            let limit_at = |t: f64| match bhp_curve {
                 Some(b) => stick.at(t).min(b.at(t)),
                 None => stick.at(t),
             };
@@ -827,7 +893,7 @@ pub fn run(
                 LimitedBy::Capacity
             } else if !torsion_ok {
                 LimitedBy::Torsion
-            } else if bhp_model.is_some_and(|b| b.heave_m <= stick.at(wave0.period)) {
+            } else if bhp.is_some_and(|b| b <= stick.at(wave0.period)) {
                 LimitedBy::Pressure
             } else {
                 LimitedBy::StickSlip
@@ -873,7 +939,7 @@ pub fn run(
             &states,
             &DepthAtSite {
                 none: none_curve,
-                pressure: bhp_model.as_ref(),
+                pressure: bhp_curve,
                 criterion,
             },
             &at_site,
@@ -895,6 +961,9 @@ pub fn run(
             critical_displacement_m: m.critical_displacement_m,
             critical_displacement_distributed_m: m.critical_displacement_distributed_m,
             no_rotation_max_heave_m: none_curve.at(wave0.period),
+            no_rotation_heave_limit_capped: none_curve
+                .point(wave0.period)
+                .is_some_and(|p| p.capped),
             bhp_limit_heave_m: bhp,
             surface_torque_nm: m.surface_torque_nm,
             drilling_connections: drilling_per_depth[d],
@@ -1005,7 +1074,7 @@ pub fn run(
         excitations_per_rotation: settings.excitations_per_rotation,
         trapped_torque: c.trapped_torque,
         interval_top_md_m: top,
-        curve_periods_s: periods,
+        curve_periods_s: all_periods,
         pressure_check: if window.is_some() {
             PressureCheck::Applied
         } else {

@@ -74,7 +74,6 @@ pub struct Runner<'a> {
     pub duration: f64,
     cache: Mutex<HashMap<Key, Outcome>>,
     runs: AtomicUsize,
-    diverged: AtomicUsize,
     tick: &'a (dyn Fn(usize) + Sync),
 }
 
@@ -118,19 +117,21 @@ impl<'a> Runner<'a> {
             duration,
             cache: Mutex::new(HashMap::new()),
             runs: AtomicUsize::new(0),
-            diverged: AtomicUsize::new(0),
             tick,
         }
     }
 
-    /// Connections simulated so far.
+    /// Distinct connections simulated (two threads may run the same one at once; it counts
+    /// once).
     pub fn runs(&self) -> usize {
-        self.runs.load(Ordering::Relaxed)
+        self.cache.lock().map_or(0, |c| c.len())
     }
 
-    /// Connections the simulator's self-checks stopped.
+    /// Distinct connections the simulator's self-checks stopped.
     pub fn diverged(&self) -> usize {
-        self.diverged.load(Ordering::Relaxed)
+        self.cache
+            .lock()
+            .map_or(0, |c| c.values().filter(|o| o.diverged).count())
     }
 
     /// One connection at depth `depth` with `pattern` at `rpm` [rpm] in `wave`.
@@ -167,16 +168,13 @@ impl<'a> Runner<'a> {
                 peak_torque_nm: peak_connection_torque(&r),
                 diverged: false,
             },
-            Err(SimulationError::Diverged { .. }) => {
-                self.diverged.fetch_add(1, Ordering::Relaxed);
-                Outcome {
-                    slips: 0,
-                    bit_stuck_share: 0.0,
-                    max_bit_rpm: 0.0,
-                    peak_torque_nm: None,
-                    diverged: true,
-                }
-            }
+            Err(SimulationError::Diverged { .. }) => Outcome {
+                slips: 0,
+                bit_stuck_share: 0.0,
+                max_bit_rpm: 0.0,
+                peak_torque_nm: None,
+                diverged: true,
+            },
             Err(e) => {
                 return Err(format!(
                     "the simulator at {:.0} m bit depth: {e}",

@@ -12,31 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::bridge::Pattern;
 use crate::metocean::operability::{requirement, Criterion, Requirement, StateHeave};
 
-/// A pressure limit at the study's period carried over to other periods: the steady surge
-/// and swab depend on the pipe speed alone, so a limit holds for the same peak heave speed
-/// π·H/T and scales with the period (the transient's, to the extent the mud's wave time
-/// stays short of the period).
-#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
-pub struct LimitModel {
-    /// the limit at the study's period [m]
-    pub heave_m: f64,
-    /// the study's heave period [s]
-    pub period_s: f64,
-}
-
-impl LimitModel {
-    /// The limit [m] at heave period `period` [s].
-    pub fn at(&self, period: f64) -> f64 {
-        self.heave_m * period / self.period_s
-    }
-
-    /// Whether a heave of `height` [m] at `period` [s] lies inside the limit.
-    pub fn admits(&self, height: f64, period: f64) -> bool {
-        height <= self.at(period)
-    }
-}
-
-/// One simulated point of a stick-slip heave-limit curve.
+/// One simulated point of a heave-limit curve.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
 pub struct CurvePoint {
     /// [s]
@@ -47,8 +23,9 @@ pub struct CurvePoint {
     pub capped: bool,
 }
 
-/// A stick-slip heave limit simulated at several heave periods, linear between them and
-/// held beyond the ends. The limit is simulated at each point, not scaled from one: with
+/// A heave limit simulated at several heave periods, linear between them and held beyond
+/// the ends: the stick-slip limit of a pattern at a speed, or the heave at which the BHP
+/// leaves the window. The limit is simulated at each point, not scaled from one: with
 /// rotation it collapses where the heave period is near twice the string's first
 /// torsional period (the wall friction's torque is modulated twice per heave cycle, as the
 /// axial speed swings through zero), which no scaling law of one point shows.
@@ -121,7 +98,7 @@ pub struct ConceptAtDepth<'a> {
 pub struct DepthAtSite<'a> {
     pub none: &'a LimitCurve,
     /// the heave at which the BHP leaves the window (any pattern); `None`: no limit
-    pub pressure: Option<&'a LimitModel>,
+    pub pressure: Option<&'a LimitCurve>,
     /// eq. 5.30's criterion at this depth
     pub criterion: Criterion,
 }
@@ -207,24 +184,47 @@ fn eq530_operable(
     }
 }
 
-/// The periods of a heave-limit curve: at least `count` (≥ 5) evenly spread over the
-/// site's zero-crossing periods (probability > 0), ±20 % around a single one.
-pub fn curve_periods(states: &[StateHeave], count: usize) -> Vec<f64> {
-    let tz = states
+/// The periods of a heave-limit curve: `count` (at least 5) evenly spread between the 1st
+/// and the 99th percentile of the site's zero-crossing periods (weighted by probability; ±20 %
+/// around a single one), with the study's `period0` [s] in place of the nearest where it lies
+/// within 5 % of one, else beside them.
+pub fn curve_periods(states: &[StateHeave], count: usize, period0: f64) -> Vec<f64> {
+    let mut tz: Vec<(f64, f64)> = states
         .iter()
         .filter(|s| s.state.probability > 0.0)
-        .map(|s| s.heave.zero_crossing_period_s)
-        .filter(|t| t.is_finite() && *t > 0.0);
-    let (lo, hi) = tz.fold((f64::INFINITY, 0.0f64), |(a, b), t| (a.min(t), b.max(t)));
-    let (lo, hi) = if !lo.is_finite() {
-        (8.0, 16.0)
-    } else if hi - lo < 1e-6 * hi {
-        (0.8 * lo, 1.2 * hi)
-    } else {
-        (lo, hi)
+        .map(|s| (s.heave.zero_crossing_period_s, s.state.probability))
+        .filter(|(t, _)| t.is_finite() && *t > 0.0)
+        .collect();
+    tz.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let total: f64 = tz.iter().map(|x| x.1).sum();
+    let quantile = |q: f64| {
+        let mut sum = 0.0;
+        for (t, p) in &tz {
+            sum += p;
+            if sum >= q * total {
+                return Some(*t);
+            }
+        }
+        tz.last().map(|x| x.0)
+    };
+    let (lo, hi) = match (quantile(0.01), quantile(0.99)) {
+        (Some(lo), Some(hi)) if hi - lo > 1e-6 * hi => (lo, hi),
+        (Some(t), _) => (0.8 * t, 1.2 * t),
+        _ => (0.8 * period0, 1.2 * period0),
     };
     let n = count.max(5);
-    (0..n)
+    let mut out: Vec<f64> = (0..n)
         .map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64)
-        .collect()
+        .collect();
+    let nearest = out
+        .iter()
+        .enumerate()
+        .min_by(|a, b| (a.1 - period0).abs().total_cmp(&(b.1 - period0).abs()))
+        .map(|(k, t)| (k, *t));
+    match nearest {
+        Some((k, t)) if (t - period0).abs() <= 0.05 * period0 => out[k] = period0,
+        _ => out.push(period0),
+    }
+    out.sort_by(f64::total_cmp);
+    out
 }
