@@ -457,6 +457,240 @@ const CASES: &[Case] = &[
         Cli(none, &["mechanics", "absent.ron"]),
         &["absent.ron"],
     ),
+    // ------------------------------------------------------------------ the envelope section
+    case(
+        I::Study,
+        Malformed,
+        "trapped-torque",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", trapped_torque: sideways,",
+        ),
+        &["s.ron:40:", "sideways", "released"],
+    ),
+    case(
+        I::Study,
+        Malformed,
+        "connections-not-a-count",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", drilling_connections: 12.5,",
+        ),
+        &["s.ron:40:", "drilling_connections"],
+    ),
+    case(
+        I::Study,
+        UnknownField,
+        "envelope-field",
+        Study("    sweeps: (", "    envelope: (stepp: \"500 m\"),\n    sweeps: ("),
+        &["stepp", "rpm_resolution"],
+    ),
+    case(
+        I::Study,
+        WrongUnit,
+        "envelope-step-unit",
+        Study("    sweeps: (", "    envelope: (step: \"500 kg\"),\n    sweeps: ("),
+        &["envelope.step", "\"500 kg\"", "mass", "length"],
+    ),
+    case(
+        I::Study,
+        WrongUnit,
+        "envelope-rpm-unit",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_resolution: \"5 m\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_resolution", "\"5 m\"", "length"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-zero-step",
+        Study("    sweeps: (", "    envelope: (step: \"0 m\"),\n    sweeps: ("),
+        &["envelope.step", "\"0 m\"", "greater than zero"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-zero-resolution",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_resolution: \"0 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_resolution", "\"0 rpm\"", "(0, 100]"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-negative-heave-resolution",
+        Study(
+            "    sweeps: (",
+            "    envelope: (heave_resolution: \"-0.1 m\"),\n    sweeps: (",
+        ),
+        &["envelope.heave_resolution", "\"-0.1 m\"", "(0, 10]"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-zero-excitations",
+        Study(
+            "    sweeps: (",
+            "    envelope: (excitations_per_rotation: 0.0),\n    sweeps: (",
+        ),
+        &["envelope.excitations_per_rotation", "(0, 100]"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-negative-scan",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_scan_step: \"-20 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_scan_step", "\"-20 rpm\"", "(0, 500]"],
+    ),
+    case(
+        I::Study,
+        NotFinite,
+        "envelope-nan-rpm-max",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_max: \"NaN rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_max", "NaN", "not finite"],
+    ),
+    case(
+        I::Study,
+        NotFinite,
+        "envelope-nan-stuck-share",
+        Study(
+            "    sweeps: (",
+            "    envelope: (max_bit_stuck_share: NaN),\n    sweeps: (",
+        ),
+        &["envelope.max_bit_stuck_share", "NaN"],
+    ),
+    case(
+        I::Study,
+        HardRange,
+        "envelope-rpm-max",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_max: \"2000 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_max", "\"2000 rpm\"", "(0, 1000]"],
+    ),
+    case(
+        I::Study,
+        HardRange,
+        "envelope-stuck-share",
+        Study(
+            "    sweeps: (",
+            "    envelope: (max_bit_stuck_share: 1.5),\n    sweeps: (",
+        ),
+        &["envelope.max_bit_stuck_share", "1.5", "[0, 1]"],
+    ),
+    case(
+        I::Study,
+        HardRange,
+        "trip-connections",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", trip_connections: 20000000,",
+        ),
+        &["concepts.connection.trip_connections", "20000000", "[0, 10000000]"],
+    ),
+    case(
+        I::Study,
+        Plausible,
+        "envelope-step-plausible",
+        Study("    sweeps: (", "    envelope: (step: \"20 m\"),\n    sweeps: ("),
+        &["warning", "envelope.step", "\"20 m\"", "50 to 2000 m"],
+    ),
+    case(
+        I::Study,
+        Plausible,
+        "drilling-connections-plausible",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", drilling_connections: 5000,",
+        ),
+        &["warning", "concepts.connection.drilling_connections", "5000"],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "envelope-scan-finer-than-resolution",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_scan_step: \"2 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_scan_step", "\"2 rpm\"", "rpm_resolution"],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "envelope-scan-beyond-max",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_max: \"100 rpm\", rpm_scan_step: \"150 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_scan_step", "\"150 rpm\"", "rpm_max"],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "envelope-too-many-depths",
+        Study("    sweeps: (", "    envelope: (step: \"2 m\"),\n    sweeps: ("),
+        &["envelope.step", "\"2 m\"", "more than 1,000 bit depths"],
+    ),
+    case(
+        I::Study,
+        UnknownField,
+        "trip-concept",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", trip_concepts: [\"Rotating IRM\"],",
+        ),
+        &[
+            "concepts.connection.trip_concepts.0",
+            "\"Rotating IRM\"",
+            "\"Rotating IRN\"",
+        ],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "drilling-concept-twice",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", drilling_concepts: [\"PDM tool\", \"pdm tool\"],",
+        ),
+        &["concepts.connection.drilling_concepts.1", "listed twice"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "set-envelope-rpm-max",
+        Cli(none, &["envelope", "--set", "envelope.rpm_max=0 rpm"]),
+        &["--set envelope.rpm_max=0 rpm", "(0, 1000]"],
+    ),
+    case(
+        I::Set,
+        UnknownField,
+        "set-envelope-field",
+        Cli(none, &["envelope", "--set", "envelope.rpm=200"]),
+        &["`rpm`", "rpm_resolution"],
+    ),
+    case(
+        I::Flag,
+        Impossible,
+        "envelope-svg-folder",
+        Cli(
+            || vec![("adir/keep", String::new())],
+            &["envelope", "--svg", "adir"],
+        ),
+        &["adir", "directory"],
+    ),
     // ------------------------------------------------------------------ --set
     case(
         I::Set,

@@ -7,6 +7,7 @@ mod browser;
 mod cli;
 mod concepts;
 mod docs;
+mod envelope;
 mod mechanics;
 mod operability;
 mod operability_checks;
