@@ -95,7 +95,7 @@ pub fn compute(loaded: &Loaded) -> Result<OperatingEnvelope, CliError> {
     let progress = Progress::new();
     let study = &loaded.study;
     progress.message("the mechanics core and the concepts".into());
-    let mech = crate::mechanics::analyse(study).map_err(CliError::Study)?;
+    let mech = crate::mechanics::analyse(study)?;
     let concepts = crate::concepts::evaluate(study, &mech)?;
     let tick = |n: usize| {
         if n.is_multiple_of(5) {

@@ -1,24 +1,23 @@
 //! What the envelope needs of the concept models and of the simulator, each in one function.
 //!
-//! Two pieces of the product are being reworked while the envelope is built on them: the
-//! concepts become models in one registry (each naming its rotation pattern and its
-//! deliverable speed), and the simulator learns to turn the string from a depth (the PDM
-//! tool's motor), to start with the trapped torque kept or released, and to report the peak
-//! torque per string section. Until each lands, the closest behaviour of today stands in for
-//! it here, in one function each, so that switching is a one-line change:
+//! The concepts are models in one registry ([`crate::concepts::registry`]): each names its
+//! rotation pattern and answers its deliverable speed and checks for a requirement, so the
+//! envelope asks every model again with the torques of each bit depth
+//! ([`concepts_at_depth`]). The simulator is being extended to turn the string from a depth
+//! (the PDM tool's motor), to start with the trapped torque kept or released, and to report
+//! the peak torque per string section. Until each lands, the closest behaviour of today
+//! stands in for it here, in one function each, so that switching is a one-line change:
 //!
 //! | need | today | when it lands |
 //! |---|---|---|
-//! | a concept's pattern and whether it needs the top drive | [`concept_profile`] matches the three concepts of chapter 7 | the registry's model answers |
-//! | a concept's deliverable speed at a bit depth | [`deliverable_speed_at`]: [`crate::results::operability::deliverable_speed`] with the depth's torques | the model's own |
-//! | rotation from below (PDM tool) | [`simulator_rotation`]: continuous rotation at the top | the simulator's rotation at a depth |
+//! | rotation from below (PDM tool) | [`simulator_rotation`]: [`RotationPattern::simulated`], continuous rotation at the top | the simulator's rotation at a depth |
 //! | the start state (trapped torque) | [`simulated_start`]: today's start (rotating patterns start turning with their friction torque in the string, no rotation at rest and untwisted) | the simulator's start state |
 //! | peak torque at the weakest connection | [`peak_connection_torque`]: the torque of the top element, sampled at the output interval | the simulator's peak per section |
 //! | an axial slip | [`counted_slips`]: the simulator's slip events that followed a true stick (the rig moved relative to the resting BHA) | the simulator's detector, once it tells a stick from a heave reversal |
 
 use serde::{Deserialize, Serialize};
 
-use crate::concepts::{CheckKind, Concept, ConceptResults, PDM_TOOL, ROTATING_IRN, SWIVEL_SUB};
+use crate::concepts::{registry, CheckKind, Concept, ConceptResults, Context, RotationPattern};
 use crate::domain::concepts::TrappedTorque;
 use crate::domain::Study;
 use crate::mechanics::MechanicsResult;
@@ -51,6 +50,30 @@ impl Pattern {
         }
     }
 
+    /// The envelope's pattern of a concept's [`RotationPattern`].
+    pub fn of(p: &RotationPattern) -> Pattern {
+        match *p {
+            RotationPattern::NoRotation => Pattern::None,
+            RotationPattern::Continuous => Pattern::Continuous,
+            RotationPattern::Stop { stop_s } => Pattern::StopRestore { stop_s },
+            RotationPattern::Downhole { depth_m } => Pattern::Downhole {
+                install_md_m: depth_m,
+            },
+        }
+    }
+
+    /// The concepts' [`RotationPattern`] of this one.
+    pub fn rotation_pattern(&self) -> RotationPattern {
+        match *self {
+            Pattern::None => RotationPattern::NoRotation,
+            Pattern::Continuous => RotationPattern::Continuous,
+            Pattern::StopRestore { stop_s } => RotationPattern::Stop { stop_s },
+            Pattern::Downhole { install_md_m } => RotationPattern::Downhole {
+                depth_m: install_md_m,
+            },
+        }
+    }
+
     /// Does the pattern turn the string?
     pub fn rotates(&self) -> bool {
         !matches!(self, Pattern::None)
@@ -76,92 +99,104 @@ pub struct ConceptProfile {
     pub needs_top_drive: bool,
 }
 
-/// The pattern of `c` and whether it needs the top drive, from thesis chapter 7:
-///
-/// * PDM tool: the motors below the rig floor turn only the string below them (section 7.4:
-///   "only the string below the motor is rotating"), driven by the mud, which a continuous
-///   circulation system keeps flowing during the connection (7.1.2: "CCS is required to
-///   operate the tool during drill pipe connections"; 7.4: it "does not require RKB"). It
-///   needs the pumps and the CCS, not the top drive.
-/// * Swivel sub: the RKB turns the string below the sub after "a seamless transition from
-///   top drive rotation to rotary kelly bushing (RKB) rotation" and hands back to the top
-///   drive after the connection (7.2), with a short stop at activation.
-/// * Rotating IRN: the RKB turns the string in barrel slips, and the top drive spins the
-///   stand out and in at ±20 rpm against it (7.3).
-///
-/// Until the concept registry names each model's pattern, this is the one place that
-/// matches a concept by its name.
-pub fn concept_profile(c: &Concept, study: &Study) -> ConceptProfile {
-    let s = &study.concepts;
-    if c.name == PDM_TOOL {
-        ConceptProfile {
-            pattern: Pattern::Downhole {
-                install_md_m: s.pdm.install_depth,
-            },
-            needs_top_drive: false,
-        }
-    } else if c.name == SWIVEL_SUB {
-        ConceptProfile {
-            pattern: Pattern::StopRestore {
-                stop_s: s.swivel.activation_stop,
-            },
-            needs_top_drive: true,
-        }
-    } else if c.name == ROTATING_IRN {
-        ConceptProfile {
-            pattern: Pattern::Continuous,
-            needs_top_drive: true,
-        }
-    } else {
-        // a concept the envelope does not know turns the string from the top
-        ConceptProfile {
-            pattern: Pattern::Continuous,
-            needs_top_drive: true,
-        }
+/// The envelope's view of `c`: its pattern (the model's), and whether it needs the top
+/// drive — from thesis chapter 7, every concept that turns the string from the rig floor
+/// does: "seamless transition to and from top drive rotation is required in all three
+/// solutions" (7.4); the swivel sub turns the string from the RKB after "a seamless
+/// transition from top drive rotation to rotary kelly bushing (RKB) rotation" (7.2), and the
+/// rotating IRN's top drive spins the stand out and in against the RKB (7.3). A downhole
+/// tool turns only the string below it, driven by the mud, which a continuous circulation
+/// system keeps flowing during the connection (7.1.2: "CCS is required to operate the tool
+/// during drill pipe connections"; 7.4: it "does not require RKB"): the pumps, not the top
+/// drive.
+pub fn concept_profile(c: &Concept) -> ConceptProfile {
+    ConceptProfile {
+        pattern: Pattern::of(&c.pattern),
+        needs_top_drive: !matches!(c.pattern, RotationPattern::Downhole { .. }),
     }
 }
 
-/// The fastest speed [rad/s] `c` delivers with the bit at the depth of `cut` (its mechanics
-/// `mech`): [`crate::results::operability::deliverable_speed`] (rated speed, power cap,
-/// spin-in margin) with the depth's surface torque and torque at the PDM's install depth in
-/// place of the study's. The tool is the one sized for the study.
-pub fn deliverable_speed_at(
-    c: &Concept,
+/// A concept at one bit depth: the fastest speed it delivers there [rpm] and the checks
+/// that do not depend on the sea and fail.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AtDepth {
+    pub rpm: f64,
+    pub failing: Vec<CheckKind>,
+}
+
+/// Every concept of the registry with the bit at the depth of `cut` (its mechanics
+/// `mech_cut`), in the order of `concepts.concepts`: each model evaluated again for the
+/// requirement the study's tools were sized for (so the PDM tool keeps its stack), with the
+/// depth's surface torque and torque at the install depth in place of the study's (unless
+/// the study fixes the torque). The deliverable speed comes from every capacity check —
+/// the rated speed, the power cap at that torque, the spin-in margin — and the failing
+/// checks are the sea-independent ones (speed and power set the speed instead).
+pub fn concepts_at_depth(
     study: &Study,
+    mech: &MechanicsResult,
     concepts: &ConceptResults,
     cut: &Study,
-    mech: &MechanicsResult,
-) -> f64 {
-    let mut r = concepts.clone();
+    mech_cut: &MechanicsResult,
+) -> Result<Vec<AtDepth>, String> {
     let s = &study.concepts;
+    let (req, mut requirements) =
+        crate::concepts::requirement(study, mech, s, Some(&concepts.speed_envelope))
+            .map_err(|e| e.to_string())?;
     if s.required_torque.is_none() {
-        r.requirements.surface_torque_nm = mech.surface_torque_nm;
+        requirements.surface_torque_nm = mech_cut.surface_torque_nm;
         let install = s.pdm.install_depth.min(cut.total_depth);
-        r.requirements.torque_at_install_depth_nm = if install <= mech.kick_off_md_m {
-            mech.surface_torque_nm
+        requirements.torque_at_install_depth_nm = if install <= mech_cut.kick_off_md_m {
+            mech_cut.surface_torque_nm
         } else {
-            crate::concepts::torque_at_depth(cut, install).unwrap_or(mech.surface_torque_nm)
+            crate::concepts::torque_at_depth(cut, install).map_err(|e| e.to_string())?
         };
     }
-    crate::results::operability::deliverable_speed(&c.name, study, &r)
+    let context = Context {
+        study: cut,
+        mechanics: mech_cut,
+        catalogs: &study.catalogs,
+        settings: s,
+        requirement: &req,
+        requirements: &requirements,
+        interval: &concepts.interval,
+        stand_length: concepts.stand_length_m,
+        connections_with_tool: concepts
+            .concepts
+            .first()
+            .map_or(0, |c| c.connections_with_tool),
+    };
+    registry(s)
+        .iter()
+        .map(|model| {
+            let e = model.evaluate(&context).map_err(|e| e.to_string())?;
+            Ok(AtDepth {
+                rpm: e.deliverable.rpm,
+                failing: e
+                    .checks
+                    .iter()
+                    .filter(|k| {
+                        !(k.kind.is_speed() || k.kind.is_power() || k.kind.depends_on_sea())
+                    })
+                    .filter(|k| !k.pass)
+                    .map(|k| k.kind)
+                    .collect(),
+            })
+        })
+        .collect()
 }
 
-/// The checks of `c` that do not depend on the sea and fail, as sized for the study (at
-/// its total depth: the torques only fall with a shorter string, so this is the
-/// conservative side).
-pub fn failing_checks(c: &Concept) -> Vec<CheckKind> {
-    crate::results::operability::failing_sea_independent_checks(c)
-}
-
-/// The simulator's rotation for `pattern` at surface speed `speed` [rad/s]. The downhole
-/// pattern turns the string from the top until the simulator can turn it from a depth.
+/// The simulator's rotation for `pattern` at surface speed `speed` [rad/s]: the concepts'
+/// [`RotationPattern::simulated`], which runs the downhole pattern as continuous rotation at
+/// the top until the simulator can turn the string from a depth.
 pub fn simulator_rotation(pattern: &Pattern, speed: f64) -> Rotation {
-    match *pattern {
+    match pattern.rotation_pattern().simulated() {
         _ if speed <= 0.0 => Rotation::None,
-        Pattern::None => Rotation::None,
-        Pattern::Continuous | Pattern::Downhole { .. } => Rotation::Constant { speed },
-        Pattern::StopRestore { stop_s } if stop_s <= 0.0 => Rotation::Constant { speed },
-        Pattern::StopRestore { stop_s } => Rotation::Stop {
+        RotationPattern::NoRotation => Rotation::None,
+        RotationPattern::Continuous | RotationPattern::Downhole { .. } => {
+            Rotation::Constant { speed }
+        }
+        RotationPattern::Stop { stop_s } if stop_s <= 0.0 => Rotation::Constant { speed },
+        RotationPattern::Stop { stop_s } => Rotation::Stop {
             speed,
             length: stop_s,
             phase: StopPhase::MeanSeaLevel,

@@ -41,7 +41,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 pub use bridge::Pattern;
-use bridge::{concept_profile, deliverable_speed_at, failing_checks, simulated_start};
+use bridge::{concept_profile, concepts_at_depth, simulated_start};
 use search::{DepthModel, Runner};
 pub use search::{HeaveLimit, Requirement, Status};
 use site::{ConceptAtDepth, CurvePoint, DepthAtSite, LimitCurve};
@@ -348,7 +348,7 @@ pub fn depth_model(study: &Study, md: f64) -> Result<DepthModel, String> {
     let cut = if (md - study.total_depth).abs() < 1e-9 {
         study.clone()
     } else {
-        study.with_bit_depth(md)?
+        study.with_bit_depth(md).map_err(|e| e.to_string())?
     };
     let settings = crate::results::hydraulics::driver_settings(&cut)?;
     let (model, dt) = crate::simulation::prepare(&cut, &settings).map_err(|e| e.to_string())?;
@@ -385,7 +385,8 @@ pub fn vibration_settings(study: &Study) -> crate::domain::vibration::VibrationS
 
 fn resonance_bands(cut: &Study) -> Result<Vec<[f64; 2]>, String> {
     let settings = vibration_settings(cut);
-    let string = vib::torsional_string(cut, &settings, &settings.damping.damping_n_s)?;
+    let string = vib::torsional_string(cut, &settings, &settings.damping.damping_n_s)
+        .map_err(|e| e.to_string())?;
     let (modes, _) = vib::modes(&string, &settings);
     let (bands, _) = vib::bands(
         &modes,
@@ -446,7 +447,7 @@ pub fn run(
             let mech = if (md - study.total_depth).abs() < 1e-9 {
                 mech.clone()
             } else {
-                crate::mechanics::analyse(&dm.cut)?
+                crate::mechanics::analyse(&dm.cut).map_err(|e| e.to_string())?
             };
             let bands = resonance_bands(&dm.cut)?;
             let steady = match &window {
@@ -482,7 +483,7 @@ pub fn run(
     let profiles: Vec<_> = concepts
         .concepts
         .iter()
-        .map(|c| concept_profile(c, study))
+        .map(concept_profile)
         .collect();
     let mut patterns = vec![Pattern::None];
     for p in &profiles {
@@ -537,22 +538,19 @@ pub fn run(
     let checked: Vec<Vec<Checked>> = (0..depths.len())
         .into_par_iter()
         .map(|d| {
-            concepts
-                .concepts
-                .iter()
+            let cut = &runner.depths[d].cut;
+            let at = concepts_at_depth(study, mech, concepts, cut, &data[d].mech)?;
+            at.into_iter()
                 .zip(&profiles)
-                .map(|(c, prof)| {
-                    let cut = &runner.depths[d].cut;
-                    let speed = deliverable_speed_at(c, study, concepts, cut, &data[d].mech);
-                    let rpm = speed / RPM;
-                    let torsion = if rpm > 0.0 && prof.pattern.rotates() {
-                        Some(runner.run(d, &prof.pattern, rpm, wave0)?)
+                .map(|(a, prof)| {
+                    let torsion = if a.rpm > 0.0 && prof.pattern.rotates() {
+                        Some(runner.run(d, &prof.pattern, a.rpm, wave0)?)
                     } else {
                         None
                     };
                     Ok(Checked {
-                        rpm,
-                        failing: failing_checks(c),
+                        rpm: a.rpm,
+                        failing: a.failing,
                         torsion,
                     })
                 })
@@ -954,7 +952,7 @@ pub fn run(
         let dm = &runner.depths[d];
         out_depths.push(DepthEnvelope {
             bit_md_m: md,
-            quasi_static_rpm: m.min_rpm_t1,
+            quasi_static_rpm: m.windows.t1.min_rpm,
             resonance_bands_rpm: data[d].bands.clone(),
             patterns: pattern_rows,
             concepts: concept_rows,
