@@ -197,7 +197,11 @@ impl Study {
         self.ending_at(trajectory, bit_depth)
     }
 
-    fn ending_at(&self, trajectory: well::Trajectory, total_depth: f64) -> Result<Study, GeometryError> {
+    fn ending_at(
+        &self,
+        trajectory: well::Trajectory,
+        total_depth: f64,
+    ) -> Result<Study, GeometryError> {
         let mut s = self.clone();
         s.trajectory = trajectory;
         s.total_depth = total_depth;

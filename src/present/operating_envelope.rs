@@ -69,27 +69,6 @@ pub fn bands_cell(bands: &[[f64; 2]]) -> String {
     format!("{} rpm", parts.join(", "))
 }
 
-/// The highest simulated requirement of a pattern over the depths: (rpm, depth), or where
-/// it is not reached, the shallowest such depth with `None`.
-fn highest(env: &OperatingEnvelope, name: &str) -> Option<(Option<f64>, f64)> {
-    let mut best: Option<(Option<f64>, f64)> = None;
-    for d in &env.depths {
-        let Some(p) = d.patterns.iter().find(|p| p.name == name) else {
-            continue;
-        };
-        match (p.status, p.min_rpm) {
-            (Status::NotReached, _) if best.is_none_or(|(r, _)| r.is_some()) => {
-                best = Some((None, d.bit_md_m));
-            }
-            (Status::Found, Some(r)) if best.is_none_or(|(b, _)| b.is_some_and(|b| r > b)) => {
-                best = Some((Some(r), d.bit_md_m));
-            }
-            _ => {}
-        }
-    }
-    best
-}
-
 /// The envelope's answer in a few sentences: the simulated requirement per pattern against
 /// eq. 5.30, and which concepts deliver it at every depth.
 pub fn answer(env: &OperatingEnvelope, units: UnitSystem) -> Vec<String> {
@@ -102,32 +81,32 @@ pub fn answer(env: &OperatingEnvelope, units: UnitSystem) -> Vec<String> {
         prose(first.bit_md_m, Q::Length, units),
         prose(last.bit_md_m, Q::Length, units)
     );
-    let qs: Vec<f64> = env
-        .depths
-        .iter()
-        .filter_map(|d| d.quasi_static_rpm)
-        .collect();
-    let eq530 = if qs.is_empty() {
-        "eq. 5.30 (the thesis's criterion) asks for no rotation".to_string()
-    } else {
-        let lo = qs.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = qs.iter().copied().fold(0.0, f64::max);
-        format!("eq. 5.30 (the thesis's criterion) asks {lo:.0}–{hi:.0} rpm")
+    let sm = &env.summary;
+    let eq530 = match sm.quasi_static_rpm_range {
+        None => "eq. 5.30 (the thesis's criterion) asks for no rotation".to_string(),
+        Some([lo, hi]) => format!("eq. 5.30 (the thesis's criterion) asks {lo:.0}–{hi:.0} rpm"),
     };
     let mut parts = Vec::new();
     for p in first.patterns.iter().filter(|p| p.pattern.rotates()) {
         let label = pattern_label(&p.pattern);
-        match highest(env, &p.name) {
-            None => parts.push(format!("{label} is not needed at any depth")),
-            Some((Some(r), at)) => parts.push(format!(
-                "{label} needs up to {r:.0} rpm (at {})",
-                prose(at, Q::Length, units)
-            )),
-            Some((None, at)) => parts.push(format!(
+        let Some(ps) = sm.patterns.iter().find(|s| s.name == p.name) else {
+            continue;
+        };
+        match (
+            ps.not_reached_from_md_m,
+            ps.required_rpm,
+            ps.required_at_md_m,
+        ) {
+            (Some(at), _, _) => parts.push(format!(
                 "{label} still slips at {:.0} rpm (from {})",
                 env.rpm_max,
                 prose(at, Q::Length, units)
             )),
+            (None, Some(r), Some(at)) => parts.push(format!(
+                "{label} needs up to {r:.0} rpm (at {})",
+                prose(at, Q::Length, units)
+            )),
+            _ => parts.push(format!("{label} is not needed at any depth")),
         }
     }
     out.push(format!(
@@ -191,6 +170,27 @@ pub fn answer(env: &OperatingEnvelope, units: UnitSystem) -> Vec<String> {
         "Operable share of a trip's connections at the site: {}.",
         shares.join("; ")
     ));
+    if let Some(best) = sm
+        .best_concept
+        .as_deref()
+        .and_then(|b| sm.concepts.iter().find(|c| c.name == b))
+    {
+        out.push(format!(
+            "By the envelope, {} leaves the fewest connections to axial stick-slip: it avoids {:.0} events per well{}{}.",
+            best.name,
+            best.events_avoided_per_well,
+            match sm.best_concept_required_rpm {
+                Some(r) => format!(", and its rotation needs up to {r:.0} rpm"),
+                None => String::new(),
+            },
+            match sm.quasi_static_rpm_at_td {
+                Some(q) => format!(" (eq. 5.30 at TD, the thesis's criterion: {q:.0} rpm)"),
+                None => String::new(),
+            }
+        ));
+    } else if !sm.concepts.is_empty() {
+        out.push("By the envelope no concept avoids a stick-slip event here.".into());
+    }
     if env.pressure_check == PressureCheck::NoWindow {
         out.push("The study gives no pore or fracture pressure, so the bottom-hole pressure limits nothing here.".into());
     } else if o.pressure_limited_trip > 0.0 {

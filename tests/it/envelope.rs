@@ -304,6 +304,99 @@ fn a_vertical_string_needs_no_rotation_at_any_depth() {
     for c in &o.concepts {
         assert!(c.events_avoided_per_well.abs() < 1e-9);
     }
+    // and the summary has no speed to quote and no concept to choose
+    let sm = &e.summary;
+    assert_eq!(sm.quasi_static_rpm_range, None);
+    assert_eq!(sm.quasi_static_rpm_at_td, None);
+    assert!(sm
+        .patterns
+        .iter()
+        .all(|p| p.status == Status::NoneNeeded && p.required_rpm.is_none()));
+    assert_eq!(sm.best_concept, None);
+    assert!(sm.concepts.iter().all(|c| c.serves_every_depth));
+    let text =
+        stickslip::present::operating_envelope::answer(&e, stickslip::present::UnitSystem::Si);
+    assert!(
+        text.iter().any(|s| s.contains("no concept avoids")),
+        "{text:?}"
+    );
+}
+
+#[test]
+fn the_summary_reads_the_depths_over_the_trip() {
+    // the numbers the executive summary quotes: each pattern's highest requirement over the
+    // depths, eq. 5.30 at TD and its range, and the concept that avoids the most events
+    let e = base_coarse();
+    let sm = &e.summary;
+    for ps in &sm.patterns {
+        let found: Vec<(f64, f64)> = e
+            .depths
+            .iter()
+            .filter_map(|d| {
+                let p = d.patterns.iter().find(|p| p.name == ps.name)?;
+                p.min_rpm.map(|r| (r, d.bit_md_m))
+            })
+            .collect();
+        let top = found
+            .iter()
+            .copied()
+            .fold(None::<(f64, f64)>, |m, x| match m {
+                Some(m) if m.0 >= x.0 => Some(m),
+                _ => Some(x),
+            });
+        assert_eq!(ps.required_rpm, top.map(|t| t.0), "{}", ps.name);
+        assert_eq!(ps.required_at_md_m, top.map(|t| t.1), "{}", ps.name);
+        assert_eq!(
+            ps.status,
+            if top.is_some() {
+                Status::Found
+            } else {
+                Status::NoneNeeded
+            }
+        );
+    }
+    assert_eq!(
+        sm.patterns
+            .iter()
+            .map(|p| p.name.as_str())
+            .collect::<Vec<_>>(),
+        ["downhole", "stop_restore", "continuous"]
+    );
+    let td = e.depths.last().unwrap();
+    assert_eq!(sm.quasi_static_rpm_at_td, td.quasi_static_rpm);
+    let [lo, hi] = sm.quasi_static_rpm_range.unwrap();
+    assert!(lo <= td.quasi_static_rpm.unwrap() && td.quasi_static_rpm.unwrap() <= hi);
+    // the best concept avoids no fewer events than any other
+    let best = sm.best_concept.as_deref().unwrap();
+    let of = |n: &str| {
+        e.operability
+            .concepts
+            .iter()
+            .find(|c| c.name == n)
+            .unwrap()
+            .events_avoided_per_well
+    };
+    for c in &e.operability.concepts {
+        assert!(
+            of(best) >= c.events_avoided_per_well - 1e-9,
+            "{best} vs {}",
+            c.name
+        );
+    }
+    let bc = sm.concepts.iter().find(|c| c.name == best).unwrap();
+    let bp = sm.patterns.iter().find(|p| p.name == bc.pattern).unwrap();
+    assert_eq!(sm.best_concept_required_rpm, bp.required_rpm);
+    // a concept short somewhere says where
+    for c in &sm.concepts {
+        assert_eq!(c.serves_every_depth, c.short_at_md_m.is_empty());
+        for md in &c.short_at_md_m {
+            let d = e.depths.iter().find(|d| d.bit_md_m == *md).unwrap();
+            let at = d.concepts.iter().find(|k| k.name == c.name).unwrap();
+            assert!(!at.meets_requirement || !at.torsion_pass);
+        }
+    }
+    // no window in the base case: nothing to quote
+    assert_eq!(sm.bhp_limit_heave_m, None);
 }
 
 #[test]
@@ -411,6 +504,11 @@ fn a_study_where_no_concept_reaches_the_requirement() {
             );
         }
     }
+    assert!(e
+        .summary
+        .concepts
+        .iter()
+        .all(|c| !c.serves_every_depth && c.short_at_md_m.len() == e.depths.len()));
     let text =
         stickslip::present::operating_envelope::answer(&e, stickslip::present::UnitSystem::Si);
     for name in ["PDM tool", "Swivel sub", "Rotating IRN"] {
@@ -582,6 +680,10 @@ fn the_json_contract_of_stickslip_envelope() {
         }
     }
     // the JSON is the library's result; the text and the chart answer in the same numbers
+    for key in ["patterns", "concepts"] {
+        assert!(v["summary"][key].is_array(), "summary.{key}");
+    }
+    assert!(v["summary"]["best_concept"].is_string() || v["summary"]["best_concept"].is_null());
     let e = base_coarse();
     assert_eq!(serde_json::to_value(e).unwrap(), v);
     let loaded = input::load(Source::Default, &sets).unwrap();

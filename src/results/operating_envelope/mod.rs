@@ -36,6 +36,7 @@ pub mod bridge;
 pub mod pressure;
 pub mod search;
 pub mod site;
+pub mod summary;
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -130,6 +131,8 @@ pub struct OperatingEnvelope {
     pub diverged_runs: usize,
     /// connections simulated for the pressure transient
     pub pressure_runs: usize,
+    /// the answer over all depths: what the executive summary's speed and decision read
+    pub summary: summary::EnvelopeSummary,
 }
 
 /// Whether the pressure limit was applied, and why not.
@@ -480,11 +483,7 @@ pub fn run(
     let all_periods = site::curve_periods(&states, CURVE_PERIODS, wave0.period);
 
     // the patterns: no rotation, then each concept's, once
-    let profiles: Vec<_> = concepts
-        .concepts
-        .iter()
-        .map(concept_profile)
-        .collect();
+    let profiles: Vec<_> = concepts.concepts.iter().map(concept_profile).collect();
     let mut patterns = vec![Pattern::None];
     for p in &profiles {
         if !patterns.iter().any(|q| q.key() == p.pattern.key()) {
@@ -1059,7 +1058,7 @@ pub fn run(
         0.0
     };
 
-    Ok(OperatingEnvelope {
+    let mut env = OperatingEnvelope {
         heave_height_m: wave0.height,
         heave_period_s: wave0.period,
         rpm_resolution: res,
@@ -1096,5 +1095,8 @@ pub fn run(
         runs: runner.runs(),
         diverged_runs: runner.diverged(),
         pressure_runs,
-    })
+        summary: Default::default(),
+    };
+    env.summary = summary::summarise(&env);
+    Ok(env)
 }
