@@ -175,12 +175,30 @@ pub fn answer(env: &OperatingEnvelope, units: UnitSystem) -> Vec<String> {
         .as_deref()
         .and_then(|b| sm.concepts.iter().find(|c| c.name == b))
     {
+        let short = if best.serves_every_depth {
+            String::new()
+        } else {
+            format!(
+                "; it falls short of that at {} of the {} bit depths (from {})",
+                best.short_at_md_m.len(),
+                env.depths.len(),
+                best.short_at_md_m
+                    .first()
+                    .map_or_else(String::new, |md| prose(*md, Q::Length, units))
+            )
+        };
         out.push(format!(
-            "By the envelope, {} leaves the fewest connections to axial stick-slip: it avoids {:.0} events per well{}{}.",
+            "By the envelope, {} leaves the fewest connections to axial stick-slip ({}): it avoids {:.0} events per well{}{}{short}.",
             best.name,
+            match (best.on_drilling, best.on_trips) {
+                (true, true) => "on drilling and trip connections",
+                (true, false) => "on drilling connections only",
+                (false, true) => "on trip connections only",
+                (false, false) => "on no connection",
+            },
             best.events_avoided_per_well,
             match sm.best_concept_required_rpm {
-                Some(r) => format!(", and its rotation needs up to {r:.0} rpm"),
+                Some(r) => format!("; its rotation needs up to {r:.0} rpm"),
                 None => String::new(),
             },
             match sm.quasi_static_rpm_at_td {
