@@ -76,6 +76,11 @@ pub const DEFAULTS: &[FieldDefault] = &[
     v("concepts.connection.swivel_activation", "\"10 s\"", T10),
     v("concepts.connection.irn_make_up", "\"10 s\"", T10),
     v("concepts.connection.lost_time_per_event", "\"0.5 h\"", ASSUMED),
+    v("concepts.connection.trapped_torque", "released", "drilling practice: the driller bleeds the top drive's torque off before the slips are set"),
+    rule("concepts.connection.drilling_connections", "one per stand drilled from the slip interval's top to TD", "500", "the study's stand length"),
+    rule("concepts.connection.trip_connections", "`operability.trips_per_well` × the stands of the slip interval", "3000", "the study's trips per well and stand length"),
+    rule("concepts.connection.drilling_concepts", "every concept of the study", "[\"PDM tool\", \"Swivel sub\", \"Rotating IRN\"]", "thesis chapter 7: every concept works with the top drive on the string"),
+    rule("concepts.connection.trip_concepts", "the concepts that turn the string without the top drive (the PDM tool)", "[\"PDM tool\"]", "thesis 7.1.2–7.4: on a trip the top drive is off the string; the swivel sub and the rotating IRN hand the rotation over from it, the PDM tool runs on the mud through a CCS"),
     v("concepts.pdm_tool.install_depth", "\"100 m\"", "thesis 7.1.2: in the riser"),
     v("concepts.pdm_tool.circulating_loss", "\"2000 psi\"", ASSUMED),
     v("concepts.pdm_tool.gear_efficiency", "1.0", "the thesis's example is lossless"),
@@ -175,6 +180,14 @@ pub const DEFAULTS: &[FieldDefault] = &[
     rule("sensitivity.heave_height", "the study's ± 1 m", "(\"2 m\", \"4 m\")", "thesis Table 7: 2–4 m"),
     rule("sensitivity.heave_period", "the study's ± 4 s", "(\"8 s\", \"16 s\")", "thesis Table 7: 8–16 s"),
     rule("sensitivity.bit_depth", "80 % and 110 % of TD, each moved to TD where the well or the hole list cannot reach it", "(\"14400 ft\", \"18000 ft\")", "a connection is made all along the trip"),
+    // the operating envelope's search
+    v("envelope.step", "\"500 m\"", "one depth per 500 m of the trip"),
+    v("envelope.rpm_resolution", "\"5 rpm\"", "a top drive's speed setting resolves about 5 rpm"),
+    v("envelope.rpm_max", "\"300 rpm\"", "the fastest top drives and rotary tables turn at 250–300 rpm"),
+    v("envelope.rpm_scan_step", "\"20 rpm\"", "four resolutions: two bisections reach the resolution"),
+    v("envelope.heave_resolution", "\"0.1 m\"", "a tenth of a metre of heave, finer than a sea state's design heave is known"),
+    v("envelope.excitations_per_rotation", "1", "once per turn: mass imbalance, a bent BHA, whirl (Spanos et al. 2003)"),
+    v("envelope.max_bit_stuck_share", "0.01", "about a second of a two-minute connection; a bit that keeps stopping is in torsional stick-slip (Kyllingstad & Halsey 1988)"),
     v("sensitivity.stand_length", "(\"30 ft\", \"93 ft\")", "a single joint to a triple stand"),
     v("sensitivity.torque_basis", "true", "off-bottom rotation against hoisting"),
 ];
@@ -261,6 +274,7 @@ pub fn full_study() -> String {
         "scoring",
         "simulation",
         "sensitivity",
+        "envelope",
     ];
     for section in sections {
         out.push_str(&format!("    {section}: (\n"));

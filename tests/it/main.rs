@@ -8,6 +8,7 @@ mod cli;
 mod concepts;
 mod custom;
 mod docs;
+mod envelope;
 mod formats;
 mod fuzzing;
 mod mechanics;
