@@ -1,12 +1,12 @@
 //! Speed of `stickslip report` on the default study, HTML + PDF (target: 1.5 s wall in
-//! release). Split into the analysis (every layer, `results::run`), the charts, the
-//! document (the report's words), the HTML, study.json + CSV, the PDF's Typst source and
-//! the whole PDF (Typst layout + export), and the whole report written to disk (HTML only,
-//! and HTML + PDF).
+//! release). Split into the analysis (every layer, `results::run`), the document (every
+//! chapter's tables, charts and templates), the HTML, study.json + CSV, the PDF's Typst
+//! source and the whole PDF (Typst layout + export), and the whole report written to disk
+//! (HTML only, and HTML + PDF).
 
 use stickslip::input::{self, Source};
 use stickslip::present::UnitSystem;
-use stickslip::report::{self, build, charts, data, html, Format};
+use stickslip::report::{self, data, html, Format, TemplateSet};
 use stickslip::results::{self, StudyResult};
 
 const UNITS: UnitSystem = UnitSystem::Oilfield;
@@ -29,25 +29,20 @@ fn analysis(bencher: divan::Bencher) {
     bencher.bench(|| results::run(divan::black_box(&l), &mut |_| {}).unwrap());
 }
 
-#[divan::bench(sample_count = 10)]
-fn charts(bencher: divan::Bencher) {
-    let r = result();
-    bencher.bench(|| charts::all(divan::black_box(&r), UNITS).unwrap());
-}
-
-/// Every section's words into the typed document (numbered and checked).
+/// Every chapter: its tables and charts, its template rendered and parsed into the typed
+/// document (numbered and checked).
 #[divan::bench(sample_count = 10)]
 fn document(bencher: divan::Bencher) {
     let r = result();
-    let c = charts::all(&r, UNITS).unwrap();
-    bencher.bench(|| build::build(divan::black_box(&r), &c, UNITS).unwrap());
+    bencher.bench(|| report::document(divan::black_box(&r), UNITS).unwrap());
 }
 
 #[divan::bench(sample_count = 10)]
 fn html_page(bencher: divan::Bencher) {
     let r = result();
     let (doc, c) = report::document(&r, UNITS).unwrap();
-    bencher.bench(|| html::render(divan::black_box(&r), &doc, &c).unwrap());
+    let set = TemplateSet::shipped();
+    bencher.bench(|| html::render(divan::black_box(&r), &doc, &c, &set).unwrap());
 }
 
 #[divan::bench(sample_count = 10)]
@@ -61,7 +56,8 @@ fn json_and_csv(bencher: divan::Bencher) {
 fn pdf_source(bencher: divan::Bencher) {
     let r = result();
     let (doc, c) = report::document(&r, UNITS).unwrap();
-    bencher.bench(|| report::pdf::source(divan::black_box(&doc), &c));
+    let set = TemplateSet::shipped();
+    bencher.bench(|| report::pdf::source(divan::black_box(&doc), &c, &set).unwrap());
 }
 
 /// The whole PDF: Typst layout of every page and PDF export (fonts subset and embedded).
@@ -71,7 +67,8 @@ fn pdf_source(bencher: divan::Bencher) {
 fn pdf_typeset(bencher: divan::Bencher) {
     let r = result();
     let (doc, c) = report::document(&r, UNITS).unwrap();
-    bencher.bench(|| report::pdf::render(divan::black_box(&doc), &c).unwrap());
+    let set = TemplateSet::shipped();
+    bencher.bench(|| report::pdf::render(divan::black_box(&doc), &c, &set).unwrap());
 }
 
 #[divan::bench(sample_count = 5)]

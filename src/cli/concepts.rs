@@ -13,7 +13,7 @@ use crate::domain::catalog::{displacement_per_stroke, Catalogs};
 use crate::input::check::Checker;
 use crate::input::{InputError, Loaded};
 use crate::present::units::{number, show};
-use crate::present::{text, Quantity};
+use crate::present::{tables, text, Quantity};
 use crate::units::Kind;
 
 /// `--arrangement`.
@@ -132,20 +132,10 @@ fn prepare(study: &StudyArgs) -> Result<(Loaded, crate::mechanics::MechanicsResu
     Ok((loaded, mech))
 }
 
-/// The checks as a table, requirement and capacity in `units`.
+/// The checks as a table, requirement and capacity in `units`: the report's checks table
+/// ([`crate::present::tables::checks`]) as text.
 pub fn checks_table(checks: &[Check], units: UnitSystem) -> String {
-    let mut t = Table::new(["check", "requirement", "capacity", "margin", "pass"]);
-    for c in checks {
-        let q = text::check_quantity(c.kind);
-        t.row([
-            text::check_label(c.kind).to_string(),
-            show(c.requirement, q, units),
-            show(c.capacity, q, units),
-            text::margin(c.margin),
-            if c.pass { "yes".into() } else { "NO".into() },
-        ]);
-    }
-    t.render()
+    tables::text(&tables::checks(checks, units))
 }
 
 /// `stickslip concepts`.
@@ -224,27 +214,10 @@ pub fn render_concepts(loaded: &Loaded, r: &concepts::ConceptResults, units: Uni
     for f in &r.findings {
         let _ = writeln!(out, "Note: {}", text::concept_finding(f, units));
     }
-    let mut t = Table::new([
-        "step of the rotating-IRN connection (section 7.3)",
-        "top drive rpm",
-        "RKB rpm",
-        "duration s",
-        "added s",
-    ]);
-    for s in &r.rotating_irn.sequence {
-        t.row([
-            text::irn_step(s.step).to_string(),
-            s.top_drive_rpm
-                .map(|v| format!("{v:.0}"))
-                .unwrap_or_else(|| "—".into()),
-            format!("{:.0}", s.rkb_rpm),
-            s.duration_s
-                .map(|v| format!("{v:.1}"))
-                .unwrap_or_else(|| "as today".into()),
-            format!("{:.1}", s.added_s),
-        ]);
-    }
-    out.push_str(&t.render());
+    // the report's table of the rotating IRN's connection, as text
+    out.push_str(&tables::text(&tables::irn_sequence(
+        &r.rotating_irn.sequence,
+    )));
     out
 }
 

@@ -67,7 +67,7 @@ impl From<WindowsArg> for WindowMethod {
     version,
     about = "Heave-driven axial stick-slip of a drill string in slips during a connection: torque & drag, critical windows, minimum RPM, and the tools that keep the string rotating",
     long_about = None,
-    after_help = "Without STUDY every command reads the embedded default study, the thesis base case (concepts/thesis-base.ron). `stickslip init DIR` writes an editable copy."
+    after_help = "Without STUDY every command reads the embedded default study, the thesis base case (concepts/thesis-base.ron). `stickslip init DIR` writes an editable copy; `stickslip init DIR --templates` writes the report's templates for `stickslip report --templates DIR`."
 )]
 pub struct Cli {
     /// Primary unit system of the human output (JSON and CSV are always SI).
@@ -88,8 +88,9 @@ pub enum Command {
     },
     /// MD, inclination, tension, normal force, torque and twist at every step (Fig. 9, Table 2).
     Profile(mechanics::ProfileArgs),
-    /// Write an editable copy of the default study and catalogues into DIR.
-    Init(mechanics::InitArgs),
+    /// Write an editable copy of the default study and catalogues into DIR (with
+    /// --templates: of the report's templates instead, for `report --templates DIR`).
+    Init(InitCommand),
     /// Time-domain connection: string in slips on a heaving rig, stick-slip friction, RPM sweep vs eq. 5.30.
     Simulate(simulate::SimulateArgs),
     /// The three tool concepts (chapter 7): requirement, capacity, margin, pass/fail, and
@@ -121,6 +122,17 @@ pub enum Command {
     /// Print the physical envelope of every input (hard and plausible ranges, sources) as
     /// the Markdown table of the study-file reference.
     Reference,
+}
+
+/// `stickslip init DIR [--templates] [--force]`.
+#[derive(Args, Debug)]
+pub struct InitCommand {
+    #[command(flatten)]
+    pub files: mechanics::InitArgs,
+    /// Write the report's templates (every chapter's words, the page shells, the style
+    /// sheet, the chapters' order) into DIR instead of the study files.
+    #[arg(long)]
+    pub templates: bool,
 }
 
 /// The study a command reads, and how to change it.
@@ -250,7 +262,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Mechanics(a) => mechanics::run_mechanics(&a, units),
         Command::Sweep { kind } => mechanics::run_sweep(&kind, units),
         Command::Profile(a) => mechanics::run_profile(&a, units),
-        Command::Init(a) => mechanics::run_init(&a),
+        Command::Init(a) if a.templates => report::run_init_templates(&a.files.dir, a.files.force),
+        Command::Init(a) => mechanics::run_init(&a.files),
         Command::Simulate(a) => simulate::run_simulate(&a, units),
         Command::Concepts(a) => concepts::run_concepts(&a, units),
         Command::PumpSize(a) => concepts::run_pump_size(&a, units),

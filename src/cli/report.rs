@@ -5,11 +5,32 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 
+use super::output::write_atomic;
 use super::{emitln, CliError, StudyArgs, UnitSystem};
-use crate::report::{self, Format, ReportError};
+use crate::report::chapters::Order;
+use crate::report::template::{shipped_files, ORDER};
+use crate::report::{self, Format, ReportError, TemplateSet};
 use crate::results;
+
+/// `--format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// the self-contained page, with the weight sliders
+    Html,
+    /// A4, typeset by the embedded Typst
+    Pdf,
+}
+
+impl From<FormatArg> for Format {
+    fn from(f: FormatArg) -> Self {
+        match f {
+            FormatArg::Html => Format::Html,
+            FormatArg::Pdf => Format::Pdf,
+        }
+    }
+}
 
 #[derive(Args, Debug)]
 pub struct ReportArgs {
@@ -23,7 +44,12 @@ pub struct ReportArgs {
     /// embedded Typst (A4, contents with page numbers, equations). Default: html,pdf (html
     /// only in a build without the `pdf` feature).
     #[arg(long, value_enum, value_delimiter = ',')]
-    pub format: Option<Vec<Format>>,
+    pub format: Option<Vec<FormatArg>>,
+    /// A folder of templates that replace the shipped ones of the same file name
+    /// (chapters/NAME.md.j2, report.css, report.html.j2, report.typ.j2, scoring.js) and a
+    /// chapters.ron with the chapters' order; `stickslip init DIR --templates` writes copies.
+    #[arg(long, value_name = "DIR")]
+    pub templates: Option<PathBuf>,
     /// Set a criterion's relative weight for the scoring section (repeatable), as
     /// `stickslip score --weight`: --weight cost=3 --weight "gross weight=0.5".
     #[arg(long = "weight", value_name = "NAME=W")]
@@ -58,9 +84,22 @@ pub fn run_report(a: &ReportArgs, units: UnitSystem) -> Result<(), CliError> {
             message: "exists and is not a directory".into(),
         });
     }
+    // the user's templates and their order are read and checked before any work
+    let templates = match &a.templates {
+        Some(dir) => {
+            let (set, warnings) = TemplateSet::with_overrides(dir)?;
+            for w in warnings {
+                eprintln!("warning: {w}");
+            }
+            set.check()?;
+            Order::of(&set)?;
+            set
+        }
+        None => TemplateSet::shipped(),
+    };
     let mut loaded = a.study.load()?;
     let formats: Vec<Format> = match &a.format {
-        Some(f) => f.clone(),
+        Some(f) => f.iter().map(|f| Format::from(*f)).collect(),
         None if cfg!(feature = "pdf") => vec![Format::Html, Format::Pdf],
         None => vec![Format::Html],
     };
@@ -102,7 +141,7 @@ pub fn run_report(a: &ReportArgs, units: UnitSystem) -> Result<(), CliError> {
         .map_err(|e| CliError::Study(e.to_string()))?;
     let analysis = started.elapsed();
     step("rendering");
-    let rendered = report::render(&result, &formats, units)?;
+    let rendered = report::render_with(&result, &formats, units, &templates)?;
     step("writing");
     report::write_report(&out, &rendered.files)?;
     if let Some(b) = &bar {
@@ -116,12 +155,12 @@ pub fn run_report(a: &ReportArgs, units: UnitSystem) -> Result<(), CliError> {
             .map(|(p, _)| p.display().to_string())
             .collect();
         eprintln!(
-            "wrote {} ({}, tables/) in {:.2} s: analysis {:.0} ms, charts {:.0} ms, html {:.0} ms, pdf {:.0} ms",
+            "wrote {} ({}, tables/) in {:.2} s: analysis {:.0} ms, document {:.0} ms, html {:.0} ms, pdf {:.0} ms",
             out.display(),
             names.join(", "),
             started.elapsed().as_secs_f64(),
             analysis.as_secs_f64() * 1e3,
-            rendered.charts_time.as_secs_f64() * 1e3,
+            rendered.document_time.as_secs_f64() * 1e3,
             rendered.html_time.as_secs_f64() * 1e3,
             rendered.pdf_time.as_secs_f64() * 1e3,
         );
@@ -150,4 +189,42 @@ pub fn run_report(a: &ReportArgs, units: UnitSystem) -> Result<(), CliError> {
         }
     }
     Ok(())
+}
+
+/// `stickslip init DIR --templates`: a copy of every shipped template into DIR, and the
+/// chapters' order as DIR/chapters.ron, to edit and pass to `stickslip report --templates DIR`.
+pub fn run_init_templates(dir: &std::path::Path, force: bool) -> Result<(), CliError> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(CliError::Write {
+            path: dir.display().to_string(),
+            message: "exists and is not a directory".into(),
+        });
+    }
+    let mut files = shipped_files();
+    files.push((ORDER.to_string(), Order::default().to_ron()));
+    let targets: Vec<(PathBuf, String)> = files
+        .into_iter()
+        .map(|(name, text)| (dir.join(name), text))
+        .collect();
+    if !force {
+        let existing: Vec<String> = targets
+            .iter()
+            .filter(|(p, _)| p.exists())
+            .map(|(p, _)| p.display().to_string())
+            .collect();
+        if !existing.is_empty() {
+            return Err(CliError::Write {
+                path: existing.join(", "),
+                message: "already exists; use --force to overwrite".into(),
+            });
+        }
+    }
+    for (path, text) in &targets {
+        write_atomic(path, text.as_bytes())?;
+        emitln(&format!("wrote {}", path.display()))?;
+    }
+    emitln(&format!(
+        "Edit the templates and run: stickslip report --templates {}",
+        dir.display()
+    ))
 }

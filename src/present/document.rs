@@ -1,5 +1,6 @@
 //! A typed document: sections, blocks and inlines that the report's words are written into
-//! once ([`crate::report::build`]) and that two small renderers turn into HTML and Typst.
+//! once (by the report's chapters, [`crate::report::chapters`]) and that two small renderers
+//! turn into HTML and Typst.
 //!
 //! Text is data, never markup: every [`Inline::Text`] is escaped by the HTML renderer and
 //! handed to Typst as a value. The only markup in a document is the math of equations,

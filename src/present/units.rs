@@ -230,6 +230,21 @@ pub fn number(v: f64, q: Quantity, system: UnitSystem) -> String {
     fixed(v / un.si, un.decimals)
 }
 
+/// `v` [SI] as "value unit" with the unit table's decimals and thousands grouped
+/// ("203.3 klbf", "32,474 lb"), or "–" when undefined: table cells and key values.
+pub fn grouped(v: f64, q: Quantity, system: UnitSystem) -> String {
+    if !v.is_finite() {
+        return "–".into();
+    }
+    let un = unit(q, system);
+    let n = group(&fixed(v / un.si, un.decimals));
+    match un.symbol {
+        "" => n,
+        "%" => format!("{n} %"),
+        symbol => format!("{n} {symbol}"),
+    }
+}
+
 /// `v` [SI] as "value unit" in `system` ("203.3 klbf"), or "–" when undefined.
 pub fn show(v: f64, q: Quantity, system: UnitSystem) -> String {
     if !v.is_finite() {

@@ -1,22 +1,21 @@
 //! The self-contained HTML report: the [`Document`] written as HTML (every text escaped
-//! here), inside the page shell `templates/report.html.j2` (head, CSS, the scoring script),
-//! charts inlined as SVG, no external URL.
+//! here), inside the page shell `report.html.j2` (head, CSS, the scoring script; each of
+//! them a template of the [`TemplateSet`], overridable), charts inlined as SVG, no external
+//! URL.
 
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
 use minijinja::{AutoEscape, Environment};
 
-use super::charts::Chart;
+use super::plot::Chart;
+use super::template::{self, TemplateSet, CSS, HTML_SHELL, SCORING_JS};
+use super::ReportError;
 use crate::present::document::{
     reference, Align, Block, CalloutKind, Cell, Document, Inline, MathPart, RowKind, Section,
     Widget,
 };
 use crate::results::StudyResult;
-
-pub const TEMPLATE: &str = include_str!("../../templates/report.html.j2");
-pub const CSS: &str = include_str!("../../templates/report.css");
-pub const SCORING_JS: &str = include_str!("../../templates/scoring.js");
 
 /// `text` escaped for HTML text and attribute values.
 pub fn esc(text: &str) -> String {
@@ -399,27 +398,42 @@ pub fn scoring_data(result: &StudyResult) -> serde_json::Value {
         "concepts": sc.concepts,
         "scores": sc.criteria.iter().map(|c| c.scores.clone()).collect::<Vec<_>>(),
         "method": sc.method,
-        "decimals": super::build::score_decimals(sc.method),
+        "decimals": super::chapters::score_decimals(sc.method),
     })
 }
 
-/// Render the page: the document's body in the page shell.
-pub fn render(result: &StudyResult, doc: &Document, charts: &[Chart]) -> Result<String, String> {
+/// Render the page: the document's body in the page shell of `set`, with its style sheet
+/// and script.
+pub fn render(
+    result: &StudyResult,
+    doc: &Document,
+    charts: &[Chart],
+    set: &TemplateSet,
+) -> Result<String, ReportError> {
+    let part = |name: &str| {
+        set.get(name)
+            .map(str::to_string)
+            .ok_or_else(|| ReportError::Internal(format!("no template {name}")))
+    };
     let mut env = Environment::new();
     env.set_auto_escape_callback(|_| AutoEscape::Html);
     env.set_undefined_behavior(minijinja::UndefinedBehavior::Strict);
-    env.add_template("report.html", TEMPLATE)
-        .map_err(|e| format!("template report.html: {e:#}"))?;
-    let tmpl = env.get_template("report.html").map_err(|e| e.to_string())?;
+    env.set_debug(true);
+    env.add_template_owned(HTML_SHELL, part(HTML_SHELL)?)
+        .map_err(|e| template::template_error(set, &e))?;
+    let tmpl = env
+        .get_template(HTML_SHELL)
+        .map_err(|e| template::template_error(set, &e))?;
     tmpl.render(minijinja::context! {
         title => doc.title,
+        subtitle => doc.subtitle,
         generator => result.generator,
-        css => minijinja::Value::from_safe_string(CSS.to_string()),
+        css => minijinja::Value::from_safe_string(part(CSS)?),
         body => minijinja::Value::from_safe_string(body(doc, charts)),
         scoring_data => minijinja::Value::from_safe_string(script_json(&scoring_data(result))),
-        scoring_js => minijinja::Value::from_safe_string(SCORING_JS.to_string()),
+        scoring_js => minijinja::Value::from_safe_string(part(SCORING_JS)?),
     })
-    .map_err(|e| format!("rendering report.html: {e:#}"))
+    .map_err(|e| template::template_error(set, &e))
 }
 
 #[cfg(test)]

@@ -1,15 +1,20 @@
-//! Renderers over the one [`StudyResult`]: the report's words are written once into a
-//! typed [`Document`] ([`build`]), which [`html`] (inline SVG + CSS) and [`pdf`] (Typst,
-//! feature `pdf`) write out; `study.json` and the CSV tables are [`data`]. Rendering happens
-//! in memory; [`write_report`] then writes every file into a temporary directory beside the
-//! target and renames it into place, so a failed run never leaves a half-written report or
-//! touches the previous one.
+//! Renderers over the one [`StudyResult`]. The report's chapters ([`chapters`], one module
+//! and one template each, in one ordered registry) write their words, tables, equations and
+//! charts into one typed [`Document`], which [`html`] (inline SVG + CSS) and [`pdf`] (Typst,
+//! feature `pdf`) write out; `study.json` and the CSV tables are [`data`]. The templates are
+//! shipped in the binary and overridable from a folder ([`template::TemplateSet`]).
+//! Rendering happens in memory; [`write_report`] then writes every file into a temporary
+//! directory beside the target and renames it into place, so a failed run never leaves a
+//! half-written report or touches the previous one.
 
-pub mod build;
-pub mod charts;
+pub mod chapters;
 pub mod data;
+pub mod filters;
 pub mod html;
+pub mod markup;
 pub mod pdf;
+pub mod plot;
+pub mod template;
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -18,8 +23,11 @@ use crate::present::document::Document;
 use crate::present::UnitSystem;
 use crate::results::StudyResult;
 
+pub use plot::Chart;
+pub use template::TemplateSet;
+
 /// Output formats besides `study.json` and `tables/`, which are always written.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     Html,
     Pdf,
@@ -29,7 +37,8 @@ pub enum Format {
 #[derive(Debug, Default)]
 pub struct Rendered {
     pub files: Vec<(PathBuf, Vec<u8>)>,
-    pub charts_time: Duration,
+    /// the chapters: their tables, charts and words into the document
+    pub document_time: Duration,
     pub html_time: Duration,
     pub data_time: Duration,
     pub pdf_time: Duration,
@@ -37,7 +46,7 @@ pub struct Rendered {
 
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    /// a problem with what the user asked for (exit code 1)
+    /// a problem with what the user asked for or wrote (a template of theirs) (exit code 1)
     #[error("{0}")]
     User(String),
     /// a bug or an environment failure (exit code 2)
@@ -45,45 +54,52 @@ pub enum ReportError {
     Internal(String),
 }
 
-/// The report's document and its charts, in `units`.
+/// The report's document and its charts, in `units`, with the shipped templates.
 pub fn document(
     result: &StudyResult,
     units: UnitSystem,
-) -> Result<(Document, Vec<charts::Chart>), ReportError> {
-    let charts = charts::all(result, units).map_err(ReportError::Internal)?;
-    let doc = build::build(result, &charts, units).map_err(ReportError::Internal)?;
-    Ok((doc, charts))
+) -> Result<(Document, Vec<Chart>), ReportError> {
+    chapters::document(result, units, &TemplateSet::shipped())
 }
 
-/// Render every requested format in memory, numbers shown in `units`.
+/// Render every requested format in memory, numbers shown in `units`, with the shipped
+/// templates.
 pub fn render(
     result: &StudyResult,
     formats: &[Format],
     units: UnitSystem,
 ) -> Result<Rendered, ReportError> {
+    render_with(result, formats, units, &TemplateSet::shipped())
+}
+
+/// Render every requested format in memory with the templates `set`.
+pub fn render_with(
+    result: &StudyResult,
+    formats: &[Format],
+    units: UnitSystem,
+    set: &TemplateSet,
+) -> Result<Rendered, ReportError> {
     let mut out = Rendered::default();
     if !formats.is_empty() {
-        let t = Instant::now();
-        let (doc, charts) = document(result, units)?;
-        out.charts_time = t.elapsed();
+        let started = Instant::now();
+        let (doc, charts) = chapters::document(result, units, set)?;
+        out.document_time = started.elapsed();
         if formats.contains(&Format::Pdf) {
-            let t = Instant::now();
+            let started = Instant::now();
             out.files
-                .push(("report.pdf".into(), pdf::render(&doc, &charts)?));
-            out.pdf_time = t.elapsed();
+                .push(("report.pdf".into(), pdf::render(&doc, &charts, set)?));
+            out.pdf_time = started.elapsed();
         }
         if formats.contains(&Format::Html) {
-            let t = Instant::now();
+            let started = Instant::now();
             out.files.push((
                 "report.html".into(),
-                html::render(result, &doc, &charts)
-                    .map_err(ReportError::Internal)?
-                    .into_bytes(),
+                html::render(result, &doc, &charts, set)?.into_bytes(),
             ));
-            out.html_time = t.elapsed();
+            out.html_time = started.elapsed();
         }
     }
-    let t = Instant::now();
+    let started = Instant::now();
     out.files.push((
         "study.json".into(),
         data::json(result)
@@ -94,7 +110,7 @@ pub fn render(
         out.files
             .push((Path::new("tables").join(name), text.into_bytes()));
     }
-    out.data_time = t.elapsed();
+    out.data_time = started.elapsed();
     Ok(out)
 }
 

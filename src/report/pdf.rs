@@ -2,7 +2,9 @@
 //! library (feature `pdf`, on by default): A4, "page N of M" footers, the executive summary
 //! before an outline with page numbers, the thesis equations in Typst math, the chart SVGs
 //! kept as vectors, every font embedded (Typst's own bundle, compiled into the binary: no
-//! program and no system font is needed). The page setup is `templates/report.typ.j2`.
+//! program and no system font is needed). The page setup is the template `report.typ.j2`
+//! (overridable like every template): rendered by minijinja, each value it writes is a
+//! Typst string literal, so it too holds no markup from a study.
 //!
 //! No text of the document is ever written into the markup. Every text goes into a list
 //! handed to Typst as `sys.inputs.values` and the markup holds only a reference to it
@@ -20,13 +22,12 @@
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
-use super::charts::Chart;
+use super::plot::Chart;
+use super::template::{self, TemplateSet, TYPST_SETUP};
 use super::ReportError;
 use crate::present::document::{
     reference, Align, Block, CalloutKind, Cell, Document, Inline, MathPart, RowKind, Section,
 };
-
-pub const TEMPLATE: &str = include_str!("../../templates/report.typ.j2");
 
 /// The user error of `--format pdf` in a build without the `pdf` feature.
 pub const NO_PDF: &str = "--format pdf: this stickslip was built without the `pdf` feature (rebuild with default features); --format html needs nothing";
@@ -297,16 +298,42 @@ fn align(a: Align) -> &'static str {
     }
 }
 
-/// The document as Typst markup after the template's page setup. Every text of the
-/// document is in [`Source::values`].
-pub fn source(doc: &Document, charts: &[Chart]) -> Source {
+/// The page setup of `set` rendered: its values as Typst string literals.
+fn setup(doc: &Document, set: &TemplateSet) -> Result<String, ReportError> {
+    let text = set
+        .get(TYPST_SETUP)
+        .ok_or_else(|| ReportError::Internal(format!("no template {TYPST_SETUP}")))?;
+    let mut env = minijinja::Environment::new();
+    env.set_undefined_behavior(minijinja::UndefinedBehavior::Strict);
+    env.set_debug(true);
+    env.set_formatter(|out, _, value| {
+        let text = value.to_string();
+        let written = if value.is_safe() {
+            text
+        } else {
+            template::typst_string(&text)
+        };
+        out.write_str(&written).map_err(minijinja::Error::from)
+    });
+    env.add_template(TYPST_SETUP, text)
+        .map_err(|e| template::template_error(set, &e))?;
+    let tmpl = env
+        .get_template(TYPST_SETUP)
+        .map_err(|e| template::template_error(set, &e))?;
+    tmpl.render(minijinja::context! { title => doc.title, subtitle => doc.subtitle })
+        .map_err(|e| template::template_error(set, &e))
+}
+
+/// The document as Typst markup after the page setup of `set`. Every text of the document
+/// is in [`Source::values`].
+pub fn source(doc: &Document, charts: &[Chart], set: &TemplateSet) -> Result<Source, ReportError> {
     let mut w = Writer {
         doc,
         charts,
         out: String::new(),
         values: Vec::new(),
     };
-    w.out.push_str(TEMPLATE);
+    w.out.push_str(&setup(doc, set)?);
     w.out.push_str("\n#titleblock[");
     w.push_val(&doc.title);
     w.out.push_str("][");
@@ -326,19 +353,19 @@ pub fn source(doc: &Document, charts: &[Chart]) -> Source {
             w.section(s, 1, true);
         }
     }
-    Source {
+    Ok(Source {
         markup: w.out,
         values: w.values,
-    }
+    })
 }
 
-/// Typeset the report to PDF bytes. `charts` are the SVGs of [`super::charts::all`]
-/// (their font family is switched to [`CHART_FONT`] here).
+/// Typeset the report to PDF bytes with the page setup of `set`. `charts` are the chapters'
+/// SVGs (their font family is switched to [`CHART_FONT`] here).
 #[cfg(feature = "pdf")]
-pub fn render(doc: &Document, charts: &[Chart]) -> Result<Vec<u8>, ReportError> {
-    let source = source(doc, charts);
+pub fn render(doc: &Document, charts: &[Chart], set: &TemplateSet) -> Result<Vec<u8>, ReportError> {
+    let source = source(doc, charts, set)?;
     let mut files = BTreeMap::new();
-    for c in super::charts::with_font_family(charts, CHART_FONT) {
+    for c in super::plot::with_font_family(charts, CHART_FONT) {
         files.insert(format!("charts/{}.svg", c.id), c.svg.into_bytes());
     }
     typeset(&source, &doc.title, files)
@@ -357,7 +384,11 @@ pub fn typeset(
 
 /// Without the `pdf` feature there is no typesetter: asking for a PDF is a user error.
 #[cfg(not(feature = "pdf"))]
-pub fn render(_doc: &Document, _charts: &[Chart]) -> Result<Vec<u8>, ReportError> {
+pub fn render(
+    _doc: &Document,
+    _charts: &[Chart],
+    _set: &TemplateSet,
+) -> Result<Vec<u8>, ReportError> {
     Err(ReportError::User(NO_PDF.into()))
 }
 

@@ -17,5 +17,6 @@ mod sensitivity;
 mod simulation;
 mod surge;
 mod survey;
+mod templates;
 mod util;
 mod vibration;

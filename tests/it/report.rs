@@ -58,33 +58,33 @@ const CHARTS: &[&str] = &[
     "normal",
     "torque",
     "heave",
-    "xcrit_length",
-    "windows_length",
-    "rpm_length",
-    "twist_length",
-    "rpm_waves",
-    "t1_waves",
-    "drag_reduction",
-    "vibration_response",
-    "vibration_shape",
-    "modes_length",
-    "pdm_operating_point",
-    "pdm_motor_torque",
-    "pdm_motor_speed",
-    "rpm_sweep_slips",
-    "rpm_sweep_velocity",
-    "weight_stability",
-    "rank_probabilities",
+    "xcrit-length",
+    "windows-length",
+    "rpm-length",
+    "twist-length",
+    "rpm-waves",
+    "t1-waves",
+    "drag-reduction",
+    "vibration-response",
+    "vibration-shape",
+    "modes-length",
+    "pdm-operating-point",
+    "pdm-motor-torque",
+    "pdm-motor-speed",
+    "rpm-sweep-slips",
+    "rpm-sweep-velocity",
+    "weight-stability",
+    "rank-probabilities",
     "table9",
     "operability-rpm",
     "surge-bhp",
     "speed-band",
     "sensitivity-tornado",
-    "validation_xcrit",
+    "validation-xcrit",
 ];
 
 /// The default study's result, computed once.
-fn default_result() -> &'static StudyResult {
+pub(crate) fn default_result() -> &'static StudyResult {
     static RESULT: std::sync::OnceLock<StudyResult> = std::sync::OnceLock::new();
     RESULT.get_or_init(|| result_with(&[]))
 }
@@ -1022,7 +1022,7 @@ fn to_unicode(cmap: &str) -> BTreeMap<u32, String> {
 #[cfg(feature = "pdf")]
 /// The text of every page of `pdf`, in page order: the shown strings of each page's
 /// content decoded through their fonts' ToUnicode CMaps (2-byte Identity-H codes).
-fn pdf_pages(pdf: &[u8]) -> (lopdf::Document, Vec<String>) {
+pub(crate) fn pdf_pages(pdf: &[u8]) -> (lopdf::Document, Vec<String>) {
     use lopdf::Object;
     let doc = lopdf::Document::load_mem(pdf).expect("the PDF parses");
     let mut pages = Vec::new();
@@ -1073,12 +1073,12 @@ fn pdf_pages(pdf: &[u8]) -> (lopdf::Document, Vec<String>) {
 
 #[cfg(feature = "pdf")]
 /// Text without any whitespace, so that line breaks of the layout do not matter.
-fn squeezed(text: &str) -> String {
+pub(crate) fn squeezed(text: &str) -> String {
     text.chars().filter(|c| !c.is_whitespace()).collect()
 }
 
 #[cfg(feature = "pdf")]
-fn number(object: &lopdf::Object) -> f64 {
+pub(crate) fn number(object: &lopdf::Object) -> f64 {
     match object {
         lopdf::Object::Integer(i) => *i as f64,
         lopdf::Object::Real(r) => *r as f64,
@@ -1368,8 +1368,8 @@ fn cli_weight_reaches_the_scoring_section() {
 /// The page's text for a small study with every number replaced by `#`: an insta snapshot
 /// (`tests/it/snapshots/it__report__report_template_text.snap`) of the report's structure
 /// and words (sections, headings, captions, table headers, cells' words) that numbers from
-/// the layers cannot break. Each chart is one `[figure ID]` line: its SVG is the chart
-/// module's. After a deliberate change of the words: `cargo insta review` (or
+/// the layers cannot break. Each chart is one `[figure ID]` line and its caption: its SVG is
+/// the chapter's drawing. After a deliberate change of the words: `cargo insta review` (or
 /// `INSTA_UPDATE=always cargo test --test it report`).
 #[test]
 fn snapshot_of_the_template_text() {
@@ -1431,7 +1431,9 @@ fn snapshot_of_the_template_text() {
     insta::assert_snapshot!("report_template_text", lines.join("\n"));
 }
 
-/// `html` with each `<figure id="fig-ID">…</figure>` replaced by a line `[figure ID]`.
+/// `html` with each `<figure id="fig-ID">…</figure>` replaced by a line `[figure ID]` and
+/// its caption (the chart's SVG is the chapter's drawing; its title and caption are the
+/// chapter template's words).
 fn figures_as_ids(html: &str) -> String {
     let mut out = String::new();
     let mut rest = html;
@@ -1444,6 +1446,11 @@ fn figures_as_ids(html: &str) -> String {
             .find("</figure>")
             .map(|j| j + "</figure>".len())
             .unwrap_or(rest.len());
+        let figure = &rest[..end];
+        if let (Some(a), Some(b)) = (figure.find("<figcaption>"), figure.find("</figcaption>")) {
+            out.push_str(&figure[a..b]);
+            out.push('\n');
+        }
         rest = &rest[end..];
     }
     out.push_str(rest);
@@ -1605,7 +1612,7 @@ fn the_rpm_sweep_sets_the_simulator_against_eq_5_30() {
     let sw = d.sweep.as_ref().expect("rpm sweep");
     let html = default_html();
     let hand = hand_min_rpm();
-    for id in ["rpm_sweep_slips", "rpm_sweep_velocity"] {
+    for id in ["rpm-sweep-slips", "rpm-sweep-velocity"] {
         assert!(
             in_section(html, id, "concepts"),
             "{id} in the concepts section"
@@ -1616,8 +1623,8 @@ fn the_rpm_sweep_sets_the_simulator_against_eq_5_30() {
             "{id}: T1 line"
         );
     }
-    assert!(chart_svg(html, "rpm_sweep_slips").contains("Axial slips per heave cycle [-]"));
-    assert!(chart_svg(html, "rpm_sweep_velocity").contains("Largest BHA axial speed [ft/s]"));
+    assert!(chart_svg(html, "rpm-sweep-slips").contains("Axial slips per heave cycle [-]"));
+    assert!(chart_svg(html, "rpm-sweep-velocity").contains("Largest BHA axial speed [ft/s]"));
     assert_eq!(sw.quasi_static_min_rpm_t1, r.mechanics.min_rpm_t1);
     assert!((sw.quasi_static_min_rpm_t1.unwrap() - hand).abs() < 0.2);
     assert_eq!(
@@ -1744,16 +1751,16 @@ fn the_pdm_motor_curves_mark_the_operating_point() {
         assert!((p.torque_nm - 5400.0 * p.differential_pressure_pa / (545.0 * PSI)).abs() < 1e-6);
     }
     let html = default_html();
-    for id in ["pdm_motor_torque", "pdm_motor_speed"] {
+    for id in ["pdm-motor-torque", "pdm-motor-speed"] {
         assert!(in_section(html, id, "concepts"), "{id}");
     }
     // in oilfield units: 5400 N·m = 3.98 kft·lbf, 4488 N·m = 3.31 kft·lbf, 7150 N·m = 5.27
-    let torque = chart_svg(html, "pdm_motor_torque");
+    let torque = chart_svg(html, "pdm-motor-torque");
     assert!(torque.contains("Differential pressure across one motor [psi]"));
     assert!(torque.contains("operating point = operational limit (545 psi, 3.98 kft·lbf)"));
     assert!(torque.contains("required per motor (453 psi, 3.31 kft·lbf)"));
     assert!(torque.contains("maximum 725 psi"));
-    let speed = chart_svg(html, "pdm_motor_speed");
+    let speed = chart_svg(html, "pdm-motor-speed");
     assert!(speed.contains("Motor speed [rpm]"));
     assert!(
         speed.contains("operating point (85.0 rpm)")
@@ -1783,8 +1790,8 @@ fn the_weight_stability_bars_match_a_hand_calculation() {
         .unwrap();
     assert!((cof.upper_weight - 2.4 / 15.4).abs() < 1e-9);
     let html = default_html();
-    assert!(in_section(html, "weight_stability", "scoring"));
-    let svg = chart_svg(html, "weight_stability");
+    assert!(in_section(html, "weight-stability", "scoring"));
+    let svg = chart_svg(html, "weight-stability");
     assert!(svg.contains("Normalised criterion weight [-]"));
     assert!(svg.contains("Swivel sub stays first") && svg.contains("current weight"));
     for row in &sc.stability {
@@ -1857,8 +1864,8 @@ fn the_rank_probability_bars_are_the_monte_carlo_shares() {
         }
     }
     let html = default_html();
-    assert!(in_section(html, "rank_probabilities", "scoring"));
-    let svg = chart_svg(html, "rank_probabilities");
+    assert!(in_section(html, "rank-probabilities", "scoring"));
+    let svg = chart_svg(html, "rank-probabilities");
     assert!(svg.contains("Share of the Monte-Carlo weight draws [%]"));
     assert!(svg.contains("rank 1") && svg.contains("rank 3"));
     // stacked bars: each concept's three segments fill the axis; rank-1 segment lengths in
@@ -1910,7 +1917,7 @@ fn table_9_is_beside_fig_30_with_the_thesis_values() {
     );
     let html = default_html();
     // next to Fig. 30, in the vibration section
-    let fig30 = html.find("<figure id=\"fig-modes_length\">").unwrap();
+    let fig30 = html.find("<figure id=\"fig-modes-length\">").unwrap();
     let fig = html.find("<figure id=\"fig-table9\">").unwrap();
     let table = html.find("<table id=\"table9\">").unwrap();
     assert!(fig30 < fig && fig < table);

@@ -1,0 +1,251 @@
+//! The executive summary: the question, the decision and the answer in plain words, the
+//! numbers that carry it and what would change it. Before the contents, unnumbered.
+
+use minijinja::context;
+use serde::Serialize;
+
+use super::{sensitivity, Chapter, Content, Context, Part};
+use crate::concepts::{Check, CheckKind, Concept, PDM_TOOL};
+use crate::present::text;
+use crate::present::units::{self, Quantity as Q};
+use crate::results::RotationPattern;
+
+pub const CHAPTER: Chapter = Chapter {
+    name: "executive-summary",
+    part: Part::Front,
+    template: include_str!("../../../templates/chapters/executive-summary.md.j2"),
+    includes: &[],
+    build,
+};
+
+/// A failed check and what it would take, for the template's words.
+#[derive(Serialize)]
+struct Failure {
+    label: &'static str,
+    kind: CheckKind,
+    /// a speed check
+    speed: bool,
+    /// the PDM tool's power: only more or stronger motors give more
+    downhole_power: bool,
+    need: String,
+    has: String,
+    /// how much more capacity it takes: "12 %"
+    more: String,
+    /// the swivel sub's time budget: the speed that restores the twist in time, the speed
+    /// today and the longest stop that fits (only when there is room)
+    restore_rpm: Option<f64>,
+    operating_rpm: Option<f64>,
+    shortest_stop_s: Option<f64>,
+}
+
+fn failure(cx: &Context, concept: &Concept, k: &Check) -> Failure {
+    let q = text::check_quantity(k.kind);
+    let sw = &cx.result.concepts.swivel_sub;
+    let room = sw.time_budget_s - sw.activation_stop_s;
+    let budget = k.kind == CheckKind::ActivationTimeBudget && room > 0.0 && sw.restore_time_s > 0.0;
+    Failure {
+        label: text::check_label(k.kind),
+        kind: k.kind,
+        speed: k.kind.is_speed(),
+        downhole_power: k.kind == CheckKind::Power && concept.name == PDM_TOOL,
+        need: cx.prose(k.requirement, q),
+        has: cx.prose(k.capacity, q),
+        more: if k.capacity > 0.0 {
+            format!("{:.0} %", (k.requirement / k.capacity - 1.0) * 100.0)
+        } else {
+            "a capacity above zero".into()
+        },
+        // restore time = restored twist / speed: the speed that restores it in `room`
+        restore_rpm: budget.then(|| sw.operating_rpm * sw.restore_time_s / room),
+        operating_rpm: budget.then_some(sw.operating_rpm),
+        shortest_stop_s: budget.then(|| (sw.time_budget_s - sw.restore_time_s).max(0.0)),
+    }
+}
+
+/// The criterion whose weight need change least (relatively) to put another concept first.
+#[derive(Serialize)]
+struct Flip {
+    criterion: String,
+    /// "more" or "less"
+    direction: &'static str,
+    bound: f64,
+    weight: f64,
+    winner: String,
+}
+
+fn nearest_flip(cx: &Context) -> Option<Flip> {
+    let sc = &cx.result.scoring;
+    let mut nearest: Option<(f64, Flip)> = None;
+    for st in &sc.stability {
+        let raw = sc.criteria.iter().find(|c| c.name == st.criterion)?.weight;
+        let mut consider = |factor: f64, flip: Flip| {
+            if factor.is_finite() && factor > 0.0 && nearest.as_ref().is_none_or(|n| factor < n.0) {
+                nearest = Some((factor, flip));
+            }
+        };
+        if let (Some(up), Some(who)) = (st.upper_raw_weight, st.winner_above.as_ref()) {
+            if raw > 0.0 && up > raw {
+                consider(
+                    up / raw,
+                    Flip {
+                        criterion: st.criterion.clone(),
+                        direction: "more",
+                        bound: up,
+                        weight: raw,
+                        winner: who.clone(),
+                    },
+                );
+            }
+        }
+        if let (Some(low), Some(who)) = (st.lower_raw_weight, st.winner_below.as_ref()) {
+            if low > 0.0 && low < raw {
+                consider(
+                    raw / low,
+                    Flip {
+                        criterion: st.criterion.clone(),
+                        direction: "less",
+                        bound: low,
+                        weight: raw,
+                        winner: who.clone(),
+                    },
+                );
+            }
+        }
+    }
+    nearest.map(|n| n.1)
+}
+
+/// Where the time-domain simulation puts the speed against the simple calculation.
+#[derive(Serialize)]
+struct Simulated {
+    /// "below" (on the safe side), "above" (use the higher speed), "slips" (at every speed)
+    verdict: &'static str,
+    simulated_rpm: Option<f64>,
+    quasi_static_rpm: f64,
+    /// how far below, as a share of the quasi-static speed
+    below: Option<f64>,
+    max_rpm: f64,
+}
+
+fn simulated(cx: &Context) -> Option<Simulated> {
+    let sw = cx.result.dynamic.sweep.as_ref()?;
+    let q = sw.quasi_static_min_rpm_t1?;
+    let p = sw
+        .patterns
+        .iter()
+        .find(|p| p.pattern == RotationPattern::Continuous)?;
+    Some(Simulated {
+        verdict: match p.simulated_min_rpm {
+            Some(low) if low < q => "below",
+            Some(_) => "above",
+            None => "slips",
+        },
+        simulated_rpm: p.simulated_min_rpm,
+        quasi_static_rpm: q,
+        below: p.simulated_min_rpm.map(|low| 1.0 - low / q),
+        max_rpm: sw.max_rpm,
+    })
+}
+
+fn build(cx: &Context) -> Result<Content, String> {
+    let r = cx.result;
+    let m = &r.mechanics;
+    let sum = &r.summary;
+    let concepts = &r.concepts;
+    let by_name = |n: &str| concepts.concept(n);
+    let best = sum.ranked_first.as_deref().and_then(by_name);
+    // the concept worth a pilot: the first ranked if it passes, else the best ranked of those
+    // that pass
+    let pilot: Option<&Concept> = match best {
+        Some(b) if b.feasible => Some(b),
+        _ => r
+            .scoring
+            .ranking
+            .iter()
+            .filter_map(|n| by_name(n))
+            .find(|c| c.feasible)
+            .or_else(|| concepts.concepts.iter().find(|c| c.feasible)),
+    };
+    let pilot_is_best = match (pilot, sum.ranked_first.as_deref()) {
+        (Some(p), Some(b)) => p.name.eq_ignore_ascii_case(b),
+        _ => false,
+    };
+    // the concepts that fall short, except the first ranked when the answer names it
+    let failing_others: Vec<&Concept> = concepts
+        .concepts
+        .iter()
+        .filter(|c| !c.feasible)
+        .filter(|c| {
+            !sum.ranked_first
+                .as_deref()
+                .is_some_and(|b| b.eq_ignore_ascii_case(&c.name) && pilot.is_some())
+        })
+        .collect();
+    let failures: std::collections::BTreeMap<&str, Vec<Failure>> = concepts
+        .concepts
+        .iter()
+        .map(|c| {
+            (
+                c.name.as_str(),
+                c.failed().map(|k| failure(cx, c, k)).collect(),
+            )
+        })
+        .collect();
+
+    let mut content = Content::new();
+    let mut rows: Vec<(&str, String)> = Vec::new();
+    if let Some(rpm) = m.min_rpm_t1 {
+        rows.push((
+            "Speed the string must keep with the bit at total depth",
+            cx.prose(rpm, Q::Rpm),
+        ));
+    }
+    if let Some(t1) = m.t1_s {
+        rows.push((
+            "Time the heave needs to break the string loose",
+            cx.prose(t1, Q::Time),
+        ));
+    }
+    if let Some(b) = &r.assessment.decision.band {
+        rows.push((
+            "Speed band over the whole slip interval",
+            format!("{}–{} rpm", units::sig3(b.low_rpm), units::sig3(b.high_rpm)),
+        ));
+    }
+    if let Some(n) = r.assessment.decision.net_per_trip_usd {
+        rows.push((
+            "Net saving per trip against today's practice",
+            cx.prose(n, Q::Usd),
+        ));
+    }
+    if let Some(p) = pilot {
+        rows.push((
+            "Cost of the recommended concept per trip",
+            format!(
+                "{} ({})",
+                cx.prose(p.added_cost_per_trip_usd, Q::Usd),
+                p.name
+            ),
+        ));
+    }
+    if rows.is_empty() {
+        content.absent("carrying-numbers");
+    } else {
+        content.key_values("carrying-numbers", rows);
+    }
+    let (flips, span) = sensitivity::decision_turns(cx);
+    Ok(content.with_values(context! {
+        question => text::QUESTION,
+        well_kind => text::well_kind(r.inputs.well_kind),
+        pilot => pilot,
+        best => best,
+        pilot_is_best => pilot_is_best,
+        others_feasible => sum.feasible.len().saturating_sub(1),
+        failing_others => failing_others,
+        failures => failures,
+        nearest_flip => nearest_flip(cx),
+        simulated => simulated(cx),
+        decision_flips => flips,
+        speed_span => span,
+    }))
+}

@@ -1,0 +1,1033 @@
+//! The chapters' block markup: what a chapter template renders to, parsed into the
+//! [`Document`](crate::present::document::Document)'s sections and blocks.
+//!
+//! A small, Markdown-like markup, line by line:
+//!
+//! | line | block |
+//! |---|---|
+//! | `# Title [#id]`, `## …`, `### …` | a section, a subsection, a sub-subsection (the id is optional; without it the title's words make one) |
+//! | text lines, up to a blank line | a paragraph |
+//! | `- item`, continued by the text lines after it | a list item; consecutive items are one list |
+//! | a line holding only `table("id")`, `figure("id", "Title")` or `equation("id")` | the block the chapter's Rust built |
+//! | `: caption` right after a table or figure | its caption (several lines are joined) |
+//! | `::: decision [#id] Title` … `:::` (also `warning`, `notebox`) | a titled box |
+//! | `::: note` … `:::` | its paragraphs in smaller, muted type |
+//! | `::: screen` … `:::` | on screen only (left out of print and PDF) |
+//! | `::: columns` … `:::` | each block inside side by side |
+//! | `%title …`, `%subtitle …` | the document's title and subtitle |
+//!
+//! Inside a paragraph, item, caption: `**strong**`, `*emphasis*`, `` `code` ``, and the
+//! inline functions `ref("id")`, `cite("key")`, `math("…")`, `span("id", …)`. A backslash
+//! makes the character after it plain text (`\*`).
+//!
+//! **Text is data, never markup.** A value a template writes (`{{ inputs.name }}`, a
+//! filter's number) reaches the markup between two private-use characters
+//! ([`literal`]) and is text whatever it contains: a study named `# *<script>*` is a
+//! heading of nobody and bold of nothing. The template functions write a private-use
+//! token too ([`placed`]), the index of what they placed, so no text can fake one.
+
+use std::collections::BTreeMap;
+
+use crate::present::document::{Block, Callout, CalloutKind, Figure, Inline, Section};
+
+/// Opens and closes a value written by the template: text, whatever it holds.
+pub const LITERAL_OPEN: char = '\u{E000}';
+pub const LITERAL_CLOSE: char = '\u{E001}';
+/// Opens and closes the index of something a template function placed.
+pub const PLACED_OPEN: char = '\u{E002}';
+pub const PLACED_CLOSE: char = '\u{E003}';
+
+fn sentinel(c: char) -> bool {
+    matches!(c, LITERAL_OPEN | LITERAL_CLOSE | PLACED_OPEN | PLACED_CLOSE)
+}
+
+/// `text` as a value in the markup: plain text whatever characters it holds.
+pub fn literal(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 6);
+    out.push(LITERAL_OPEN);
+    out.extend(text.chars().filter(|c| !sentinel(*c)));
+    out.push(LITERAL_CLOSE);
+    out
+}
+
+/// The token of the `index`-th thing placed by a template function.
+pub fn placed(index: usize) -> String {
+    format!("{PLACED_OPEN}{index}{PLACED_CLOSE}")
+}
+
+/// What a template function placed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Placed {
+    /// a table, key-value table or equation of the chapter, by id
+    Block(String),
+    /// a chart of the chapter, by id, with its title
+    Figure { id: String, title: String },
+    /// a cross-reference, citation, piece of math or span
+    Inline(Inline),
+}
+
+/// The blocks a chapter built, by id; `None` is a block the chapter knows but has not
+/// built for this study (it places nothing).
+#[derive(Debug, Default)]
+pub struct Built {
+    pub blocks: BTreeMap<String, Option<Block>>,
+    /// the charts drawn, by id (`None`: known, not drawn for this study)
+    pub figures: BTreeMap<String, bool>,
+}
+
+/// A chapter's rendered text, parsed.
+#[derive(Debug, Default, PartialEq)]
+pub struct Parsed {
+    pub title: Option<String>,
+    pub subtitle: Option<String>,
+    /// the blocks before the first heading
+    pub blocks: Vec<Block>,
+    pub sections: Vec<Section>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Seg {
+    Text(String),
+    Literal(String),
+    Placed(usize),
+}
+
+#[derive(Debug)]
+struct Line {
+    number: usize,
+    segs: Vec<Seg>,
+}
+
+impl Line {
+    /// The line's leading markup text, left-trimmed, when it starts with markup.
+    fn head(&self) -> Option<&str> {
+        for s in &self.segs {
+            match s {
+                Seg::Text(t) if t.trim().is_empty() => continue,
+                Seg::Text(t) => return Some(t.trim_start()),
+                _ => return None,
+            }
+        }
+        None
+    }
+
+    fn blank(&self) -> bool {
+        self.segs
+            .iter()
+            .all(|s| matches!(s, Seg::Text(t) if t.trim().is_empty()))
+    }
+
+    /// The segments after the leading markup `prefix` (which [`Line::head`] starts with).
+    fn after(&self, prefix: &str) -> Vec<Seg> {
+        let mut out = Vec::new();
+        let mut done = false;
+        for s in &self.segs {
+            match s {
+                Seg::Text(t) if !done && t.trim().is_empty() => {}
+                Seg::Text(t) if !done => {
+                    done = true;
+                    let rest = t.trim_start().strip_prefix(prefix).unwrap_or(t);
+                    if !rest.is_empty() {
+                        out.push(Seg::Text(rest.to_string()));
+                    }
+                }
+                other => {
+                    done = true;
+                    out.push(other.clone());
+                }
+            }
+        }
+        out
+    }
+
+    /// The one placed index on an otherwise blank line.
+    fn only_placed(&self) -> Option<usize> {
+        let mut found = None;
+        for s in &self.segs {
+            match s {
+                Seg::Text(t) if t.trim().is_empty() => {}
+                Seg::Placed(i) if found.is_none() => found = Some(*i),
+                _ => return None,
+            }
+        }
+        found
+    }
+}
+
+/// Split `text` into lines of segments; a newline inside a value does not end a line.
+fn lines(text: &str) -> Result<Vec<Line>, String> {
+    let mut out = Vec::new();
+    let mut segs = Vec::new();
+    let mut buf = String::new();
+    let mut number = 1;
+    let mut chars = text.chars();
+    let flush = |buf: &mut String, segs: &mut Vec<Seg>| {
+        if !buf.is_empty() {
+            segs.push(Seg::Text(std::mem::take(buf)));
+        }
+    };
+    while let Some(c) = chars.next() {
+        match c {
+            LITERAL_OPEN => {
+                flush(&mut buf, &mut segs);
+                let mut value = String::new();
+                loop {
+                    match chars.next() {
+                        Some(LITERAL_CLOSE) => break,
+                        Some(ch) => value.push(ch),
+                        None => return Err(format!("line {number}: a value is not closed")),
+                    }
+                }
+                segs.push(Seg::Literal(value));
+            }
+            PLACED_OPEN => {
+                flush(&mut buf, &mut segs);
+                let mut digits = String::new();
+                loop {
+                    match chars.next() {
+                        Some(PLACED_CLOSE) => break,
+                        Some(ch) => digits.push(ch),
+                        None => return Err(format!("line {number}: a placed block is not closed")),
+                    }
+                }
+                let index = digits
+                    .parse()
+                    .map_err(|_| format!("line {number}: a broken placed block"))?;
+                segs.push(Seg::Placed(index));
+            }
+            LITERAL_CLOSE | PLACED_CLOSE => {
+                return Err(format!("line {number}: a stray private-use character"))
+            }
+            '\\' => match chars.next() {
+                Some('\n') => {
+                    // a backslash at the end of a line joins the next line to it
+                    number += 1;
+                }
+                Some(ch) => {
+                    flush(&mut buf, &mut segs);
+                    segs.push(Seg::Literal(ch.to_string()));
+                }
+                None => buf.push('\\'),
+            },
+            '\n' => {
+                flush(&mut buf, &mut segs);
+                out.push(Line {
+                    number,
+                    segs: std::mem::take(&mut segs),
+                });
+                number += 1;
+            }
+            _ => buf.push(c),
+        }
+    }
+    flush(&mut buf, &mut segs);
+    out.push(Line { number, segs });
+    Ok(out)
+}
+
+/// The plain text of segments (a heading, a title): markup and values alike.
+fn plain(segs: &[Seg], placed: &[Placed], line: usize) -> Result<String, String> {
+    let mut out = String::new();
+    for s in segs {
+        match s {
+            Seg::Text(t) => out.push_str(t),
+            Seg::Literal(t) => out.push_str(t),
+            Seg::Placed(i) => {
+                return Err(format!(
+                    "line {line}: {} cannot stand in a heading or a title",
+                    describe(placed.get(*i))
+                ))
+            }
+        }
+    }
+    Ok(out.split_whitespace().collect::<Vec<_>>().join(" "))
+}
+
+fn describe(p: Option<&Placed>) -> String {
+    match p {
+        Some(Placed::Block(id)) => format!("the block {id:?}"),
+        Some(Placed::Figure { id, .. }) => format!("the figure {id:?}"),
+        Some(Placed::Inline(i)) => format!("{i:?}"),
+        None => "an unknown placed block".into(),
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Mark {
+    Root,
+    Strong,
+    Emph,
+}
+
+/// Running text: `**strong**`, `*emphasis*`, `` `code` ``, values and placed inlines.
+fn inlines(segs: &[Seg], placed: &[Placed], line: usize) -> Result<Vec<Inline>, String> {
+    let mut frames: Vec<(Mark, Vec<Inline>)> = vec![(Mark::Root, Vec::new())];
+    let mut code: Option<String> = None;
+    fn push_text(frames: &mut [(Mark, Vec<Inline>)], s: &str) {
+        let Some((_, list)) = frames.last_mut() else {
+            return;
+        };
+        if let Some(Inline::Text(t)) = list.last_mut() {
+            t.push_str(s);
+        } else {
+            list.push(Inline::Text(s.to_string()));
+        }
+    }
+    fn toggle(frames: &mut Vec<(Mark, Vec<Inline>)>, mark: Mark) {
+        if frames.last().is_some_and(|f| f.0 == mark) {
+            if let Some((m, content)) = frames.pop() {
+                let inline = match m {
+                    Mark::Strong => Inline::Strong(content),
+                    _ => Inline::Emph(content),
+                };
+                if let Some((_, list)) = frames.last_mut() {
+                    list.push(inline);
+                }
+            }
+        } else {
+            frames.push((mark, Vec::new()));
+        }
+    }
+    // a run of white space in the markup, written as one space before what follows it
+    let mut space = false;
+    for s in segs {
+        match s {
+            Seg::Literal(t) => match &mut code {
+                Some(c) => c.push_str(t),
+                None => {
+                    if std::mem::take(&mut space) {
+                        push_text(&mut frames, " ");
+                    }
+                    push_text(&mut frames, t)
+                }
+            },
+            Seg::Placed(i) => {
+                let inline = match placed.get(*i) {
+                    Some(Placed::Inline(inline)) => inline.clone(),
+                    other => {
+                        return Err(format!(
+                            "line {line}: {} must stand on a line of its own",
+                            describe(other)
+                        ))
+                    }
+                };
+                if code.is_some() {
+                    return Err(format!("line {line}: {inline:?} inside `code`"));
+                }
+                if std::mem::take(&mut space) {
+                    push_text(&mut frames, " ");
+                }
+                if let Some((_, list)) = frames.last_mut() {
+                    list.push(inline);
+                }
+            }
+            Seg::Text(t) => {
+                let mut chars = t.chars().peekable();
+                while let Some(c) = chars.next() {
+                    if let Some(buf) = &mut code {
+                        if c == '`' {
+                            let text = std::mem::take(buf);
+                            code = None;
+                            if let Some((_, list)) = frames.last_mut() {
+                                list.push(Inline::Code(text));
+                            }
+                        } else {
+                            buf.push(c);
+                        }
+                        continue;
+                    }
+                    if c.is_whitespace() {
+                        space = true;
+                        continue;
+                    }
+                    if std::mem::take(&mut space) {
+                        push_text(&mut frames, " ");
+                    }
+                    match c {
+                        '*' if chars.peek() == Some(&'*') => {
+                            chars.next();
+                            toggle(&mut frames, Mark::Strong);
+                        }
+                        '*' => toggle(&mut frames, Mark::Emph),
+                        '`' => code = Some(String::new()),
+                        _ => {
+                            let mut b = [0u8; 4];
+                            push_text(&mut frames, c.encode_utf8(&mut b));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if code.is_some() {
+        return Err(format!("line {line}: a `code` span is not closed"));
+    }
+    if frames.len() > 1 {
+        let open = match frames.last().map(|f| f.0) {
+            Some(Mark::Strong) => "**",
+            _ => "*",
+        };
+        return Err(format!("line {line}: `{open}` is not closed"));
+    }
+    let mut list = frames.pop().map(|f| f.1).unwrap_or_default();
+    trim_ends(&mut list);
+    Ok(list)
+}
+
+/// The plain text of an inline.
+fn inline_text(i: &Inline) -> String {
+    match i {
+        Inline::Text(t) | Inline::Code(t) => t.clone(),
+        Inline::Strong(v) | Inline::Emph(v) => v.iter().map(inline_text).collect(),
+        Inline::Span { content, .. } => content.iter().map(inline_text).collect(),
+        _ => String::new(),
+    }
+}
+
+/// No white space at the start and end of running text.
+fn trim_ends(list: &mut Vec<Inline>) {
+    if let Some(Inline::Text(t)) = list.first_mut() {
+        *t = t.trim_start().to_string();
+    }
+    if let Some(Inline::Text(t)) = list.last_mut() {
+        *t = t.trim_end().to_string();
+    }
+    list.retain(|i| !matches!(i, Inline::Text(t) if t.is_empty()));
+}
+
+/// A heading's title and id: `Title [#id]`; without an id, the title's words make one.
+fn heading(segs: &[Seg], placed: &[Placed], line: usize) -> Result<(String, String), String> {
+    let text = plain(segs, placed, line)?;
+    // the id only from markup text, never from a value
+    let id_from_markup = match segs.last() {
+        Some(Seg::Text(t)) => {
+            let t = t.trim_end();
+            t.ends_with(']')
+                && t.rfind("[#")
+                    .is_some_and(|k| !t[k..].contains(' ') && k + 3 <= t.len())
+        }
+        _ => false,
+    };
+    if id_from_markup {
+        if let Some(k) = text.rfind("[#") {
+            let id = text[k + 2..text.len() - 1].to_string();
+            let title = text[..k].trim_end().to_string();
+            return Ok((title, id));
+        }
+    }
+    Ok((text.clone(), slug(&text)))
+}
+
+/// "Torque & drag" → "torque-drag".
+pub fn slug(title: &str) -> String {
+    let mut out = String::new();
+    for c in title.chars() {
+        if c.is_ascii_alphanumeric() {
+            out.push(c.to_ascii_lowercase());
+        } else if !out.ends_with('-') && !out.is_empty() {
+            out.push('-');
+        }
+    }
+    let out = out.trim_end_matches('-').to_string();
+    if out.starts_with(|c: char| c.is_ascii_lowercase()) {
+        out
+    } else {
+        format!("s-{out}")
+    }
+}
+
+enum Frame {
+    Root,
+    Callout {
+        kind: CalloutKind,
+        id: String,
+        title: String,
+    },
+    Note,
+    Screen,
+    Columns,
+}
+
+struct Open {
+    frame: Frame,
+    line: usize,
+    blocks: Vec<Block>,
+}
+
+/// The paragraph or list being read.
+enum Pending {
+    None,
+    Para(Vec<Seg>, usize),
+    List(Vec<(Vec<Seg>, usize)>),
+    /// caption lines of the block last placed (`None`: a block not built, its caption dropped)
+    Caption(Option<usize>, Vec<Seg>, usize),
+}
+
+struct Parser<'a> {
+    placed: &'a [Placed],
+    built: &'a Built,
+    parsed: Parsed,
+    /// the depth of the section blocks go into (0: before the first heading)
+    depth: usize,
+    stack: Vec<Open>,
+    pending: Pending,
+    /// the block a caption line would belong to: its index in the innermost frame
+    captionable: Option<Option<usize>>,
+}
+
+impl Parser<'_> {
+    fn section_blocks(&mut self) -> &mut Vec<Block> {
+        if self.depth == 0 || self.parsed.sections.is_empty() {
+            return &mut self.parsed.blocks;
+        }
+        let last = self.parsed.sections.len() - 1;
+        let mut s = &mut self.parsed.sections[last];
+        for _ in 1..self.depth {
+            if s.subsections.is_empty() {
+                break;
+            }
+            let k = s.subsections.len() - 1;
+            s = &mut s.subsections[k];
+        }
+        &mut s.blocks
+    }
+
+    fn blocks(&mut self) -> &mut Vec<Block> {
+        if self.stack.len() > 1 {
+            let k = self.stack.len() - 1;
+            &mut self.stack[k].blocks
+        } else {
+            self.section_blocks()
+        }
+    }
+
+    fn push(&mut self, b: Block) {
+        self.blocks().push(b);
+    }
+
+    fn flush(&mut self) -> Result<(), String> {
+        match std::mem::replace(&mut self.pending, Pending::None) {
+            Pending::None => {}
+            Pending::Para(segs, line) => {
+                let list = inlines(&segs, self.placed, line)?;
+                if !list.is_empty() {
+                    self.push(Block::Para(list));
+                }
+            }
+            Pending::List(items) => {
+                let mut list = Vec::new();
+                for (segs, line) in items {
+                    list.push(inlines(&segs, self.placed, line)?);
+                }
+                self.push(Block::List(list));
+            }
+            Pending::Caption(at, segs, line) => {
+                let caption = inlines(&segs, self.placed, line)?;
+                if let Some(k) = at {
+                    match self.blocks().get_mut(k) {
+                        Some(Block::Table(t)) => t.caption = caption,
+                        Some(Block::KeyValue(t)) => t.caption = caption,
+                        Some(Block::Figure(f)) => f.caption = caption,
+                        Some(Block::Code(code)) => {
+                            code.summary = caption.iter().map(inline_text).collect::<String>()
+                        }
+                        _ => {
+                            return Err(format!(
+                                "line {line}: only a table, a figure or a code block has a caption"
+                            ))
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn line(&mut self, l: &Line) -> Result<(), String> {
+        let (placed, built) = (self.placed, self.built);
+        let n = l.number;
+        if l.blank() {
+            self.flush()?;
+            self.captionable = None;
+            return Ok(());
+        }
+        let head = l.head().map(str::to_string);
+        let head = head.as_deref();
+        // a caption of the block just placed
+        if let Some(h) = head {
+            if h.starts_with(": ") || h == ":" {
+                let segs = l.after(":");
+                match (&mut self.pending, self.captionable) {
+                    (Pending::Caption(_, acc, _), _) => {
+                        acc.push(Seg::Text(" ".into()));
+                        acc.extend(segs);
+                    }
+                    (_, Some(at)) => {
+                        self.flush()?;
+                        self.pending = Pending::Caption(at, segs, n);
+                    }
+                    _ => {
+                        return Err(format!(
+                            "line {n}: a caption line `: …` must follow a table or a figure"
+                        ))
+                    }
+                }
+                return Ok(());
+            }
+        }
+        self.captionable = None;
+        if let Some(h) = head {
+            let hashes = h.chars().take_while(|c| *c == '#').count();
+            if (1..=3).contains(&hashes) && h[hashes..].starts_with(' ') {
+                return self.heading(l, hashes, n);
+            }
+            if let Some(rest) = h.strip_prefix('%') {
+                self.flush()?;
+                let word: String = rest
+                    .chars()
+                    .take_while(|c| c.is_ascii_alphabetic())
+                    .collect();
+                let text = plain(&l.after(&format!("%{word}")), self.placed, n)?;
+                match word.as_str() {
+                    "title" => self.parsed.title = Some(text),
+                    "subtitle" => self.parsed.subtitle = Some(text),
+                    _ => {
+                        return Err(format!(
+                            "line {n}: unknown directive %{word} (%title, %subtitle)"
+                        ))
+                    }
+                }
+                return Ok(());
+            }
+            if h.trim_end() == ":::" && l.segs.len() == 1 {
+                return self.close(n);
+            }
+            if let Some(rest) = h.strip_prefix(":::") {
+                return self.open(rest, l, n);
+            }
+            if h.starts_with("- ") || h == "-" {
+                let segs = l.after("-");
+                match &mut self.pending {
+                    Pending::List(items) => items.push((segs, n)),
+                    _ => {
+                        self.flush()?;
+                        self.pending = Pending::List(vec![(segs, n)]);
+                    }
+                }
+                return Ok(());
+            }
+        }
+        if let Some(i) = l.only_placed() {
+            match placed.get(i) {
+                Some(Placed::Block(id)) => {
+                    self.flush()?;
+                    let block = built
+                        .blocks
+                        .get(id)
+                        .ok_or_else(|| format!("line {n}: the chapter has no block {id:?}"))?;
+                    match block {
+                        Some(b) => {
+                            self.push(b.clone());
+                            let at = self.blocks().len() - 1;
+                            self.captionable = Some(Some(at));
+                        }
+                        None => self.captionable = Some(None),
+                    }
+                    return Ok(());
+                }
+                Some(Placed::Figure { id, title }) => {
+                    self.flush()?;
+                    let drawn = built
+                        .figures
+                        .get(id)
+                        .ok_or_else(|| format!("line {n}: the chapter has no figure {id:?}"))?;
+                    if *drawn {
+                        self.push(Block::Figure(Figure {
+                            id: id.clone(),
+                            title: title.clone(),
+                            caption: Vec::new(),
+                            number: 0,
+                        }));
+                        let at = self.blocks().len() - 1;
+                        self.captionable = Some(Some(at));
+                    } else {
+                        self.captionable = Some(None);
+                    }
+                    return Ok(());
+                }
+                _ => {}
+            }
+        }
+        // running text: a paragraph, or the continuation of a list item
+        match &mut self.pending {
+            Pending::Para(acc, _) => {
+                acc.push(Seg::Text(" ".into()));
+                acc.extend(l.segs.iter().cloned());
+            }
+            Pending::List(items) => {
+                if let Some((acc, _)) = items.last_mut() {
+                    acc.push(Seg::Text(" ".into()));
+                    acc.extend(l.segs.iter().cloned());
+                }
+            }
+            _ => {
+                self.flush()?;
+                self.pending = Pending::Para(l.segs.clone(), n);
+            }
+        }
+        Ok(())
+    }
+
+    fn heading(&mut self, l: &Line, level: usize, n: usize) -> Result<(), String> {
+        self.flush()?;
+        if self.stack.len() > 1 {
+            return Err(format!(
+                "line {n}: a heading inside a `:::` box (close the box first)"
+            ));
+        }
+        if level > self.depth + 1 {
+            return Err(format!(
+                "line {n}: a level-{level} heading without a level-{} heading before it",
+                level - 1
+            ));
+        }
+        let prefix = "#".repeat(level);
+        let (title, id) = heading(&l.after(&prefix), self.placed, n)?;
+        let section = Section::new(&id, title);
+        match level {
+            1 => self.parsed.sections.push(section),
+            _ => {
+                let mut s = self
+                    .parsed
+                    .sections
+                    .last_mut()
+                    .ok_or_else(|| format!("line {n}: a subsection without a section"))?;
+                for _ in 2..level {
+                    let k = s.subsections.len().checked_sub(1).ok_or_else(|| {
+                        format!("line {n}: a level-{level} heading without a level-{} heading before it", level - 1)
+                    })?;
+                    s = &mut s.subsections[k];
+                }
+                s.subsections.push(section);
+            }
+        }
+        self.depth = level;
+        Ok(())
+    }
+
+    fn open(&mut self, rest: &str, l: &Line, n: usize) -> Result<(), String> {
+        self.flush()?;
+        let rest = rest.trim_start();
+        let word: String = rest
+            .chars()
+            .take_while(|c| c.is_ascii_alphabetic())
+            .collect();
+        let frame = match word.as_str() {
+            "note" => Frame::Note,
+            "screen" => Frame::Screen,
+            "columns" => Frame::Columns,
+            "decision" | "warning" | "notebox" => {
+                let kind = match word.as_str() {
+                    "decision" => CalloutKind::Decision,
+                    "warning" => CalloutKind::Warning,
+                    _ => CalloutKind::Note,
+                };
+                let segs = l.after(&format!(":::{}", &rest[..0]));
+                // what follows the word: `[#id] Title`
+                let text = plain(&segs, self.placed, n)?;
+                let after = text
+                    .trim_start()
+                    .strip_prefix(":::")
+                    .unwrap_or(&text)
+                    .trim_start()
+                    .strip_prefix(word.as_str())
+                    .unwrap_or("")
+                    .trim_start();
+                let (id, title) = match after.strip_prefix("[#").and_then(|r| r.split_once(']')) {
+                    Some((id, title)) => (id.to_string(), title.trim().to_string()),
+                    None => {
+                        return Err(format!(
+                            "line {n}: a box needs an id and a title: `::: {word} [#id] Title`"
+                        ))
+                    }
+                };
+                Frame::Callout { kind, id, title }
+            }
+            _ => {
+                return Err(format!(
+                    "line {n}: unknown box `::: {word}` (decision, warning, notebox, note, screen, columns)"
+                ))
+            }
+        };
+        self.stack.push(Open {
+            frame,
+            line: n,
+            blocks: Vec::new(),
+        });
+        Ok(())
+    }
+
+    fn close(&mut self, n: usize) -> Result<(), String> {
+        self.flush()?;
+        if self.stack.len() < 2 {
+            return Err(format!("line {n}: `:::` closes no box"));
+        }
+        let Some(open) = self.stack.pop() else {
+            return Ok(());
+        };
+        let block = match open.frame {
+            Frame::Root => return Ok(()),
+            Frame::Callout { kind, id, title } => Block::Callout(Callout {
+                id,
+                kind,
+                title,
+                blocks: open.blocks,
+            }),
+            Frame::Screen => Block::Screen(open.blocks),
+            Frame::Columns => Block::Columns(open.blocks.into_iter().map(|b| vec![b]).collect()),
+            Frame::Note => {
+                for b in open.blocks {
+                    let b = match b {
+                        Block::Para(v) => Block::Note(v),
+                        other => other,
+                    };
+                    self.push(b);
+                }
+                return Ok(());
+            }
+        };
+        self.push(block);
+        Ok(())
+    }
+}
+
+/// Parse a chapter's rendered text: `placed` is what its template functions placed,
+/// `built` the blocks its Rust built. The error names the line of the rendered text.
+pub fn parse(text: &str, placed: &[Placed], built: &Built) -> Result<Parsed, String> {
+    let mut p = Parser {
+        placed,
+        built,
+        parsed: Parsed::default(),
+        depth: 0,
+        stack: vec![Open {
+            frame: Frame::Root,
+            line: 0,
+            blocks: Vec::new(),
+        }],
+        pending: Pending::None,
+        captionable: None,
+    };
+    for l in lines(text)? {
+        p.line(&l)?;
+    }
+    p.flush()?;
+    if p.stack.len() > 1 {
+        let line = p.stack.last().map_or(0, |o| o.line);
+        return Err(format!("line {line}: a `:::` box is not closed"));
+    }
+    Ok(p.parsed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::present::document::{t, KeyValue, Table};
+
+    fn built() -> Built {
+        let mut b = Built::default();
+        b.blocks.insert(
+            "tab".into(),
+            Some(Block::Table(Table::new("tab", vec![t("default")], vec![]))),
+        );
+        b.blocks.insert("absent".into(), None);
+        b.blocks.insert(
+            "kv".into(),
+            Some(Block::KeyValue(KeyValue {
+                id: "kv".into(),
+                caption: vec![],
+                rows: vec![],
+                number: 0,
+            })),
+        );
+        b.figures.insert("chart".into(), true);
+        b.figures.insert("undrawn".into(), false);
+        b
+    }
+
+    fn parse_ok(text: &str, placed: &[Placed]) -> Parsed {
+        parse(text, placed, &built()).unwrap()
+    }
+
+    #[test]
+    fn headings_paragraphs_lists_and_inline_markup() {
+        let p = parse_ok(
+            "# Torque & drag [#td]\nOne **bold** and\n*soft* `code`.\n\n- a\n  continued\n- b\n## Sub\nx \\* y\n",
+            &[],
+        );
+        assert_eq!(p.sections.len(), 1);
+        let s = &p.sections[0];
+        assert_eq!((s.id.as_str(), s.title.as_str()), ("td", "Torque & drag"));
+        assert_eq!(
+            s.blocks[0],
+            Block::Para(vec![
+                t("One "),
+                Inline::Strong(vec![t("bold")]),
+                t(" and "),
+                Inline::Emph(vec![t("soft")]),
+                t(" "),
+                Inline::Code("code".into()),
+                t("."),
+            ])
+        );
+        assert_eq!(
+            s.blocks[1],
+            Block::List(vec![vec![t("a continued")], vec![t("b")]])
+        );
+        assert_eq!(s.subsections[0].id, "sub");
+        assert_eq!(s.subsections[0].blocks[0], Block::Para(vec![t("x * y")]));
+    }
+
+    #[test]
+    fn values_are_text_whatever_they_hold() {
+        let name = "# *<script>* `x` - ::: \\ [#id]";
+        let text = format!(
+            "# Study {} [#s]\n{} is the name\n- {}\n",
+            literal(name),
+            literal(name),
+            literal(name)
+        );
+        let p = parse_ok(&text, &[]);
+        let s = &p.sections[0];
+        assert_eq!(s.id, "s");
+        assert_eq!(s.title, format!("Study {name}"));
+        assert_eq!(
+            s.blocks[0],
+            Block::Para(vec![t(format!("{name} is the name"))])
+        );
+        assert_eq!(s.blocks[1], Block::List(vec![vec![t(name)]]));
+        // a value at the start of a line is never a heading, a list or a box
+        let p = parse_ok(&format!("{}\n", literal("# not a heading")), &[]);
+        assert!(p.sections.is_empty());
+        assert_eq!(p.blocks, vec![Block::Para(vec![t("# not a heading")])]);
+        // nor can a value fake a placed block or close itself
+        let fake = format!("{PLACED_OPEN}0{PLACED_CLOSE}{LITERAL_CLOSE}");
+        let p = parse_ok(&literal(&fake), &[Placed::Block("tab".into())]);
+        assert_eq!(p.blocks, vec![Block::Para(vec![t("0")])]);
+    }
+
+    #[test]
+    fn placed_blocks_take_their_captions_and_absent_ones_vanish() {
+        let items = vec![
+            Placed::Block("tab".into()),
+            Placed::Figure {
+                id: "chart".into(),
+                title: "A chart".into(),
+            },
+            Placed::Block("absent".into()),
+            Placed::Inline(Inline::Ref("td".into())),
+            Placed::Figure {
+                id: "undrawn".into(),
+                title: "Not drawn".into(),
+            },
+        ];
+        let text = format!(
+            "# T [#td]\n{}\n: The caption, see {}\n: and more.\n{}\n: Chart caption.\n\n{}\n: dropped\n{}\n: dropped too\n",
+            placed(0),
+            placed(3),
+            placed(1),
+            placed(2),
+            placed(4)
+        );
+        let p = parse_ok(&text, &items);
+        let b = &p.sections[0].blocks;
+        assert_eq!(b.len(), 2);
+        match &b[0] {
+            Block::Table(tb) => assert_eq!(
+                tb.caption,
+                vec![
+                    t("The caption, see "),
+                    Inline::Ref("td".into()),
+                    t(" and more.")
+                ]
+            ),
+            other => panic!("{other:?}"),
+        }
+        match &b[1] {
+            Block::Figure(f) => {
+                assert_eq!(f.title, "A chart");
+                assert_eq!(f.caption, vec![t("Chart caption.")]);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn boxes_nest_blocks() {
+        let items = vec![Placed::Block("kv".into())];
+        let text = format!(
+            "::: decision [#answer] The answer\n**Yes.** Turn it.\n\n- one\n:::\n::: note\nsmall\n:::\n::: screen\nlive\n:::\n::: columns\n{}\n{}\n:::\n",
+            placed(0),
+            placed(0)
+        );
+        let p = parse_ok(&text, &items);
+        match &p.blocks[0] {
+            Block::Callout(c) => {
+                assert_eq!((c.id.as_str(), c.title.as_str()), ("answer", "The answer"));
+                assert_eq!(c.kind, CalloutKind::Decision);
+                assert_eq!(c.blocks.len(), 2);
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(p.blocks[1], Block::Note(vec![t("small")]));
+        assert_eq!(
+            p.blocks[2],
+            Block::Screen(vec![Block::Para(vec![t("live")])])
+        );
+        match &p.blocks[3] {
+            Block::Columns(cols) => assert_eq!(cols.len(), 2),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn title_and_subtitle() {
+        let p = parse_ok(
+            &format!("%title {}\n%subtitle a · b\n", literal("My *well*")),
+            &[],
+        );
+        assert_eq!(p.title.as_deref(), Some("My *well*"));
+        assert_eq!(p.subtitle.as_deref(), Some("a · b"));
+    }
+
+    #[test]
+    fn mistakes_name_their_line() {
+        let b = built();
+        for (text, needle) in [
+            ("a **b\n", "line 1: `**` is not closed"),
+            ("x\n\n## Sub\n", "line 3: a level-2 heading"),
+            ("::: decision\nx\n:::\n", "line 1: a box needs an id"),
+            (
+                "::: warning [#w] W\nx\n",
+                "line 1: a `:::` box is not closed",
+            ),
+            ("x\n:::\n", "line 2: `:::` closes no box"),
+            (": caption\n", "line 1: a caption line"),
+            ("::: fancy\n", "unknown box"),
+            ("a `b\n", "`code` span is not closed"),
+        ] {
+            let e = parse(text, &[], &b).unwrap_err();
+            assert!(e.contains(needle), "{text:?}: {e}");
+        }
+        let items = vec![Placed::Block("tab".into()), Placed::Block("nothing".into())];
+        let e = parse(&format!("see {} here\n", placed(0)), &items, &b).unwrap_err();
+        assert!(e.contains("must stand on a line of its own"), "{e}");
+        let e = parse(&format!("{}\n", placed(1)), &items, &b).unwrap_err();
+        assert!(e.contains("no block \"nothing\""), "{e}");
+    }
+
+    #[test]
+    fn slugs() {
+        assert_eq!(slug("Torque & drag"), "torque-drag");
+        assert_eq!(slug("1 Intro"), "s-1-intro");
+    }
+}
