@@ -23,6 +23,15 @@ fn result() -> StudyResult {
     results::run(&loaded(), &mut |_| {}).unwrap()
 }
 
+/// A reference workload timed in the same run as the others, so that a ratio against it
+/// cancels the drift of a shared machine: the whole mechanics of the base case (torque &
+/// drag at 1 m, the windows, twist and minimum speed).
+#[divan::bench(sample_count = 20)]
+fn reference_mechanics(bencher: divan::Bencher) {
+    let l = loaded();
+    bencher.bench(|| stickslip::mechanics::analyse(divan::black_box(&l.study)).unwrap());
+}
+
 #[divan::bench(sample_count = 10)]
 fn analysis(bencher: divan::Bencher) {
     let l = loaded();

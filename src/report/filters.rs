@@ -52,10 +52,15 @@ fn bad(msg: impl Into<String>) -> Error {
     Error::new(ErrorKind::InvalidOperation, msg.into())
 }
 
-/// A number, or `None` for none (and undefined); anything else is an error.
+/// A number, or `None` for none; an undefined value (a name the result does not have) and
+/// anything else is an error.
 fn number(value: &Value, filter: &str) -> Result<Option<f64>, Error> {
     match value.kind() {
-        ValueKind::None | ValueKind::Undefined => Ok(None),
+        ValueKind::None => Ok(None),
+        ValueKind::Undefined => Err(Error::new(
+            ErrorKind::UndefinedError,
+            format!("the filter `{filter}` got an undefined value"),
+        )),
         ValueKind::Number => Ok(f64::try_from(value.clone()).ok()),
         other => Err(bad(format!(
             "the filter `{filter}` takes a number, not {other} ({value})"
@@ -261,6 +266,12 @@ mod tests {
             .unwrap(),
             "none required"
         );
+    }
+
+    #[test]
+    fn an_undefined_value_is_an_error() {
+        let e = render("{{ nothing | length }}", UnitSystem::Si).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::UndefinedError, "{e}");
     }
 
     #[test]

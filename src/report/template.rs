@@ -500,7 +500,29 @@ fn add_functions(env: &mut Environment<'static>, placements: &Arc<Mutex<Placemen
     }
 }
 
-/// A minijinja error as "template NAME, line N: what (`the expression`)".
+/// The `{{ … }}` or `{% … %}` of `src` around `range` (which may cover only a filter's
+/// name), so that an error shows the whole expression and the variable in it.
+fn enclosing_tag(src: &str, range: std::ops::Range<usize>) -> Option<String> {
+    let before = src.get(..range.start)?;
+    let after = src.get(range.end..)?;
+    let open = before
+        .rfind("{{")
+        .into_iter()
+        .chain(before.rfind("{%"))
+        .max();
+    let close = [after.find("}}"), after.find("%}")]
+        .into_iter()
+        .flatten()
+        .min();
+    match (open, close) {
+        (Some(a), Some(b)) if !src[a..range.end + b].contains('\n') => {
+            Some(src[a..range.end + b + 2].to_string())
+        }
+        _ => src.get(range).map(|t| t.trim().to_string()),
+    }
+}
+
+/// A minijinja error as "template NAME, line N: what in `{{ the expression }}`".
 pub fn template_error(set: &TemplateSet, e: &Error) -> ReportError {
     let mut message = String::from("template ");
     let name = e.name().unwrap_or("?").to_string();
@@ -516,8 +538,8 @@ pub fn template_error(set: &TemplateSet, e: &Error) -> ReportError {
             .map_or_else(|| e.kind().to_string(), str::to_string),
     });
     if let (Some(src), Some(range)) = (e.template_source(), e.range()) {
-        if let Some(expr) = src.get(range) {
-            message.push_str(&format!(" in `{}`", expr.trim()));
+        if let Some(tag) = enclosing_tag(src, range) {
+            message.push_str(&format!(" in `{tag}`"));
         }
     }
     // an error of an included template or a filter has its cause below
@@ -536,6 +558,16 @@ pub fn template_error(set: &TemplateSet, e: &Error) -> ReportError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_error_shows_the_whole_expression() {
+        let src = "a\n{{ mechanics.stretch_m | length }} b";
+        let k = src.find("length").unwrap();
+        assert_eq!(
+            enclosing_tag(src, k..k + 6).as_deref(),
+            Some("{{ mechanics.stretch_m | length }}")
+        );
+    }
 
     #[test]
     fn typst_strings_escape_quotes_and_backslashes() {

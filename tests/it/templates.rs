@@ -104,11 +104,16 @@ fn a_template_error_names_the_template_its_line_and_the_variable() {
     let root = scratch("templates-error");
     let dir = root.join("tpl");
     std::fs::create_dir_all(dir.join("chapters")).unwrap();
-    // one chapter of the user's, with a variable the result does not have on its line 3
+    // one chapter of the user's, with a variable the result does not have under its heading
     let shipped = TemplateSet::shipped();
     let axial = shipped.get("chapters/axial.md.j2").unwrap();
     let mut lines: Vec<&str> = axial.lines().collect();
-    lines.insert(2, "The stretch is {{ mechanics.stretch_m | length }}.");
+    let heading = lines.iter().position(|l| l.starts_with("# ")).unwrap();
+    lines.insert(
+        heading + 1,
+        "The stretch is {{ mechanics.stretch_m | length }}.",
+    );
+    let line = format!("line {}", heading + 2);
     std::fs::write(dir.join("chapters/axial.md.j2"), lines.join("\n")).unwrap();
     let (code, out, err) = stickslip_in(
         &[
@@ -125,7 +130,7 @@ fn a_template_error_names_the_template_its_line_and_the_variable() {
     assert_eq!(code, 1, "{out}{err}");
     for needle in [
         "chapters/axial.md.j2",
-        "line 3",
+        line.as_str(),
         "undefined",
         "mechanics.stretch_m",
     ] {
