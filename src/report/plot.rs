@@ -182,6 +182,60 @@ impl Plot {
     }
 }
 
+/// The plotting area of a [`Plot`] inside its margins and axis labels [px], about.
+const PLOT_AREA: (f64, f64) = (
+    (SIZE.0 - 2 * 12 - 64) as f64,
+    (SIZE.1 - 2 * 12 - 42) as f64,
+);
+
+/// The points of a polyline that show at the chart's resolution: the Ramer–Douglas–Peucker
+/// simplification (Ramer 1972; Douglas & Peucker 1973) in pixels (`scale` [px per unit] of
+/// each axis), dropping each point within `tolerance` pixels of the line between the points
+/// kept around it. A curve of thousands of samples (a pressure trace, a mode shape) keeps
+/// its look at a fraction of the points, which the HTML and the PDF both carry.
+pub fn simplify(points: &[(f64, f64)], scale: (f64, f64), tolerance: f64) -> Vec<(f64, f64)> {
+    let n = points.len();
+    if n < 3 || !(scale.0.is_finite() && scale.1.is_finite()) {
+        return points.to_vec();
+    }
+    let px = |p: (f64, f64)| (p.0 * scale.0, p.1 * scale.1);
+    let mut keep = vec![false; n];
+    keep[0] = true;
+    keep[n - 1] = true;
+    let mut spans = vec![(0, n - 1)];
+    while let Some((a, b)) = spans.pop() {
+        if b <= a + 1 {
+            continue;
+        }
+        let ((ax, ay), (bx, by)) = (px(points[a]), px(points[b]));
+        let (dx, dy) = (bx - ax, by - ay);
+        let length = dx.hypot(dy);
+        let mut farthest = (0.0, a);
+        for (k, p) in points.iter().enumerate().take(b).skip(a + 1) {
+            let (x, y) = px(*p);
+            let d = if length > 0.0 {
+                ((x - ax) * dy - (y - ay) * dx).abs() / length
+            } else {
+                (x - ax).hypot(y - ay)
+            };
+            if d > farthest.0 {
+                farthest = (d, k);
+            }
+        }
+        if farthest.0 > tolerance {
+            keep[farthest.1] = true;
+            spans.push((a, farthest.1));
+            spans.push((farthest.1, b));
+        }
+    }
+    points
+        .iter()
+        .zip(keep)
+        .filter(|(_, k)| *k)
+        .map(|(p, _)| *p)
+        .collect()
+}
+
 fn finite_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     values
         .filter(|v| v.is_finite())
@@ -308,13 +362,18 @@ impl Plot {
             for line in &self.lines {
                 let color = PALETTE[line.color % PALETTE.len()];
                 let style = color.stroke_width(line.width);
-                let pts: Vec<(f64, f64)> = line
+                let mut pts: Vec<(f64, f64)> = line
                     .points
                     .iter()
                     .copied()
                     .filter(|p| p.0.is_finite() && p.1.is_finite())
                     .map(|p| (p.0, self.y_max.map_or(p.1, |cap| p.1.min(cap))))
                     .collect();
+                if line.width > 0 && !line.markers {
+                    // no point the chart cannot show: a quarter pixel of the plotting area
+                    let scale = (PLOT_AREA.0 / (x1 - x0), PLOT_AREA.1 / (y1 - y0));
+                    pts = simplify(&pts, scale, 0.25);
+                }
                 if line.width == 0 {
                     // points only
                     let anno = chart
@@ -554,6 +613,40 @@ mod tests {
         assert!(!svg.contains("<b>") && svg.contains("&lt;b&gt;tool&lt;/b&gt;"));
         assert!(svg.contains("rank 2") && svg.contains("now"));
         assert!(Bars::default().svg().unwrap().starts_with("<svg"));
+    }
+
+    #[test]
+    fn simplify_keeps_the_shape_and_drops_what_no_pixel_shows() {
+        // a straight line of 1,001 points is its two ends
+        let line: Vec<(f64, f64)> = (0..=1000).map(|k| (k as f64, 2.0 * k as f64)).collect();
+        assert_eq!(simplify(&line, (1.0, 1.0), 0.25), vec![(0.0, 0.0), (1000.0, 2000.0)]);
+        // a sine over 2,000 samples on a 600 x 300 px area: every point of the original lies
+        // within the tolerance of the simplified polyline, at far fewer points
+        let sine: Vec<(f64, f64)> = (0..2000)
+            .map(|k| {
+                let x = k as f64 / 1999.0 * 12.0;
+                (x, (x * std::f64::consts::PI / 6.0).sin())
+            })
+            .collect();
+        let scale = (600.0 / 12.0, 300.0 / 2.0);
+        let kept = simplify(&sine, scale, 0.25);
+        assert!(kept.len() < 200, "{} points", kept.len());
+        assert_eq!(kept.first(), sine.first());
+        assert_eq!(kept.last(), sine.last());
+        for p in &sine {
+            // the distance in pixels to the nearest segment of the kept polyline
+            let d = kept
+                .windows(2)
+                .map(|w| {
+                    let (a, b) = ((w[0].0 * scale.0, w[0].1 * scale.1), (w[1].0 * scale.0, w[1].1 * scale.1));
+                    let (x, y) = (p.0 * scale.0, p.1 * scale.1);
+                    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+                    let t = (((x - a.0) * dx + (y - a.1) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+                    (x - a.0 - t * dx).hypot(y - a.1 - t * dy)
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(d <= 0.25 + 1e-9, "{p:?} is {d} px off");
+        }
     }
 
     #[test]
