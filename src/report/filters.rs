@@ -5,7 +5,7 @@
 //! figures, what the inputs support); `| length("both")` → "6.06 ft (1.85 m)" (the other
 //! unit system beside); `| length("decimals")` → "6.06 ft" with the unit table's decimals and
 //! thousands grouped. A missing value (`none`) or a non-finite one is "–", or what
-//! `missing="…"` says: `{{ mechanics.min_rpm_t1 | speed(missing="none required") }}`.
+//! `missing="…"` says: `{{ mechanics.windows.t1.min_rpm | speed(missing="none required") }}`.
 
 use minijinja::value::{Kwargs, Rest, Value, ValueKind};
 use minijinja::{Environment, Error, ErrorKind};

@@ -408,6 +408,26 @@ fn heading(segs: &[Seg], placed: &[Placed], line: usize) -> Result<(String, Stri
         }
         _ => false,
     };
+    // or `[#{{ value }}]`: an id a template takes from the result, if it is one (lower-case
+    // letters, digits, `-` and `_`)
+    if let [.., Seg::Text(before), Seg::Literal(value), Seg::Text(after)] = segs {
+        if before.ends_with("[#") && after.trim() == "]" {
+            let is_id = !value.is_empty()
+                && value
+                    .chars()
+                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-' || c == '_');
+            if !is_id {
+                return Err(format!("line {line}: {value:?} is not a heading's id"));
+            }
+            let title = plain(&segs[..segs.len() - 2], placed, line)?;
+            let title = title
+                .strip_suffix("[#")
+                .unwrap_or(&title)
+                .trim_end()
+                .to_string();
+            return Ok((title, value.clone()));
+        }
+    }
     if id_from_markup {
         if let Some(k) = text.rfind("[#") {
             let id = text[k + 2..text.len() - 1].to_string();
@@ -856,6 +876,24 @@ mod tests {
 
     fn parse_ok(text: &str, placed: &[Placed]) -> Parsed {
         parse(text, placed, &built()).unwrap()
+    }
+
+    #[test]
+    fn a_heading_takes_its_id_from_a_value_only_if_it_is_one() {
+        let text = format!(
+            "# {} [#{}]\nx\n",
+            literal("Rotating slips"),
+            literal("concept-rotating-slips")
+        );
+        let p = parse_ok(&text, &[]);
+        let s = &p.sections[0];
+        assert_eq!(
+            (s.id.as_str(), s.title.as_str()),
+            ("concept-rotating-slips", "Rotating slips")
+        );
+        let bad = format!("# T [#{}]\nx\n", literal("<script>"));
+        let error = parse(&bad, &[], &built()).unwrap_err();
+        assert!(error.contains("is not a heading's id"), "{error}");
     }
 
     #[test]

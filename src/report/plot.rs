@@ -183,10 +183,7 @@ impl Plot {
 }
 
 /// The plotting area of a [`Plot`] inside its margins and axis labels [px], about.
-const PLOT_AREA: (f64, f64) = (
-    (SIZE.0 - 2 * 12 - 64) as f64,
-    (SIZE.1 - 2 * 12 - 42) as f64,
-);
+const PLOT_AREA: (f64, f64) = ((SIZE.0 - 2 * 12 - 64) as f64, (SIZE.1 - 2 * 12 - 42) as f64);
 
 /// The points of a polyline that show at the chart's resolution: the Ramer–Douglas–Peucker
 /// simplification (Ramer 1972; Douglas & Peucker 1973) in pixels (`scale` [px per unit] of
@@ -619,7 +616,10 @@ mod tests {
     fn simplify_keeps_the_shape_and_drops_what_no_pixel_shows() {
         // a straight line of 1,001 points is its two ends
         let line: Vec<(f64, f64)> = (0..=1000).map(|k| (k as f64, 2.0 * k as f64)).collect();
-        assert_eq!(simplify(&line, (1.0, 1.0), 0.25), vec![(0.0, 0.0), (1000.0, 2000.0)]);
+        assert_eq!(
+            simplify(&line, (1.0, 1.0), 0.25),
+            vec![(0.0, 0.0), (1000.0, 2000.0)]
+        );
         // a sine over 2,000 samples on a 600 x 300 px area: every point of the original lies
         // within the tolerance of the simplified polyline, at far fewer points
         let sine: Vec<(f64, f64)> = (0..2000)
@@ -638,10 +638,14 @@ mod tests {
             let d = kept
                 .windows(2)
                 .map(|w| {
-                    let (a, b) = ((w[0].0 * scale.0, w[0].1 * scale.1), (w[1].0 * scale.0, w[1].1 * scale.1));
+                    let (a, b) = (
+                        (w[0].0 * scale.0, w[0].1 * scale.1),
+                        (w[1].0 * scale.0, w[1].1 * scale.1),
+                    );
                     let (x, y) = (p.0 * scale.0, p.1 * scale.1);
                     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-                    let t = (((x - a.0) * dx + (y - a.1) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+                    let t =
+                        (((x - a.0) * dx + (y - a.1) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
                     (x - a.0 - t * dx).hypot(y - a.1 - t * dy)
                 })
                 .fold(f64::INFINITY, f64::min);

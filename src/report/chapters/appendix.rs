@@ -3,7 +3,7 @@
 
 use minijinja::context;
 
-use super::{pattern_name, Chapter, Content, Context, Part};
+use super::{Chapter, Content, Context, Part};
 use crate::present::document::{c, empty, num_col, text_col, verdict, Row, RowKind, Table};
 use crate::present::text;
 use crate::present::units::{self, Quantity as Q};
@@ -114,12 +114,12 @@ fn length_sweep(cx: &Context) -> Result<Content, String> {
             c(cx.number(row.length_m, Q::Length)),
             c(cx.number_other(row.length_m, Q::Length)),
             c(cx.number(row.critical_displacement_m, Q::Displacement)),
-            c(seconds(row.t1_s)),
-            c(seconds(row.t2_s)),
+            c(seconds(row.windows.t1.duration_s)),
+            c(seconds(row.windows.t2.duration_s)),
             c(units::fixed(row.twist_rad, 2)),
-            c(rpm(row.min_rpm_t1)),
-            c(rpm(row.min_rpm_t2)),
-            c(rpm(row.min_rpm_t1_thesis_grid)),
+            c(rpm(row.windows.t1.min_rpm)),
+            c(rpm(row.windows.t2.min_rpm)),
+            c(rpm(row.windows_thesis_grid.t1.min_rpm)),
         ]);
     }
     let mut content = Content::new();
@@ -146,7 +146,7 @@ fn wave_sweep(cx: &Context) -> Result<Content, String> {
             cells.push(c(w
                 .rows
                 .get(k)
-                .and_then(|r| r.min_rpm_t1)
+                .and_then(|r| r.windows.t1.min_rpm)
                 .map_or("none required".into(), |v| units::fixed(v, 0))));
         }
         tb.push(cells);
@@ -177,7 +177,7 @@ fn rpm_sweep(cx: &Context) -> Result<Content, String> {
         for (k, q) in p.points.iter().enumerate() {
             tb.push(vec![
                 if k == 0 {
-                    c(pattern_name(&p.pattern))
+                    c(text::pattern_name(&p.pattern, &p.concepts))
                 } else {
                     empty()
                 },

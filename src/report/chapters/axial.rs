@@ -109,7 +109,7 @@ fn equations(cx: &Context, content: &mut Content) {
         )]),
     );
     let f = units::fixed(m.restore_fraction, 4);
-    let rpm = cx.optional(m.min_rpm_t1, Q::Rpm);
+    let rpm = cx.optional(m.windows.t1.min_rpm, Q::Rpm);
     content.equation(
         "eq-5-30",
         "5.30",
@@ -198,28 +198,48 @@ fn sweep_charts(cx: &Context, content: &mut Content) -> Result<(), String> {
         .hline(d(2.0 * amp), "height 2A");
     content.chart("xcrit-length", xcrit.svg().map(Some))?;
     let windows = Plot::new(&length, "Window [s]").lines([
-        Line::new("T1 exact", length_series(s, ax, |r| r.t1_exact_s), 0).markers(),
-        Line::new("T2 exact", length_series(s, ax, |r| r.t2_exact_s), 1).markers(),
+        Line::new(
+            "T1 exact",
+            length_series(s, ax, |r| r.windows_exact.t1.duration_s),
+            0,
+        )
+        .markers(),
+        Line::new(
+            "T2 exact",
+            length_series(s, ax, |r| r.windows_exact.t2.duration_s),
+            1,
+        )
+        .markers(),
         Line::new(
             "T1 thesis grid",
-            length_series(s, ax, |r| r.t1_thesis_grid_s),
+            length_series(s, ax, |r| r.windows_thesis_grid.t1.duration_s),
             0,
         )
         .dashed(),
         Line::new(
             "T2 thesis grid",
-            length_series(s, ax, |r| r.t2_thesis_grid_s),
+            length_series(s, ax, |r| r.windows_thesis_grid.t2.duration_s),
             1,
         )
         .dashed(),
     ]);
     content.chart("windows-length", windows.svg().map(Some))?;
     let rpm = Plot::new(&length, "Minimum speed [rpm]").lines([
-        Line::new("RPM1 (T1)", length_series(s, ax, |r| r.min_rpm_t1), 0).markers(),
-        Line::new("RPM2 (T2)", length_series(s, ax, |r| r.min_rpm_t2), 1).markers(),
+        Line::new(
+            "RPM1 (T1)",
+            length_series(s, ax, |r| r.windows.t1.min_rpm),
+            0,
+        )
+        .markers(),
+        Line::new(
+            "RPM2 (T2)",
+            length_series(s, ax, |r| r.windows.t2.min_rpm),
+            1,
+        )
+        .markers(),
         Line::new(
             "RPM1 thesis grid",
-            length_series(s, ax, |r| r.min_rpm_t1_thesis_grid),
+            length_series(s, ax, |r| r.windows_thesis_grid.t1.min_rpm),
             0,
         )
         .dashed(),
@@ -242,9 +262,9 @@ fn sweep_charts(cx: &Context, content: &mut Content) -> Result<(), String> {
             .map(|(k, w)| Line::new(wave_name(w), length_series(&w.rows, ax, f), k).markers())
             .collect()
     };
-    let rpm_waves = Plot::new(&length, "RPM1 [rpm]").lines(waves(|r| r.min_rpm_t1));
+    let rpm_waves = Plot::new(&length, "RPM1 [rpm]").lines(waves(|r| r.windows.t1.min_rpm));
     content.chart("rpm-waves", rpm_waves.svg().map(Some))?;
-    let t1_waves = Plot::new(&length, "T1 [s]").lines(waves(|r| r.t1_s));
+    let t1_waves = Plot::new(&length, "T1 [s]").lines(waves(|r| r.windows.t1.duration_s));
     content.chart("t1-waves", t1_waves.svg().map(Some))?;
     let drag = Plot::new("Top-drive speed [rpm]", "Axial drag reduction [%]")
         .line(Line::new(
@@ -282,17 +302,17 @@ fn build(cx: &Context) -> Result<Content, String> {
     for (window, exact_s, exact_rpm, grid_s, grid_rpm) in [
         (
             "T1 (fastest, across mean sea level)",
-            m.t1_exact_s,
-            m.min_rpm_t1_exact,
-            m.t1_thesis_grid_s,
-            m.min_rpm_t1_thesis_grid,
+            m.windows_exact.t1.duration_s,
+            m.windows_exact.t1.min_rpm,
+            m.windows_thesis_grid.t1.duration_s,
+            m.windows_thesis_grid.t1.min_rpm,
         ),
         (
             "T2 (slowest, over a crest)",
-            m.t2_exact_s,
-            m.min_rpm_t2_exact,
-            m.t2_thesis_grid_s,
-            m.min_rpm_t2_thesis_grid,
+            m.windows_exact.t2.duration_s,
+            m.windows_exact.t2.min_rpm,
+            m.windows_thesis_grid.t2.duration_s,
+            m.windows_thesis_grid.t2.min_rpm,
         ),
     ] {
         windows.push(vec![

@@ -5,7 +5,7 @@ use minijinja::context;
 use serde::Serialize;
 
 use super::{sensitivity, Chapter, Content, Context, Part};
-use crate::concepts::{Check, CheckKind, Concept, PDM_TOOL};
+use crate::concepts::{Check, CheckKind, Concept, ConceptDetail};
 use crate::present::text;
 use crate::present::units::{self, Quantity as Q};
 use crate::results::RotationPattern;
@@ -40,14 +40,19 @@ struct Failure {
 
 fn failure(cx: &Context, concept: &Concept, k: &Check) -> Failure {
     let q = text::check_quantity(k.kind);
-    let sw = &cx.result.concepts.swivel_sub;
-    let room = sw.time_budget_s - sw.activation_stop_s;
-    let budget = k.kind == CheckKind::ActivationTimeBudget && room > 0.0 && sw.restore_time_s > 0.0;
+    // the swivel sub's activation budget: the stop and the restore against the quarter period
+    let swivel = match &concept.detail {
+        ConceptDetail::SwivelSub(sw) if k.kind == CheckKind::ActivationTimeBudget => Some(sw),
+        _ => None,
+    };
+    let budget = swivel
+        .filter(|sw| sw.time_budget_s - sw.activation_stop_s > 0.0 && sw.restore_time_s > 0.0);
     Failure {
         label: text::check_label(k.kind),
         kind: k.kind,
         speed: k.kind.is_speed(),
-        downhole_power: k.kind == CheckKind::Power && concept.name == PDM_TOOL,
+        downhole_power: k.kind == CheckKind::Power
+            && matches!(concept.detail, ConceptDetail::PdmTool(_)),
         need: cx.prose(k.requirement, q),
         has: cx.prose(k.capacity, q),
         more: if k.capacity > 0.0 {
@@ -56,9 +61,11 @@ fn failure(cx: &Context, concept: &Concept, k: &Check) -> Failure {
             "a capacity above zero".into()
         },
         // restore time = restored twist / speed: the speed that restores it in `room`
-        restore_rpm: budget.then(|| sw.operating_rpm * sw.restore_time_s / room),
-        operating_rpm: budget.then_some(sw.operating_rpm),
-        shortest_stop_s: budget.then(|| (sw.time_budget_s - sw.restore_time_s).max(0.0)),
+        restore_rpm: budget.map(|sw| {
+            sw.operating_rpm * sw.restore_time_s / (sw.time_budget_s - sw.activation_stop_s)
+        }),
+        operating_rpm: budget.map(|sw| sw.operating_rpm),
+        shortest_stop_s: budget.map(|sw| (sw.time_budget_s - sw.restore_time_s).max(0.0)),
     }
 }
 
@@ -194,13 +201,13 @@ fn build(cx: &Context) -> Result<Content, String> {
 
     let mut content = Content::new();
     let mut rows: Vec<(&str, String)> = Vec::new();
-    if let Some(rpm) = m.min_rpm_t1 {
+    if let Some(rpm) = m.windows.t1.min_rpm {
         rows.push((
             "Speed the string must keep with the bit at total depth",
             cx.prose(rpm, Q::Rpm),
         ));
     }
-    if let Some(t1) = m.t1_s {
+    if let Some(t1) = m.windows.t1.duration_s {
         rows.push((
             "Time the heave needs to break the string loose",
             cx.prose(t1, Q::Time),

@@ -39,9 +39,8 @@ use super::plot::Chart;
 use super::template::{Engine, TemplateSet, ORDER};
 use super::ReportError;
 use crate::present::document::{t, Block, Document, Equation, KeyValue, Math, MathPart, Table};
-use crate::present::text;
 use crate::present::units::{self, Quantity as Q, UnitSystem};
-use crate::results::{RotationPattern, StudyResult};
+use crate::results::StudyResult;
 
 /// Where in the document a chapter goes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -356,17 +355,6 @@ pub fn math_parts(parts: &[(&'static str, Option<String>)]) -> Vec<MathPart> {
         }
     }
     out
-}
-
-/// A rotation pattern with the concepts that turn the string that way: "continuous
-/// rotation (PDM tool, rotating IRN)".
-pub fn pattern_name(p: &RotationPattern) -> String {
-    let concepts = p.concepts();
-    if concepts.is_empty() {
-        text::pattern_label(p)
-    } else {
-        format!("{} ({})", text::pattern_label(p), concepts.join(", "))
-    }
 }
 
 /// The name of a unit system, for the reader.

@@ -3,7 +3,7 @@
 
 use minijinja::context;
 
-use super::{pattern_name, Chapter, Content, Context, Part};
+use super::{Chapter, Content, Context, Part};
 use crate::present::document::{c, num_col, text_col, verdict, Table};
 use crate::present::text;
 use crate::present::units::Quantity as Q;
@@ -39,7 +39,7 @@ fn table(cx: &Context) -> Table {
             c(format!(
                 "{} ({})",
                 text::pattern_phrase(&pb.pattern),
-                text::pattern_concepts(&pb.pattern)
+                text::pattern_concepts(&pb.concepts)
             )),
             c(p(m.bhp_min_pa)),
             c(p(m.bhp_max_pa)),
@@ -81,7 +81,7 @@ fn chart(cx: &Context) -> Result<Option<String>, String> {
             .zip(&pb.trace.bhp_pa)
             .map(|(t, p)| (*t, ax.v(*p, Q::Pressure)))
             .collect();
-        let line = Line::new(pattern_name(&pb.pattern), pts, i);
+        let line = Line::new(text::pattern_name(&pb.pattern, &pb.concepts), pts, i);
         if i > 0 {
             line.dashed()
         } else {

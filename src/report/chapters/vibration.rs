@@ -129,9 +129,16 @@ fn modes_vs_length(
                 .width(1),
             );
     }
-    plot.line(Line::new("RPM1 (T1)", length_series(sweep, ax, |r| r.min_rpm_t1), 0).width(3))
-        .svg()
-        .map(Some)
+    plot.line(
+        Line::new(
+            "RPM1 (T1)",
+            length_series(sweep, ax, |r| r.windows.t1.min_rpm),
+            0,
+        )
+        .width(3),
+    )
+    .svg()
+    .map(Some)
 }
 
 /// Thesis Table 9 beside this model and eq. 6.61, mode by mode.
@@ -257,7 +264,10 @@ fn build(cx: &Context) -> Result<Content, String> {
             "RPM<sub><i>n</i></sub> = (2<i>n</i> − 1)<i>c</i><sub>s</sub>/(4<i>L</i>)·60/<i>f</i><sub>e</sub>",
         ),
     }
-    content.chart("vibration-response", response(v, r.mechanics.min_rpm_t1))?;
+    content.chart(
+        "vibration-response",
+        response(v, r.mechanics.windows.t1.min_rpm),
+    )?;
     content.chart(
         "vibration-shape",
         shape(

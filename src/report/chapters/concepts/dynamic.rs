@@ -7,7 +7,7 @@ use serde::Serialize;
 use crate::present::document::{c, num_col, text_col, Table};
 use crate::present::text;
 use crate::present::units::{self, Quantity as Q};
-use crate::report::chapters::{pattern_name, Content, Context};
+use crate::report::chapters::{Content, Context};
 use crate::report::plot::{Axes, Legend, Line, Plot};
 use crate::results::assessment::{Change, HarmVerdict};
 use crate::results::sweep::{RpmSweep, SweepRow};
@@ -32,7 +32,7 @@ fn cases_table(cx: &Context) -> Table {
     );
     for case in &cx.result.dynamic.cases {
         tb.push(vec![
-            c(pattern_name(&case.pattern)),
+            c(text::pattern_name(&case.pattern, &case.concepts)),
             c(units::fixed(case.surface_rpm, 1)),
             c(units::fixed(case.heave_cycles, 1)),
             c(case.axial_slips.to_string()),
@@ -65,7 +65,7 @@ fn sweep_charts(sw: &RpmSweep, peak_heave: f64, ax: Axes) -> Result<(String, Str
             .enumerate()
             .map(|(k, p)| {
                 let line = Line::new(
-                    pattern_name(&p.pattern),
+                    text::pattern_name(&p.pattern, &p.concepts),
                     p.points.iter().map(|r| (r.rpm, value(r))).collect(),
                     k,
                 )

@@ -3,6 +3,7 @@
 //! `templates/chapters/concepts/NAME.md.j2`), the time-domain check of each rotation pattern
 //! with the RPM sweep, and cost against benefit.
 
+mod custom;
 mod dynamic;
 mod pdm_tool;
 mod rotating_irn;
@@ -12,6 +13,7 @@ use minijinja::context;
 use serde::Serialize;
 
 use super::{Chapter, Content, Context, Part};
+use crate::concepts::{Concept, ConceptDetail};
 use crate::present::document::{c, num_col, text_col, verdict, Table};
 use crate::present::text;
 use crate::present::units::{self, Quantity as Q};
@@ -36,6 +38,10 @@ pub const CHAPTER: Chapter = Chapter {
             include_str!("../../../../templates/chapters/concepts/rotating-irn.md.j2"),
         ),
         (
+            "chapters/concepts/custom.md.j2",
+            include_str!("../../../../templates/chapters/concepts/custom.md.j2"),
+        ),
+        (
             "chapters/concepts/review.md.j2",
             include_str!("../../../../templates/chapters/concepts/review.md.j2"),
         ),
@@ -47,21 +53,27 @@ pub const CHAPTER: Chapter = Chapter {
     build,
 };
 
-/// One concept's section of the chapter: its template and what it builds.
+/// One kind of concept section: its template and what it builds. A concept gets the first
+/// section of [`SECTIONS`] that draws its model's detail ([`ConceptDetail`]); the last one,
+/// [`custom::SECTION`], draws any concept from what every concept model answers.
 pub struct ConceptSection {
     /// the section's template: `chapters/concepts/NAME.md.j2`
     pub name: &'static str,
-    /// the concept's name in the results
-    pub concept: &'static str,
+    /// whether it draws a concept with this detail
+    pub draws: fn(&ConceptDetail) -> bool,
+    /// the section's id: its `name` for a built-in concept's, else `concept-` and the
+    /// concept's slug
+    pub own_id: bool,
     /// the section's blocks and charts into the chapter's, and its values
-    pub build: fn(&Context, &mut Content) -> Result<minijinja::Value, String>,
+    pub build: fn(&Context, &Concept, &mut Content) -> Result<minijinja::Value, String>,
 }
 
-/// The concepts' sections, in the order of the results' concepts.
+/// The concepts' sections, the first that draws a concept's detail drawing it.
 pub const SECTIONS: &[ConceptSection] = &[
     pdm_tool::SECTION,
     swivel_sub::SECTION,
     rotating_irn::SECTION,
+    custom::SECTION,
 ];
 
 /// One concept's section as its template reads it.
@@ -69,9 +81,12 @@ pub const SECTIONS: &[ConceptSection] = &[
 struct SectionValues {
     /// the template to include
     template: String,
-    /// the concept's name and its checks table's id
+    /// the concept's name, its section's id and its checks table's id
     name: String,
+    id: String,
     checks: String,
+    /// the concept as the results hold it (`detail`: its model's own numbers)
+    concept: Concept,
     /// the questions a pilot review asks (`assessment.review`), if any
     review: Vec<crate::results::assessment::ReviewQuestion>,
     /// what the section's module adds
@@ -79,7 +94,7 @@ struct SectionValues {
 }
 
 /// Each requirement of `concept` against its capacity.
-fn checks_table(cx: &Context, id: &str, concept: &crate::concepts::Concept) -> Table {
+fn checks_table(cx: &Context, id: &str, concept: &Concept) -> Table {
     let mut tb = crate::present::tables::checks(&concept.checks, cx.units);
     tb.id = id.to_string();
     tb
@@ -246,12 +261,19 @@ fn build(cx: &Context) -> Result<Content, String> {
     content.table(summary_table(cx));
     let mut sections = Vec::new();
     for concept in &r.concepts.concepts {
-        let Some(section) = SECTIONS.iter().find(|s| s.concept == concept.name) else {
+        let Some(section) = SECTIONS.iter().find(|s| (s.draws)(&concept.detail)) else {
             continue;
         };
-        let checks = format!("checks-{}", section.name);
+        let id = if section.own_id {
+            section.name.to_string()
+        } else {
+            // kebab-case as every id of the report
+            let slug = crate::domain::scoring::concept_slug(&concept.name);
+            format!("concept-{}", slug.replace('_', "-"))
+        };
+        let checks = format!("checks-{id}");
         content.table(checks_table(cx, &checks, concept));
-        let values = (section.build)(cx, &mut content)?;
+        let values = (section.build)(cx, concept, &mut content)?;
         let review = r
             .assessment
             .review
@@ -262,7 +284,9 @@ fn build(cx: &Context) -> Result<Content, String> {
         sections.push(SectionValues {
             template: format!("chapters/concepts/{}.md.j2", section.name),
             name: concept.name.clone(),
+            id,
             checks,
+            concept: concept.clone(),
             review,
             values,
         });

@@ -5,7 +5,7 @@ use minijinja::{context, Value};
 
 use super::ConceptSection;
 use crate::concepts::pdm_tool::Sizing;
-use crate::concepts::PDM_TOOL;
+use crate::concepts::{Concept, ConceptDetail};
 use crate::present::document::{c, empty, num_col, text_col, Table};
 use crate::present::text;
 use crate::present::units::{self, Quantity as Q, UnitSystem};
@@ -16,7 +16,8 @@ use crate::units::RAD_PER_S_PER_RPM;
 
 pub const SECTION: ConceptSection = ConceptSection {
     name: "pdm-tool",
-    concept: PDM_TOOL,
+    draws: |detail| matches!(detail, ConceptDetail::PdmTool(_)),
+    own_id: true,
     build,
 };
 
@@ -215,9 +216,11 @@ fn motor_table(cx: &Context, pm: &MotorCurves) -> Table {
     tb
 }
 
-fn build(cx: &Context, content: &mut Content) -> Result<Value, String> {
+fn build(cx: &Context, concept: &Concept, content: &mut Content) -> Result<Value, String> {
     let r = cx.result;
-    let pdm = &r.concepts.pdm_tool;
+    let ConceptDetail::PdmTool(pdm) = &concept.detail else {
+        return Err(format!("{}: not a PDM tool", concept.name));
+    };
     let sz = &pdm.sizing;
     let ax = cx.axes();
     content.chart("pdm-operating-point", operating_point(sz, ax))?;

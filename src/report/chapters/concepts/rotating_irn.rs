@@ -4,17 +4,20 @@
 use minijinja::{context, Value};
 
 use super::ConceptSection;
-use crate::concepts::ROTATING_IRN;
+use crate::concepts::{Concept, ConceptDetail};
 use crate::report::chapters::{Content, Context};
 
 pub const SECTION: ConceptSection = ConceptSection {
     name: "rotating-irn",
-    concept: ROTATING_IRN,
+    draws: |detail| matches!(detail, ConceptDetail::RotatingIrn(_)),
+    own_id: true,
     build,
 };
 
-fn build(cx: &Context, content: &mut Content) -> Result<Value, String> {
-    let irn = &cx.result.concepts.rotating_irn;
+fn build(_: &Context, concept: &Concept, content: &mut Content) -> Result<Value, String> {
+    let ConceptDetail::RotatingIrn(irn) = &concept.detail else {
+        return Err(format!("{}: not a rotating IRN", concept.name));
+    };
     content.table(crate::present::tables::irn_sequence(&irn.sequence));
     Ok(context! {})
 }

@@ -4,18 +4,21 @@
 use minijinja::{context, Value};
 
 use super::ConceptSection;
-use crate::concepts::SWIVEL_SUB;
+use crate::concepts::{Concept, ConceptDetail};
 use crate::present::units::Quantity as Q;
 use crate::report::chapters::{Content, Context};
 
 pub const SECTION: ConceptSection = ConceptSection {
     name: "swivel-sub",
-    concept: SWIVEL_SUB,
+    draws: |detail| matches!(detail, ConceptDetail::SwivelSub(_)),
+    own_id: true,
     build,
 };
 
-fn build(cx: &Context, content: &mut Content) -> Result<Value, String> {
-    let sw = &cx.result.concepts.swivel_sub;
+fn build(cx: &Context, concept: &Concept, content: &mut Content) -> Result<Value, String> {
+    let ConceptDetail::SwivelSub(sw) = &concept.detail else {
+        return Err(format!("{}: not a swivel sub", concept.name));
+    };
     content.key_values(
         "swivel-numbers",
         vec![
