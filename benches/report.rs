@@ -80,6 +80,20 @@ fn pdf_typeset(bencher: divan::Bencher) {
     bencher.bench(|| report::pdf::render(divan::black_box(&doc), &c, &set).unwrap());
 }
 
+/// The PDF as one `stickslip report` process typesets it: Typst's memo cache emptied before
+/// each sample (a later sample of `pdf_typeset` reuses the layouts the first one made; a
+/// new process has none). The bundled fonts stay parsed (once per process, about 10 ms).
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn pdf_typeset_cold(bencher: divan::Bencher) {
+    let r = result();
+    let (doc, c) = report::document(&r, UNITS).unwrap();
+    let set = TemplateSet::shipped();
+    bencher
+        .with_inputs(|| typst::comemo::evict(0))
+        .bench_values(|()| report::pdf::render(divan::black_box(&doc), &c, &set).unwrap());
+}
+
 #[divan::bench(sample_count = 5)]
 fn whole_html_report(bencher: divan::Bencher) {
     let l = loaded();

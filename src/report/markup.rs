@@ -5,7 +5,7 @@
 //!
 //! | line | block |
 //! |---|---|
-//! | `# Title [#id]`, `## …`, `### …` | a section, a subsection, a sub-subsection (the id is optional; without it the title's words make one) |
+//! | `# Title [#id]`, `## …`, `### …` | a section, a subsection, a sub-subsection (the id is optional; without it the title's words make one; `[#{{ value }}]` takes it from a value that is an id) |
 //! | text lines, up to a blank line | a paragraph |
 //! | `- item`, continued by the text lines after it | a list item; consecutive items are one list |
 //! | a line holding only `table("id")`, `figure("id", "Title")` or `equation("id")` | the block the chapter's Rust built |
