@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
 
-use super::output::{cells, opt, write_atomic, Table};
+use super::output::{cells, opt, write_atomic, write_new_files, Table};
 use super::{emit, emitln, to_json, CliError, StudyArgs, UnitSystem};
 use crate::domain::{Study, WindowMethod};
 use crate::input::Loaded;
@@ -436,34 +436,11 @@ pub fn run_profile(a: &ProfileArgs, units: UnitSystem) -> Result<(), CliError> {
 }
 
 pub fn run_init(a: &InitArgs) -> Result<(), CliError> {
-    let err = |p: &std::path::Path, m: String| CliError::Write {
-        path: p.display().to_string(),
-        message: m,
-    };
-    if a.dir.exists() && !a.dir.is_dir() {
-        return Err(err(&a.dir, "exists and is not a directory".into()));
-    }
     let targets: Vec<(PathBuf, &str)> = crate::input::EMBEDDED_FILES
         .iter()
         .map(|(name, text)| (a.dir.join(name), *text))
         .collect();
-    if !a.force {
-        let existing: Vec<String> = targets
-            .iter()
-            .filter(|(p, _)| p.exists())
-            .map(|(p, _)| p.display().to_string())
-            .collect();
-        if !existing.is_empty() {
-            return Err(CliError::Write {
-                path: existing.join(", "),
-                message: "already exists; use --force to overwrite".into(),
-            });
-        }
-    }
-    for (p, text) in &targets {
-        write_atomic(p, text.as_bytes())?;
-        emitln(&format!("wrote {}", p.display()))?;
-    }
+    write_new_files(&a.dir, &targets, a.force)?;
     emitln(&format!(
         "Edit {} and run: stickslip mechanics {}",
         a.dir.join("thesis-base.ron").display(),

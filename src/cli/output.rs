@@ -92,6 +92,39 @@ pub fn opt(v: Option<f64>, decimals: usize) -> String {
     }
 }
 
+/// Write new files (`init`'s copies): into `dir`, which must be a directory or not exist;
+/// none is written when one of them exists already, unless `force`. Names each file written.
+pub fn write_new_files(
+    dir: &Path,
+    files: &[(std::path::PathBuf, &str)],
+    force: bool,
+) -> Result<(), CliError> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(CliError::Write {
+            path: dir.display().to_string(),
+            message: "exists and is not a directory".into(),
+        });
+    }
+    if !force {
+        let existing: Vec<String> = files
+            .iter()
+            .filter(|(p, _)| p.exists())
+            .map(|(p, _)| p.display().to_string())
+            .collect();
+        if !existing.is_empty() {
+            return Err(CliError::Write {
+                path: existing.join(", "),
+                message: "already exists; use --force to overwrite".into(),
+            });
+        }
+    }
+    for (path, text) in files {
+        write_atomic(path, text.as_bytes())?;
+        super::emitln(&format!("wrote {}", path.display()))?;
+    }
+    Ok(())
+}
+
 /// Write `bytes` to `path` atomically: a temporary file in the same directory, then a
 /// rename. Missing parent directories are created. A failure leaves an existing file as
 /// it was and no temporary file behind.

@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use clap::{Args, ValueEnum};
 
-use super::output::write_atomic;
+use super::output::write_new_files;
 use super::{emitln, CliError, StudyArgs, UnitSystem};
 use crate::report::chapters::Order;
 use crate::report::template::{shipped_files, ORDER};
@@ -193,35 +193,13 @@ pub fn run_report(a: &ReportArgs, units: UnitSystem) -> Result<(), CliError> {
 /// `stickslip init DIR --templates`: a copy of every shipped template into DIR, and the
 /// chapters' order as DIR/chapters.ron, to edit and pass to `stickslip report --templates DIR`.
 pub fn run_init_templates(dir: &std::path::Path, force: bool) -> Result<(), CliError> {
-    if dir.exists() && !dir.is_dir() {
-        return Err(CliError::Write {
-            path: dir.display().to_string(),
-            message: "exists and is not a directory".into(),
-        });
-    }
     let mut files = shipped_files();
     files.push((ORDER.to_string(), Order::default().to_ron()));
-    let targets: Vec<(PathBuf, String)> = files
-        .into_iter()
-        .map(|(name, text)| (dir.join(name), text))
+    let targets: Vec<(PathBuf, &str)> = files
+        .iter()
+        .map(|(name, text)| (dir.join(name), text.as_str()))
         .collect();
-    if !force {
-        let existing: Vec<String> = targets
-            .iter()
-            .filter(|(p, _)| p.exists())
-            .map(|(p, _)| p.display().to_string())
-            .collect();
-        if !existing.is_empty() {
-            return Err(CliError::Write {
-                path: existing.join(", "),
-                message: "already exists; use --force to overwrite".into(),
-            });
-        }
-    }
-    for (path, text) in &targets {
-        write_atomic(path, text.as_bytes())?;
-        emitln(&format!("wrote {}", path.display()))?;
-    }
+    write_new_files(dir, &targets, force)?;
     emitln(&format!(
         "Edit the templates and run: stickslip report --templates {}",
         dir.display()
