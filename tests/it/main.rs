@@ -24,5 +24,6 @@ mod simulation;
 mod soft_string;
 mod surge;
 mod survey;
+mod templates;
 mod util;
 mod vibration;
