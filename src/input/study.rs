@@ -179,6 +179,8 @@ fn check_with(
     };
     let operability =
         super::operability::check_reading(c, file.operability.as_ref(), base_dir, reads);
+    let operating_envelope =
+        super::operating_envelope::check(c, file.envelope.as_ref(), well.as_ref().map(|w| w.1));
     let sensitivity = match (&heave, &well) {
         (Some(w), Some((_, td, _))) => {
             super::sensitivity::check(c, file.sensitivity.as_ref(), w.height, w.period, *td)
@@ -216,6 +218,7 @@ fn check_with(
         hydraulics: hydraulics?,
         operability: operability?,
         sensitivity: sensitivity?,
+        operating_envelope: operating_envelope?,
     };
     sections?;
     Some(study)
