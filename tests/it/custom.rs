@@ -171,7 +171,7 @@ fn the_example_concept_is_in_the_report_and_its_assessment() {
     assert_eq!(code, 0, "{err}");
     let html = std::fs::read_to_string(d.join("r/report.html")).unwrap();
     assert!(
-        html.contains("id=\"concept-rotating_slips\""),
+        html.contains("id=\"concept-rotating-slips\""),
         "its section"
     );
     assert!(html.contains("Rotating slips"));

@@ -21,5 +21,6 @@ mod sensitivity;
 mod simulation;
 mod surge;
 mod survey;
+mod templates;
 mod util;
 mod vibration;
