@@ -243,6 +243,13 @@ fn build(cx: &Context) -> Result<Content, String> {
     let (flips, span) = sensitivity::decision_turns(cx);
     Ok(content.with_values(context! {
         question => text::QUESTION,
+        // the operating envelope's answer: the speed the simulator needs per bit depth, the
+        // concept that leaves the fewest connections to stick-slip (empty without one)
+        envelope_answer => r
+            .envelope
+            .as_ref()
+            .map(|e| crate::present::operating_envelope::answer(e, cx.units))
+            .unwrap_or_default(),
         well_kind => text::well_kind(r.inputs.well_kind),
         pilot => pilot,
         best => best,

@@ -15,6 +15,7 @@
 mod appendix;
 mod axial;
 mod concepts;
+mod envelope;
 mod executive_summary;
 mod inputs;
 mod key_results;
@@ -85,6 +86,7 @@ pub const CHAPTERS: &[Chapter] = &[
     title::CHAPTER,
     title::WARNINGS,
     executive_summary::CHAPTER,
+    envelope::CHAPTER,
     key_results::CHAPTER,
     inputs::CHAPTER,
     torque_drag::CHAPTER,
