@@ -194,6 +194,8 @@ fn study_simulator_120_s_connection(bencher: divan::Bencher) {
         duration: 120.0,
         rotation: Rotation::None,
         sea: Sea::Regular(study.heave),
+        drive_md: None,
+        trapped_torque: Default::default(),
     };
     bencher.bench(|| {
         simulation::simulate(divan::black_box(&study), &study.simulation, &spec).unwrap()
@@ -231,6 +233,8 @@ fn study_transient_cost_ratio() {
         duration: 120.0,
         rotation: Rotation::None,
         sea: Sea::Regular(study.heave),
+        drive_md: None,
+        trapped_torque: Default::default(),
     };
     let study_sim_s = best_of(1, || {
         simulation::simulate(&study, &study.simulation, &spec).unwrap()

@@ -10,7 +10,9 @@ use super::output::{write_atomic, Table};
 use super::{emit, emitln, to_json, CliError, StudyArgs, UnitSystem};
 use crate::domain::Study;
 use crate::input::{InputError, Loaded};
-use crate::simulation::{self, Jonswap, Rotation, RunResult, RunSpec, Sea, StopPhase, SweepResult};
+use crate::simulation::{
+    self, Jonswap, Rotation, RunResult, RunSpec, Sea, StopPhase, SweepResult, TrappedTorque,
+};
 use crate::units::{parse_quantity, Kind};
 
 /// Which heave drives the top.
@@ -21,6 +23,25 @@ pub enum SeaKind {
     Regular,
     /// an irregular sea from a JONSWAP spectrum (Hs, Tp, γ, seed)
     Jonswap,
+}
+
+/// The start state without rotation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum TrappedTorqueArg {
+    /// untwisted at rest: the torque released before the slips were set
+    #[default]
+    Released,
+    /// at rest but twisted by the kinetic wall-friction torque of off-bottom rotation
+    Kept,
+}
+
+impl From<TrappedTorqueArg> for TrappedTorque {
+    fn from(a: TrappedTorqueArg) -> Self {
+        match a {
+            TrappedTorqueArg::Released => TrappedTorque::Released,
+            TrappedTorqueArg::Kept => TrappedTorque::Kept,
+        }
+    }
 }
 
 #[derive(Args, Debug)]
@@ -64,6 +85,16 @@ pub struct SimulateArgs {
     /// Sweep the top-drive speed FROM:TO:STEP [rpm] and compare with eq. 5.30.
     #[arg(long, value_name = "FROM:TO:STEP")]
     pub sweep_rpm: Option<String>,
+    /// Apply the rotation at this measured depth instead of at the top: a downhole drive
+    /// such as the PDM tool at its install depth (`concepts.pdm_tool.install_depth`) turns
+    /// the string below it while the string above hangs in the slips without turning.
+    #[arg(long, value_name = "DEPTH", allow_hyphen_values = true)]
+    pub drive_md: Option<String>,
+    /// Start state without rotation: `released` (the string untwisted at rest) or `kept`
+    /// (still twisted by the off-bottom rotation's kinetic friction torque when the slips
+    /// were set).
+    #[arg(long, value_enum, default_value_t = TrappedTorqueArg::Released)]
+    pub trapped_torque: TrappedTorqueArg,
     /// Write the time series (SI) of a single run as CSV to FILE.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
@@ -225,11 +256,25 @@ fn run_spec(
             Sea::Jonswap(j)
         }
     };
-    Ok(RunSpec {
-        duration,
-        rotation,
-        sea,
-    })
+    let mut spec =
+        RunSpec::new(duration, rotation, sea).with_trapped_torque(a.trapped_torque.into());
+    if let Some(text) = &a.drive_md {
+        let md = parse_quantity(text, Kind::Length)
+            .map_err(|e| flag_error(study, "--drive-md", format!("\"{text}\""), e.to_string()))?;
+        if !(md.is_finite() && md >= 0.0 && md <= study.total_depth) {
+            return Err(flag_error(
+                study,
+                "--drive-md",
+                format!("\"{text}\""),
+                format!(
+                    "expected a measured depth from 0 m (the top) to the bit at {:.1} m",
+                    study.total_depth
+                ),
+            ));
+        }
+        spec = spec.driven_at(md);
+    }
+    Ok(spec)
 }
 
 /// A progress bar on a terminal (stderr), nothing otherwise.
@@ -378,9 +423,17 @@ pub fn render_run(loaded: &Loaded, r: &RunResult) -> String {
             )
         }
     };
+    let drive = match r.drive_md_m {
+        Some(md) => format!(" applied at {md:.0} m MD (the string above held)"),
+        None => String::new(),
+    };
+    let start = match (r.rotation, r.trapped_torque) {
+        (Rotation::None, TrappedTorque::Kept) => ", started with the trapped torque kept",
+        _ => "",
+    };
     let _ = writeln!(
         out,
-        "Sea: {sea}. Rotation: {rotation}. Friction μ_s {} / μ_k {}.",
+        "Sea: {sea}. Rotation: {rotation}{drive}{start}. Friction μ_s {} / μ_k {}.",
         r.friction.static_friction, r.friction.kinetic_friction
     );
     let _ = writeln!(
@@ -424,6 +477,12 @@ pub fn render_run(loaded: &Loaded, r: &RunResult) -> String {
         "Largest bit speed".to_string(),
         format!("{:.0} rpm{ratio}", r.max_bit_rpm),
     ]);
+    for s in &r.max_torque_by_section {
+        t.row([
+            format!("Largest torque in {}", s.name),
+            format!("{:.0} N·m", s.max_torque_nm),
+        ]);
+    }
     out.push_str(&t.render());
     if !r.slip_events.is_empty() {
         let mut e = Table::new([

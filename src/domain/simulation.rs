@@ -29,6 +29,13 @@ pub struct Jonswap {
     pub components: usize,
 }
 
+/// The default length of the simulator's lumped elements [m]: against a reference at
+/// 5 m elements and a quarter of the 10 m elements' time step, the base case's slips per
+/// cycle at 0–200 rpm are the same, its peak BHA speed within 0.15 % and its first slip
+/// within 0.05 % (the accuracy contract allows 2 % and 1 %), and a 1000 m string still has 20
+/// elements (docs/src/simulator.md, "Convergence").
+pub const DEFAULT_ELEMENT_LENGTH: f64 = 50.0;
+
 /// The checked `simulation` settings, SI.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct SimulationSettings {
@@ -60,10 +67,12 @@ pub struct SimulationSettings {
 }
 
 impl SimulationSettings {
-    /// Defaults for a study friction factor `friction` [-].
+    /// Defaults for a study friction factor `friction` [-]. The element length,
+    /// [`DEFAULT_ELEMENT_LENGTH`], comes from the convergence study of the book's simulator
+    /// chapter.
     pub fn defaults(friction: f64) -> Self {
         SimulationSettings {
-            element_length: 10.0,
+            element_length: DEFAULT_ELEMENT_LENGTH,
             static_friction: friction,
             kinetic_friction: friction,
             stribeck_velocity: 0.05,
@@ -152,11 +161,67 @@ pub enum Sea {
     Jonswap(Jonswap),
 }
 
-/// One run: how long, how the top drive turns, what the sea does.
+/// The start state of a run whose rotation pattern does not turn the string
+/// ([`Rotation::None`]): what the string carries when the slips are set.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum TrappedTorque {
+    /// the string is untwisted at rest: the torque of the rotation before the slips were
+    /// set has been released (the top turned back, or the string allowed to unwind)
+    #[default]
+    Released,
+    /// the string is at rest but still twisted by the kinetic wall-friction torque of
+    /// off-bottom rotation, μ_k·Σ N·r of the string below each element (the torque a string
+    /// carries when the slips are set straight after rotating off bottom)
+    Kept,
+}
+
+/// One run: how long, how the string is turned and from where, what the sea does.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
 pub struct RunSpec {
     /// simulated time [s]
     pub duration: f64,
     pub rotation: Rotation,
     pub sea: Sea,
+    /// measured depth at which the rotation is applied [m]: `None` (or 0) at the top, in
+    /// the slips (top drive, rotating IRN); a depth for a downhole drive such as the PDM tool
+    /// at its install depth, which turns the node nearest that depth and holds every node
+    /// above it torsionally (the string above hangs in the slips without turning and carries
+    /// the drive's reaction torque)
+    #[serde(default)]
+    pub drive_md: Option<f64>,
+    /// start state when the rotation pattern is [`Rotation::None`]; a rotating run always
+    /// starts from the steady off-bottom rotating state
+    #[serde(default)]
+    pub trapped_torque: TrappedTorque,
+}
+
+impl RunSpec {
+    /// A run of `duration` [s] turned by `rotation` at the top, in `sea`, started with the
+    /// trapped torque released.
+    pub fn new(duration: f64, rotation: Rotation, sea: Sea) -> Self {
+        RunSpec {
+            duration,
+            rotation,
+            sea,
+            drive_md: None,
+            trapped_torque: TrappedTorque::Released,
+        }
+    }
+
+    /// The same run with the rotation applied at measured depth `md` [m].
+    pub fn driven_at(self, md: f64) -> Self {
+        RunSpec {
+            drive_md: Some(md),
+            ..self
+        }
+    }
+
+    /// The same run started with `trapped_torque`.
+    pub fn with_trapped_torque(self, trapped_torque: TrappedTorque) -> Self {
+        RunSpec {
+            trapped_torque,
+            ..self
+        }
+    }
 }

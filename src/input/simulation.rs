@@ -1,7 +1,7 @@
 //! The `simulation: (...)` section of a study file, its checks into
 //! [`crate::domain::simulation::SimulationSettings`], the run specification the command line
 //! adds (duration, rotation, sea), and the checks that need the simulator's own model (the
-//! element length against the sections, the time step against the stability limit).
+//! element length against the string, the time step against the stability limit).
 
 use serde::{Deserialize, Serialize};
 
@@ -36,8 +36,8 @@ pub struct JonswapFile {
 #[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SimulationFile {
-    /// Length of one lumped element (default "10 m"); each section is cut into equal elements
-    /// no longer than this.
+    /// Length of one lumped element (default "50 m"); each section is cut into equal elements
+    /// no longer than this, a section shorter than half of it merged with a neighbour.
     #[serde(default)]
     pub element_length: Option<String>,
     /// Static friction factor μ_s (default: the study's `friction`).
@@ -251,14 +251,15 @@ pub fn check(
     ok.then_some(s)
 }
 
-/// The checks that need the simulator's model of this study: every section holds at least
-/// one element, and a given time step is below the stability limit.
+/// The checks that need the simulator's model of this study: an element no longer than the
+/// string (a section shorter than the element length is one element, or merged with a
+/// neighbour: `simulation::lumped::element_layout`), and a given time step below the
+/// stability limit.
 pub fn check_model(c: &Checker, study: &Study) {
     let s = &study.simulation;
-    let sections = match study.sections() {
-        Ok(s) => s,
-        Err(_) => return,
-    };
+    if study.sections().is_err() {
+        return;
+    }
     let dl = s.element_length;
     let value = format!("\"{dl} m\"");
     if dl > study.total_depth {
@@ -268,17 +269,6 @@ pub fn check_model(c: &Checker, study: &Study) {
             format!(
                 "is longer than the string ({:.1} m): use at most {:.1} m",
                 study.total_depth, study.total_depth
-            ),
-        );
-        return;
-    }
-    if let Some(short) = sections.iter().find(|x| dl > x.length * (1.0 + 1e-9)) {
-        c.error::<()>(
-            "simulation.element_length",
-            &value,
-            format!(
-                "is longer than the section `{}` ({:.2} m): use at most {:.2} m",
-                short.name, short.length, short.length
             ),
         );
         return;

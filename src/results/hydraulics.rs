@@ -270,6 +270,8 @@ pub fn simulator_record(
         duration: duration_s + 3.0 * (settings.output_interval + dt),
         rotation: simulator_rotation(pattern, surface_rpm),
         sea: Sea::Regular(study.heave),
+        drive_md: None,
+        trapped_torque: Default::default(),
     };
     let options = simulation::RunOptions {
         node_velocities: true,

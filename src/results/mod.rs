@@ -210,6 +210,8 @@ fn dynamic_checks(study: &Study, min_rpm: Option<f64>, stop_s: f64) -> DynamicCh
                 duration,
                 rotation,
                 sea: Sea::Regular(study.heave),
+                drive_md: None,
+                trapped_torque: Default::default(),
             };
             let r =
                 simulation::simulate(study, &study.simulation, &spec).map_err(|e| e.to_string())?;

@@ -721,6 +721,8 @@ fn spot_check(
                 duration: settings.time_in_slips_s.max(2.0 * s.state.tp_s),
                 rotation: *rotation,
                 sea: Sea::Jonswap(sea),
+                drive_md: None,
+                trapped_torque: Default::default(),
             };
             let r = simulation::connections(
                 study,

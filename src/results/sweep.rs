@@ -134,6 +134,8 @@ pub fn rpm_sweep(study: &Study, m: &MechanicsResult, stop_s: f64) -> Result<RpmS
             duration,
             rotation: rotation(stop, rpm),
             sea: Sea::Regular(study.heave),
+            drive_md: None,
+            trapped_torque: Default::default(),
         };
         let r = simulation::run_model(&model, &settings, &spec, dt, &study.name)
             .map_err(|e| e.to_string())?;

@@ -81,7 +81,7 @@ pub struct ContactUpdate {
 }
 
 /// Masses of one contact node: axial m_a and tangential m_t = I/r² [kg], with inverses.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct NodeMasses {
     pub axial: f64,
     pub tangential: f64,
@@ -114,8 +114,9 @@ impl NodeMasses {
 /// While the friction impulse is small against the momentum (ε = a/m ≪ |w*|) the root is
 /// taken from its expansion s = |w*| − ε̄ + 3/(2|w*|)·Σ pₖ(εₖ − ε̄)², pₖ = wₖ*²/|w*|²,
 /// ε̄ = Σ pₖεₖ (error O(ε³/|w*|²), i.e. below 10⁻⁴ of the friction impulse while
-/// ε/|w*| ≤ 10⁻²), refined by one Newton step when ε/|w*| > 10⁻² and solved by Newton's
-/// method to convergence when ε/|w*| > 3·10⁻² (near sticking).
+/// ε/|w*| ≤ 10⁻²), refined by one Newton step on a division-free polynomial form (error
+/// O((ε/|w*|)⁵) of the impulse, below 3·10⁻⁸ of it while ε/|w*| ≤ 3·10⁻²), and solved by
+/// Newton's method to convergence when ε/|w*| > 3·10⁻² (near sticking).
 #[inline]
 pub fn contact_update(
     law: &FrictionLaw,
@@ -159,6 +160,81 @@ pub fn contact_update(
         };
     }
     let eps_t = a * masses.inverse_tangential;
+    slide(axial_trial, tangential_trial, masses, a, eps_a, eps_t)
+}
+
+/// Coulomb friction (μ_s = μ_k, no viscous term, [`FrictionLaw::is_coulomb`]) at one node
+/// with its constants for the time step computed once ([`CoulombNode::new`]): the same
+/// update as [`contact_update`], without recomputing the impulses.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CoulombNode {
+    /// the node's axial and tangential (effective) masses
+    pub masses: NodeMasses,
+    /// (μ·N·Δt)², the largest stopping impulse, squared [N²·s²]
+    pub static_impulse2: f64,
+    /// μ·N·Δt [N·s]
+    pub impulse: f64,
+    /// μ·N·Δt/m_a and μ·N·Δt/m_t [m/s]
+    pub eps_axial: f64,
+    pub eps_tangential: f64,
+}
+
+impl CoulombNode {
+    /// For friction factor `mu`, normal force `normal_force` [N], `masses` and time step
+    /// `dt` [s].
+    pub fn new(mu: f64, normal_force: f64, masses: NodeMasses, dt: f64) -> Self {
+        let impulse = mu * normal_force * dt;
+        CoulombNode {
+            masses,
+            static_impulse2: impulse * impulse,
+            impulse,
+            eps_axial: impulse * masses.inverse_axial,
+            eps_tangential: impulse * masses.inverse_tangential,
+        }
+    }
+
+    /// [`contact_update`] for this node: `axial_trial` v* and `tangential_trial` w* [m/s].
+    #[inline]
+    pub fn update(&self, axial_trial: f64, tangential_trial: f64) -> ContactUpdate {
+        let m = &self.masses;
+        let stop_a = m.axial * axial_trial;
+        let stop_t = m.tangential * tangential_trial;
+        if stop_a * stop_a + stop_t * stop_t <= self.static_impulse2 {
+            return ContactUpdate {
+                axial_velocity: 0.0,
+                tangential_velocity: 0.0,
+                stuck: true,
+            };
+        }
+        if tangential_trial == 0.0 || m.tangential == 0.0 {
+            return ContactUpdate {
+                axial_velocity: axial_trial.signum() * (axial_trial.abs() - self.eps_axial),
+                tangential_velocity: 0.0,
+                stuck: false,
+            };
+        }
+        slide(
+            axial_trial,
+            tangential_trial,
+            m,
+            self.impulse,
+            self.eps_axial,
+            self.eps_tangential,
+        )
+    }
+}
+
+/// The sliding update of [`contact_update`]: the end velocity of a node sliding under the
+/// friction impulse `a` [N·s], εₖ = a/mₖ [m/s] (module docs and [`contact_update`]).
+#[inline]
+fn slide(
+    axial_trial: f64,
+    tangential_trial: f64,
+    masses: &NodeMasses,
+    a: f64,
+    eps_a: f64,
+    eps_t: f64,
+) -> ContactUpdate {
     if axial_trial == 0.0 {
         let s = tangential_trial.abs() - eps_t;
         return ContactUpdate {
@@ -167,38 +243,50 @@ pub fn contact_update(
             stuck: false,
         };
     }
+    let stop_a = masses.axial * axial_trial;
+    let stop_t = masses.tangential * tangential_trial;
     let w2 = axial_trial * axial_trial + tangential_trial * tangential_trial;
-    let w = w2.sqrt();
-    let inverse_w2 = 1.0 / w2;
-    let (pa, pt) = (
-        axial_trial * axial_trial * inverse_w2,
-        tangential_trial * tangential_trial * inverse_w2,
-    );
-    let mean = pa * eps_a + pt * eps_t;
-    let mut s = w - mean
-        + 1.5 * w * inverse_w2 * (pa * (eps_a - mean).powi(2) + pt * (eps_t - mean).powi(2));
-    let ratio = eps_a.max(eps_t) / w;
-    if ratio > 1e-2 {
-        // refine: one Newton step from the expansion while ε/|w*| is small (the error goes
-        // from O((ε/w)²) to O((ε/w)⁴) of the impulse), to convergence near sticking
-        let iterations = if ratio < 3e-2 { 1 } else { 50 };
-        if iterations > 1 {
-            s = s.max((w - eps_a.max(eps_t)).max(0.0));
-        }
-        for _ in 0..iterations {
+    let largest = eps_a.max(eps_t);
+    let s = if largest * largest <= 9e-4 * w2 {
+        // ε/|w*| ≤ 3·10⁻²: the expansion, refined by a Newton step on the polynomial form
+        // p(s) = w_a²·x_t² + w_t²·x_a² − x_a²·x_t² (xₖ = s + εₖ; no division in p or p′), which
+        // takes the expansion's O(ε³/|w*|²) error to O(ε⁶/|w*|⁵)
+        let w = w2.sqrt();
+        let inverse_w2 = 1.0 / w2;
+        let (va2, vt2) = (
+            axial_trial * axial_trial,
+            tangential_trial * tangential_trial,
+        );
+        let (pa, pt) = (va2 * inverse_w2, vt2 * inverse_w2);
+        let mean = pa * eps_a + pt * eps_t;
+        let (da, dt) = (eps_a - mean, eps_t - mean);
+        let s = w - mean + 1.5 * w * inverse_w2 * (pa * da * da + pt * dt * dt);
+        let (xa, xt) = (s + eps_a, s + eps_t);
+        let p = va2 * xt * xt + vt2 * xa * xa - xa * xa * xt * xt;
+        let slope = 2.0 * (va2 * xt + vt2 * xa - xa * xt * (xa + xt));
+        s - p / slope
+    } else {
+        // near sticking: Newton's method on g(s) = Σ (mₖ·wₖ*/(mₖ·s + a))² − 1, convex and
+        // decreasing, from the lower bound |w*| − max εₖ, climbs monotonically to the root
+        let w = w2.sqrt();
+        let mut s = (w - largest).max(0.0);
+        for _ in 0..60 {
             let da = masses.axial * s + a;
             let dtn = masses.tangential * s + a;
-            let ga = stop_a / da;
-            let gt = stop_t / dtn;
+            let inverse = 1.0 / (da * dtn);
+            let ga = stop_a * dtn * inverse;
+            let gt = stop_t * da * inverse;
             let g = ga * ga + gt * gt - 1.0;
-            let slope = -2.0 * (masses.axial * ga * ga / da + masses.tangential * gt * gt / dtn);
+            let slope =
+                -2.0 * (masses.axial * ga * ga * dtn + masses.tangential * gt * gt * da) * inverse;
             let step = g / slope;
             s -= step;
-            if step.abs() <= 1e-12 * w {
+            if step.abs() <= 1e-13 * w {
                 break;
             }
         }
-    }
+        s
+    };
     // wₖ = wₖ*·s/(s + εₖ), one division for both
     let (da, dtn) = (s + eps_a, s + eps_t);
     let inverse = s / (da * dtn);
@@ -207,6 +295,94 @@ pub fn contact_update(
         tangential_velocity: tangential_trial * da * inverse,
         stuck: false,
     }
+}
+
+/// Apply wall friction to a node whose rotation is prescribed (the drive node, or a node
+/// held torsionally above a downhole drive): only the axial velocity is free. `axial_trial`
+/// v* [m/s] is the axial velocity after the step's other forces, `tangential` w [m/s] the
+/// prescribed tangential velocity ω·r of the contact point, `axial_mass` m [kg] the node's
+/// (effective) axial mass, `normal_force` N [N], `previous_speed` [m/s] the sliding speed
+/// at the start of the step (for μ(s)), `dt` [s]. Returns the contact update and the
+/// tangential friction force on the node [N] (against w; the drive supplies it).
+///
+/// With w = 0 this is the one-dimensional Karnopp stick test and slide. With w ≠ 0 the
+/// contact point always slides, and the axial velocity solves
+/// m·(v − v*) = −Δt·μ·N·v/√(v² + w²): for s = |v|, f(s) = s·(1 + ε/√(s² + w²)) = |v*|,
+/// ε = Δt·μ·N/m, f increasing and concave, so Newton's method from the lower bound
+/// s₀ = |v*|/(1 + ε/|w|) climbs monotonically to the root (the axial drag of a turning
+/// contact is the Fig. 5 share v/√(v² + w²) of μ·N, thesis section 2.6.2).
+///
+/// ```
+/// use stickslip::simulation::friction::{prescribed_contact_update, FrictionLaw};
+/// let law = FrictionLaw::coulomb(0.2);
+/// // v* = 0.3 m/s, w = 0.4 m/s, ε = 0.01·0.2·500/10 = 0.1 m/s: v·(1 + 0.1/√(v² + 0.16)) = 0.3
+/// let (c, tangential) = prescribed_contact_update(&law, 0.3, 0.4, 10.0, 500.0, 0.5, 0.01);
+/// let v = c.axial_velocity;
+/// assert!((v * (1.0 + 0.1 / (v * v + 0.16).sqrt()) - 0.3).abs() < 1e-12);
+/// // the friction force has magnitude μ·N and points against (v, w)
+/// let axial = 10.0 * (0.3 - v) / 0.01;
+/// assert!((axial.hypot(tangential) - 100.0).abs() < 1e-9);
+/// ```
+#[inline]
+pub fn prescribed_contact_update(
+    law: &FrictionLaw,
+    axial_trial: f64,
+    tangential: f64,
+    axial_mass: f64,
+    normal_force: f64,
+    previous_speed: f64,
+    dt: f64,
+) -> (ContactUpdate, f64) {
+    let stop = axial_mass * axial_trial;
+    if tangential == 0.0 {
+        let static_impulse = law.static_friction * normal_force * dt;
+        let mu = law.sliding(previous_speed);
+        if stop.abs() <= static_impulse || stop.abs() <= dt * mu * normal_force {
+            return (
+                ContactUpdate {
+                    axial_velocity: 0.0,
+                    tangential_velocity: 0.0,
+                    stuck: true,
+                },
+                0.0,
+            );
+        }
+        let s = axial_trial.abs() - dt * mu * normal_force / axial_mass;
+        return (
+            ContactUpdate {
+                axial_velocity: axial_trial.signum() * s,
+                tangential_velocity: 0.0,
+                stuck: false,
+            },
+            0.0,
+        );
+    }
+    let mu = law.sliding(previous_speed);
+    let limit = mu * normal_force;
+    let eps = dt * limit / axial_mass;
+    let w = tangential.abs();
+    let target = axial_trial.abs();
+    let mut s = target / (1.0 + eps / w);
+    for _ in 0..50 {
+        let root = (s * s + w * w).sqrt();
+        let f = s * (1.0 + eps / root) - target;
+        let slope = 1.0 + eps * w * w / (root * root * root);
+        let step = f / slope;
+        s -= step;
+        if step.abs() <= 1e-14 * (target + w) {
+            break;
+        }
+    }
+    let s = s.max(0.0);
+    let speed = (s * s + w * w).sqrt();
+    (
+        ContactUpdate {
+            axial_velocity: axial_trial.signum() * s,
+            tangential_velocity: tangential,
+            stuck: false,
+        },
+        -limit * tangential / speed,
+    )
 }
 
 #[cfg(test)]
@@ -281,7 +457,9 @@ mod tests {
     #[test]
     fn expansion_and_newton_agree() {
         // the friction impulse must have magnitude a = Δt·μ·N and oppose the end velocity,
-        // on the expansion path (ε/|w*| ≈ 0.004), the one-step path and the Newton path
+        // on the expansion path (ε/|w*| ≈ 0.004 and 0.015, refined by one polynomial Newton
+        // step: error O((ε/|w*|)⁵) ≤ 1e-9) and the Newton path near sticking (ε/|w*| ≈ 0.06,
+        // to convergence); tolerance 1e-7 of the impulse
         let law = FrictionLaw::coulomb(0.2);
         for (m_t, normal) in [(150.0, 2500.0), (150.0, 10_000.0), (150.0, 40_000.0)] {
             let m = NodeMasses::new(300.0, m_t);
@@ -293,13 +471,13 @@ mod tests {
                 m_t * (u.tangential_velocity - vt),
             );
             assert!(
-                (fa.hypot(ft) / a - 1.0).abs() < 1e-4,
+                (fa.hypot(ft) / a - 1.0).abs() < 1e-7,
                 "N {normal}: {} vs {a}",
                 fa.hypot(ft)
             );
             let cross = (fa * u.tangential_velocity - ft * u.axial_velocity)
                 / (a * u.axial_velocity.hypot(u.tangential_velocity));
-            assert!(cross.abs() < 1e-4, "N {normal}: direction off by {cross}");
+            assert!(cross.abs() < 1e-7, "N {normal}: direction off by {cross}");
         }
     }
 

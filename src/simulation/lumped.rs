@@ -48,6 +48,15 @@ pub struct LumpedString {
     pub axial_wave_speed: f64,
     /// largest torsional wave speed √(G·J/(ρ_eff·J)) [m/s]
     pub torsional_wave_speed: f64,
+    /// the string sections each element spans (element i above free node i): the lowest
+    /// and the highest index into `section_names` (one section but where short sections are
+    /// merged into one element, [`element_layout`])
+    pub element_sections: Vec<(usize, usize)>,
+    /// the sections' names, from the bit upward as the study lists them
+    pub section_names: Vec<String>,
+    /// the free node at each section's top, where a node sits there (`None` for the
+    /// section at the surface and for a section merged into an element)
+    pub section_top_node: Vec<Option<usize>>,
 }
 
 /// Why a simulation could not be set up.
@@ -110,6 +119,9 @@ impl LumpedString {
             length,
             axial_wave_speed: (axial_rigidity / mass_per_length).sqrt(),
             torsional_wave_speed: (torsional_rigidity / inertia_per_length).sqrt(),
+            element_sections: vec![(0, 0); elements],
+            section_names: vec!["string".to_string()],
+            section_top_node: vec![None],
         };
         if let Some(last) = s.mass.last_mut() {
             *last *= 0.5;
@@ -137,29 +149,8 @@ impl LumpedString {
         }
         let e_mod = study.steel.youngs_modulus;
         let g_mod = study.steel.shear_modulus;
-        // elements from the surface down: (top md, bottom md, section index)
-        let mut elements: Vec<(f64, f64, usize)> = Vec::new();
-        for (index, s) in sol.sections.iter().enumerate().rev() {
-            if dl > s.length * (1.0 + 1e-9) {
-                return Err(ModelError::Input {
-                    field: "simulation.element_length".into(),
-                    value,
-                    problem: format!(
-                        "is longer than the section `{}` ({:.2} m): use at most {:.2} m",
-                        s.name, s.length, s.length
-                    ),
-                });
-            }
-            let count = ((s.length / dl) - 1e-9).ceil().max(1.0) as usize;
-            let piece = s.length / count as f64;
-            for k in 0..count {
-                elements.push((
-                    s.top_md + k as f64 * piece,
-                    s.top_md + (k + 1) as f64 * piece,
-                    index,
-                ));
-            }
-        }
+        // elements from the surface down: (top md, bottom md)
+        let elements = element_layout(&sol.sections, dl);
         let n = elements.len();
         let mut model = LumpedString {
             node_md: elements.iter().map(|e| e.1).collect(),
@@ -173,28 +164,59 @@ impl LumpedString {
             length: study.total_depth,
             axial_wave_speed: 0.0,
             torsional_wave_speed: 0.0,
+            element_sections: Vec::with_capacity(n),
+            section_names: sol.sections.iter().map(|s| s.name.clone()).collect(),
+            section_top_node: sol
+                .sections
+                .iter()
+                .map(|s| {
+                    elements
+                        .iter()
+                        .position(|e| (e.1 - s.top_md).abs() <= 1e-6 * s.top_md.max(1.0))
+                })
+                .collect(),
         };
-        let mut radius_weight = vec![0.0; n];
-        let mut fallback_radius = vec![0.0; n];
-        for (i, &(top, bottom, index)) in elements.iter().enumerate() {
-            let s = &sol.sections[index];
-            let len = bottom - top;
-            let m = s.weight_per_length * len;
+        for s in &sol.sections {
             let rho_eff = s.weight_per_length / s.area();
-            let inertia = rho_eff * s.polar_moment() * len;
-            model.axial_stiffness[i] = e_mod * s.area() / len;
-            model.torsional_stiffness[i] = g_mod * s.polar_moment() / len;
             model.axial_wave_speed = model
                 .axial_wave_speed
                 .max((e_mod * s.area() / s.weight_per_length).sqrt());
             model.torsional_wave_speed = model.torsional_wave_speed.max((g_mod / rho_eff).sqrt());
+        }
+        let mut radius_weight = vec![0.0; n];
+        let mut fallback_radius = vec![0.0; n];
+        for (i, &(top, bottom)) in elements.iter().enumerate() {
+            // the sections the element spans: springs in series, masses summed
+            let (mut compliance, mut torsional_compliance, mut m, mut inertia) =
+                (0.0, 0.0, 0.0, 0.0);
+            let (mut lowest, mut highest) = (usize::MAX, 0usize);
+            let mut longest = 0.0;
+            for (index, s) in sol.sections.iter().enumerate() {
+                let part = bottom.min(s.bottom_md) - top.max(s.top_md);
+                if part <= 1e-9 * bottom.max(1.0) {
+                    continue;
+                }
+                let rho_eff = s.weight_per_length / s.area();
+                compliance += part / (e_mod * s.area());
+                torsional_compliance += part / (g_mod * s.polar_moment());
+                m += s.weight_per_length * part;
+                inertia += rho_eff * s.polar_moment() * part;
+                lowest = lowest.min(index);
+                highest = highest.max(index);
+                if part > longest {
+                    longest = part;
+                    fallback_radius[i] = s.contact_radius();
+                }
+            }
+            model.axial_stiffness[i] = 1.0 / compliance;
+            model.torsional_stiffness[i] = 1.0 / torsional_compliance;
+            model.element_sections.push((lowest, highest));
             model.mass[i] += 0.5 * m;
             model.inertia[i] += 0.5 * inertia;
             if i > 0 {
                 model.mass[i - 1] += 0.5 * m;
                 model.inertia[i - 1] += 0.5 * inertia;
             }
-            fallback_radius[i] = s.contact_radius();
         }
         let forces = match settings.normal_forces {
             NormalForceCase::Hoisting => &sol.hoisting,
@@ -283,4 +305,79 @@ impl LumpedString {
         w.sort_by(f64::total_cmp);
         w
     }
+}
+
+/// The elements of a string [m], from the surface down as (top MD, bottom MD), no longer
+/// than `element_length` Δl [m]: every section boundary is a node, except where a section
+/// (or a run of sections) is shorter than Δl/2 — a jar, a sub, a short stand of heavy-weight
+/// pipe — which is merged into its shorter neighbour, so that no element is shorter than
+/// Δl/2 and none sets a time step far below that of the rest (the stability limit is the
+/// wave travel time of the shortest element). Each stretch between nodes is then cut into
+/// equal elements no longer than Δl. An element spanning several sections has their springs
+/// in series and their masses summed ([`LumpedString::from_study`]).
+///
+/// ```
+/// # use stickslip::domain::string::Section;
+/// use stickslip::simulation::lumped::element_layout;
+/// let section = |name: &str, top: f64, bottom: f64| Section {
+///     name: name.into(), length: bottom - top, od: 0.127, id: 0.108,
+///     weight_per_length: 30.0, contact_od: 0.168, top_md: top, bottom_md: bottom,
+/// };
+/// // DP 0–1000 m, a 10 m jar, collars 1010–1100 m, from the bit upward as a study lists them
+/// let sections = [section("DC", 1010.0, 1100.0), section("jar", 1000.0, 1010.0), section("DP", 0.0, 1000.0)];
+/// let e = element_layout(&sections, 50.0);
+/// // 20 elements of DP, the jar merged with the collars below it (100 m: 2 elements of 50 m)
+/// assert_eq!(e.len(), 22);
+/// assert_eq!(e[19], (950.0, 1000.0));
+/// assert_eq!(e[20], (1000.0, 1050.0));
+/// assert_eq!(e[21], (1050.0, 1100.0));
+/// ```
+pub fn element_layout(
+    sections: &[crate::domain::string::Section],
+    element_length: f64,
+) -> Vec<(f64, f64)> {
+    // stretches between kept nodes, from the surface down
+    let mut stretches: Vec<(f64, f64)> = sections
+        .iter()
+        .rev()
+        .map(|s| (s.top_md, s.bottom_md))
+        .collect();
+    let short = 0.5 * element_length;
+    while stretches.len() > 1 {
+        let (k, length) = stretches
+            .iter()
+            .enumerate()
+            .map(|(k, s)| (k, s.1 - s.0))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap_or((0, f64::INFINITY));
+        if length >= short * (1.0 - 1e-9) {
+            break;
+        }
+        // merge with the shorter neighbour
+        let above = (k > 0).then(|| stretches[k - 1].1 - stretches[k - 1].0);
+        let below = stretches.get(k + 1).map(|s| s.1 - s.0);
+        let with = match (above, below) {
+            (Some(a), Some(b)) if b < a => k + 1,
+            (Some(_), _) => k - 1,
+            _ => k + 1,
+        };
+        let (lo, hi) = (k.min(with), k.max(with));
+        stretches[lo] = (stretches[lo].0, stretches[hi].1);
+        stretches.remove(hi);
+    }
+    let mut elements = Vec::new();
+    for (top, bottom) in stretches {
+        let length = bottom - top;
+        let count = ((length / element_length) - 1e-9).ceil().max(1.0) as usize;
+        let piece = length / count as f64;
+        for k in 0..count {
+            let lower = if k + 1 == count {
+                bottom
+            } else {
+                top + (k + 1) as f64 * piece
+            };
+            elements.push((top + k as f64 * piece, lower));
+        }
+    }
+    elements
 }

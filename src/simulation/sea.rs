@@ -129,6 +129,108 @@ impl Heave {
     }
 }
 
+/// Steps between two fresh evaluations of the irregular heave's phasors ([`HeaveSteps`]).
+const RESYNC_STEPS: u64 = 4096;
+
+/// The heave Y(k·Δt) [m] at the steps k = 0, 1, 2, … of a run, in order. The regular
+/// wave is evaluated directly; the irregular sea turns each harmonic's phasor
+/// aᵢ·exp(i(ωᵢt + εᵢ)) by exp(iωᵢΔt) per step (a complex multiplication instead of a
+/// cosine, the cost that dominates a coarse model's step with 200 harmonics) and
+/// evaluates the phasors afresh every 4096 steps, so that their round-off (about 10⁻¹⁶ of
+/// the amplitude per step) cannot accumulate beyond about 10⁻¹³ of the amplitude.
+#[derive(Clone, Debug)]
+pub struct HeaveSteps<'a> {
+    heave: &'a Heave,
+    /// time of step 0 [s]
+    t0: f64,
+    dt: f64,
+    k: u64,
+    /// phasors at step k, and their turn per step
+    re: Vec<f64>,
+    im: Vec<f64>,
+    turn_re: Vec<f64>,
+    turn_im: Vec<f64>,
+}
+
+impl<'a> HeaveSteps<'a> {
+    /// The steps of `heave` with time step `dt` [s], from t = 0.
+    pub fn new(heave: &'a Heave, dt: f64) -> Self {
+        Self::starting_at(heave, 0.0, dt)
+    }
+
+    /// The steps of `heave` at t₀ + k·Δt: from `t0` [s] with time step `dt` [s].
+    pub fn starting_at(heave: &'a Heave, t0: f64, dt: f64) -> Self {
+        let (turn_re, turn_im) = match heave {
+            Heave::Irregular { harmonics, .. } => harmonics
+                .iter()
+                .map(|h| {
+                    let (s, c) = (h.angular_frequency * dt).sin_cos();
+                    (c, s)
+                })
+                .unzip(),
+            Heave::Regular(_) => (Vec::new(), Vec::new()),
+        };
+        let mut steps = HeaveSteps {
+            heave,
+            t0,
+            dt,
+            k: 0,
+            re: Vec::new(),
+            im: Vec::new(),
+            turn_re,
+            turn_im,
+        };
+        steps.resync();
+        steps
+    }
+
+    fn resync(&mut self) {
+        if let Heave::Irregular { harmonics, .. } = self.heave {
+            let t = self.t0 + self.k as f64 * self.dt;
+            (self.re, self.im) = harmonics
+                .iter()
+                .map(|h| {
+                    let (s, c) = (h.angular_frequency * t + h.phase).sin_cos();
+                    (h.amplitude * c, h.amplitude * s)
+                })
+                .unzip();
+        }
+    }
+
+    /// Y at the current step [m], then advance to the next.
+    pub fn next_value(&mut self) -> f64 {
+        let t = self.t0 + self.k as f64 * self.dt;
+        let y = match self.heave {
+            Heave::Regular(_) => self.heave.displacement(t),
+            Heave::Irregular { ramp, .. } => {
+                let y: f64 = self.re.iter().sum();
+                let ramp = *ramp;
+                // advance every phasor by one step
+                for ((re, im), (c, s)) in self
+                    .re
+                    .iter_mut()
+                    .zip(self.im.iter_mut())
+                    .zip(self.turn_re.iter().zip(&self.turn_im))
+                {
+                    let r = *re * c - *im * s;
+                    *im = *re * s + *im * c;
+                    *re = r;
+                }
+                if t < ramp {
+                    y * 0.5 * (1.0 - (std::f64::consts::PI * t / ramp).cos())
+                } else {
+                    y
+                }
+            }
+        };
+        self.k += 1;
+        if self.k % RESYNC_STEPS == 0 {
+            self.resync();
+        }
+        y
+    }
+}
+
 /// Significant height 4·σ [m] of samples `y` (zero-mean assumed, mean removed).
 pub fn significant_height(y: &[f64]) -> f64 {
     let n = y.len() as f64;
@@ -176,4 +278,45 @@ pub fn peak_period(
         }
     }
     2.0 * std::f64::consts::PI / best.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stepped_heave_follows_the_direct_sum() {
+        // The phasor recurrence must give the cosine sum of `displacement` at every step:
+        // its round-off grows like √k·ε per step between the fresh evaluations every 4096
+        // steps, so 1e-12 of the amplitude sum is a wide bound (measured ~1e-14).
+        let sea = Jonswap {
+            significant_height: 3.0,
+            peak_period: 12.0,
+            gamma: 3.3,
+            seed: 7,
+            components: 200,
+        };
+        let heave = Heave::new(&Sea::Jonswap(sea), &[]);
+        let scale: f64 = match &heave {
+            Heave::Irregular { harmonics, .. } => harmonics.iter().map(|h| h.amplitude).sum(),
+            Heave::Regular(_) => unreachable!(),
+        };
+        let dt = 0.0163;
+        let mut steps = HeaveSteps::new(&heave, dt);
+        let mut worst: f64 = 0.0;
+        for k in 0..10_000u64 {
+            let direct = heave.displacement(k as f64 * dt);
+            worst = worst.max((steps.next_value() - direct).abs() / scale);
+        }
+        assert!(worst < 1e-12, "{worst:e}");
+        // the regular wave is evaluated directly
+        let wave = Heave::Regular(Wave {
+            height: 3.0,
+            period: 12.0,
+        });
+        let mut steps = HeaveSteps::new(&wave, dt);
+        for k in 0..100u64 {
+            assert_eq!(steps.next_value(), wave.displacement(k as f64 * dt));
+        }
+    }
 }

@@ -414,16 +414,54 @@ fn lumped_base_case_keeps_the_contact_and_the_string() {
     assert!((model.total_normal_force() / sol.hoisting.total_normal - 1.0).abs() < 1e-12);
     assert!((0.18 * model.total_normal_force() / 252_580.0 - 1.0).abs() < 0.005);
     let mass: f64 = model.mass.iter().sum();
-    // the top element's upper half (9.9907 m of DP) hangs on the slips, not on a free node
-    let expected = 91.44 * 174.11 + (5486.4 - 91.44) * 32.59 - 0.5 * (5394.96 / 540.0) * 32.59;
+    // the default 50 m elements: the collars in 2 of 45.72 m, the DP in ⌈5394.96/50⌉ = 108
+    // of 49.953 m; the top element's upper half hangs on the slips, not on a free node
+    let expected = 91.44 * 174.11 + (5486.4 - 91.44) * 32.59 - 0.5 * (5394.96 / 108.0) * 32.59;
     assert!((mass / expected - 1.0).abs() < 1e-9, "{mass} vs {expected}");
-    assert_eq!(model.len(), 10 + 540);
-    // stability limit: the collar's 9.144 m elements at c = √(E·A/m′) = 5057 m/s
+    assert_eq!(model.len(), 2 + 108);
+    // stability limit: the collar's 45.72 m elements at c = √(E·A/m′) = 5057 m/s
     let limit = model.stability_limit();
     assert!(
-        limit > 0.9 * 9.144 / 5057.0 && limit <= 9.99 / 4804.0,
+        limit > 0.9 * 45.72 / 5057.0 && limit <= 49.953 / 4804.0,
         "{limit}"
     );
+    // the sections each element belongs to, and the node at the collars' top
+    assert_eq!(model.section_names, ["DC", "DP"]);
+    assert!(model.element_sections[..108].iter().all(|s| *s == (1, 1)));
+    assert!(model.element_sections[108..].iter().all(|s| *s == (0, 0)));
+    assert_eq!(model.section_top_node, [Some(107), None]);
+    assert!((model.node_md[107] - 5394.96).abs() < 1e-6);
+}
+
+#[test]
+fn short_sections_merge_into_a_neighbour() {
+    // A 100 m element is longer than the 91.44 m collars, which are one element then (no
+    // error); a 10 m jar between the collars and the DP is merged into the collars' element
+    // below it at 50 m elements (element_layout), so no element is shorter than 25 m and the
+    // time step stays that of the 50 m elements.
+    let coarse = study_with("simulation: (element_length: \"100 m\"),");
+    let model = LumpedString::from_study(&coarse, &coarse.simulation).unwrap();
+    assert_eq!(model.len(), 1 + 54);
+    assert!((model.node_md[53] - 5394.96).abs() < 1e-6);
+    let jarred = load_study(Source::Default, &["string=[(name: \"DC\", length: \"300 ft\", od: \"7 in\", id: \"2.25 in\", weight: \"174.11 kg/m\", contact_od: \"7 in\"), (name: \"jar\", length: \"10 m\", od: \"6.5 in\", id: \"2.75 in\", weight: \"140 kg/m\", contact_od: \"6.5 in\"), (name: \"DP\", length: \"rest\", od: \"5.5 in\", id: \"4.778 in\", weight: \"32.59 kg/m\", contact_od: \"7 in\")]".to_string(), "simulation.element_length=\"50 m\"".to_string()]).unwrap();
+    let model = LumpedString::from_study(&jarred, &jarred.simulation).unwrap();
+    // DP 5384.96 m in 108 elements, jar + collars 101.44 m in 3
+    assert_eq!(model.len(), 108 + 3);
+    let shortest = model
+        .node_md
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min);
+    assert!(shortest > 25.0, "{shortest}");
+    // the element across the jar's top spans the jar (section 1) and the collars (0)
+    assert_eq!(model.element_sections[108], (0, 1));
+    assert_eq!(model.section_top_node[1], Some(107));
+    assert_eq!(model.section_top_node[0], None);
+    // the mass is kept: every section's weight, less the top element's upper half
+    let mass: f64 = model.mass.iter().sum();
+    let dp = 5486.4 - 91.44 - 10.0;
+    let expected = 91.44 * 174.11 + 10.0 * 140.0 + dp * 32.59 - 0.5 * (dp / 108.0) * 32.59;
+    assert!((mass / expected - 1.0).abs() < 1e-9, "{mass} vs {expected}");
 }
 
 fn regular(study: &Study, duration: f64, rotation: Rotation) -> RunSpec {
@@ -431,6 +469,8 @@ fn regular(study: &Study, duration: f64, rotation: Rotation) -> RunSpec {
         duration,
         rotation,
         sea: Sea::Regular(study.heave),
+        drive_md: None,
+        trapped_torque: Default::default(),
     }
 }
 
@@ -641,13 +681,6 @@ fn bad_simulation_settings_name_the_field() {
         }
     };
     let settings_error = |extra: &str| rejected(extra, &[]);
-    let e = settings_error("simulation: (element_length: \"100 m\"),");
-    assert!(
-        e.contains("simulation.element_length")
-            && e.contains("section `DC`")
-            && e.contains("91.44"),
-        "{e}"
-    );
     // 6000 m is outside the hard envelope (0, 1000] m of an element …
     let e = settings_error("simulation: (element_length: \"6000 m\"),");
     assert!(
@@ -748,7 +781,7 @@ fn bad_run_specifications() {
 #[test]
 fn default_settings_are_the_documented_ones() {
     let d = SimulationSettings::defaults(0.18);
-    assert_eq!(d.element_length, 10.0);
+    assert_eq!(d.element_length, 50.0);
     assert_eq!(d.jonswap.gamma, 3.3);
 }
 
@@ -828,6 +861,8 @@ fn steady_rotation_losses_match_the_hand_calculation() {
             height: 0.0,
             period: 12.0,
         }),
+        drive_md: None,
+        trapped_torque: Default::default(),
     };
     let dt = 0.9 * model.stability_limit();
     let res = simulation::run_model(&model, &settings, &spec, dt, "rotation").unwrap();
@@ -835,27 +870,15 @@ fn steady_rotation_losses_match_the_hand_calculation() {
     let duration = res.steps as f64 * dt;
     let c = 2.0 * zeta * PI * model.torsional_wave_speed / (2.0 * 1000.0);
     let friction = mu * normal * n as f64 * r * omega * duration;
-    // the scheme's damping acts on the velocity before the friction update, which in the
-    // steady state is ω + εᵢ, εᵢ = Δt·μ·Nᵢ·r/Iᵢ the friction's drop per step: its loss is
-    // c·ω·Σ(Iᵢ·ω + Δt·μ·Nᵢ·r) per second, 0.41 % above the continuous c·ΣI·ω² here
-    let damping_continuous = c * model.inertia.iter().sum::<f64>() * omega * omega * duration;
-    let damping = c
-        * omega
-        * duration
-        * model
-            .inertia
-            .iter()
-            .map(|i| i * omega + dt * mu * normal * r)
-            .sum::<f64>();
-    // Error model: the start twists the string by the continuous steady torque, short by
-    // the factor (1 + c·Δt) on the friction part of the discrete one; the string settles by
-    // that share of the friction twist φ_f ≈ μ·N·n·r·L/(2·G·J), shifting the rotation (and
-    // the friction work) by c·Δt·φ_f/(ω·T) = 5e-6 relative (measured −3.5e-6, and −1e-5
-    // for the damping loss). Tolerance: 3 × that.
-    let twist = mu * normal * n as f64 * r * 1000.0 / (2.0 * G * dp_polar());
-    let tolerance = 3.0 * c * dt * twist / (omega * duration);
+    let damping = c * model.inertia.iter().sum::<f64>() * omega * omega * duration;
+    // Error model: the damping acts at the end velocity and the friction impulse is solved
+    // with the damped masses Ĩ = I·(1 + c·Δt) (integrator module docs), so the start state
+    // (each element twisted by μ·N·r + c·I·ω of every node below it) is the scheme's own
+    // steady state: every step turns each node at exactly ω, and the losses are the
+    // continuous ones to round-off, ledger_round_off(steps) (measured −3.4e-14 and 0).
+    let tolerance = ledger_round_off(res.steps);
     eprintln!(
-        "friction {:.2} J vs {friction:.2} J ({:+.1e}); damping {:.2} J vs {damping:.2} J ({:+.1e}; continuous {damping_continuous:.2} J); tolerance {tolerance:.1e}",
+        "friction {:.2} J vs {friction:.2} J ({:+.1e}); damping {:.2} J vs {damping:.2} J ({:+.1e}); tolerance {tolerance:.1e}",
         e.friction_loss_j,
         e.friction_loss_j / friction - 1.0,
         e.damping_loss_j,
@@ -868,6 +891,12 @@ fn steady_rotation_losses_match_the_hand_calculation() {
     assert!(
         (e.damping_loss_j / damping - 1.0).abs() < tolerance,
         "{e:?}"
+    );
+    // and the string stays in it: the bit turns at the surface speed throughout
+    assert!(
+        (res.max_bit_rpm - 120.0).abs() < 1e-9 && res.bit_stick_fraction == 0.0,
+        "{} rpm",
+        res.max_bit_rpm
     );
     assert_eq!(e.heave_work_j, 0.0);
     let spent = e.stored_end_j - e.stored_start_j + e.friction_loss_j + e.damping_loss_j;
@@ -993,6 +1022,8 @@ fn slip_energy_and_acceleration_of_a_single_mass_in_the_heave() {
         duration: 60.0,
         rotation: Rotation::None,
         sea: Sea::Regular(wave),
+        drive_md: None,
+        trapped_torque: Default::default(),
     };
     let dt = 1e-4;
     let r = simulation::run_model(&model, &settings, &spec, dt, "mass").unwrap();
@@ -1449,8 +1480,22 @@ fn cli_bad_input_exits_1_and_writes_nothing() {
         ),
         (vec!["--duration", "10 m"], &["--duration", "time"]),
         (
-            vec!["--set", "simulation=(element_length: \"100 m\")"],
-            &["simulation.element_length", "DC"],
+            vec!["--set", "simulation=(element_length: \"-5 m\")"],
+            &["simulation.element_length", "-5 m"],
+        ),
+        (
+            vec!["--drive-md", "-100 m"],
+            &["--drive-md", "-100 m", "from 0 m"],
+        ),
+        (
+            vec!["--drive-md", "9000 m"],
+            &["--drive-md", "9000 m", "5486.4 m"],
+        ),
+        (vec!["--drive-md", "NaN m"], &["--drive-md", "NaN"]),
+        (vec!["--drive-md", "100 s"], &["--drive-md", "100 s"]),
+        (
+            vec!["--trapped-torque", "half"],
+            &["--trapped-torque", "half"],
         ),
         (
             vec!["--set", "simulation=(time_step: \"1 s\")"],

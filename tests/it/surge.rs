@@ -495,6 +495,8 @@ fn the_simulator_drives_every_pattern_and_rotation_changes_the_bhp() {
             duration: r.duration_s,
             rotation: rh::simulator_rotation(p, rpm),
             sea: stickslip::simulation::Sea::Regular(study.heave),
+            drive_md: None,
+            trapped_torque: Default::default(),
         };
         stickslip::simulation::simulate(&study, &settings, &spec).unwrap()
     };
