@@ -5,8 +5,20 @@
 //! processor has it. No pass contracts a multiply and an add or reorders a sum across the
 //! vector lanes, so both builds give the same bits.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use super::friction::CoulombNode;
 use super::integrator::{Coefficients, PeakTorque};
+
+/// Whether the AVX2 builds may run (the tests switch them off to compare the bits).
+static WIDE: AtomicBool = AtomicBool::new(true);
+
+/// Let the kernels use their AVX2 builds where the processor has them (the default), or
+/// not.
+#[cfg(test)]
+pub(crate) fn use_wide(on: bool) {
+    WIDE.store(on, Ordering::Relaxed);
+}
 
 /// Define `$name` as `$body` (an `#[inline(always)]` function of the same arguments),
 /// compiled a second time with AVX2 and FMA and called so where the processor has them.
@@ -20,7 +32,10 @@ macro_rules! dispatch {
                 unsafe fn wide($($arg: $ty),*) $(-> $ret)? {
                     $body($($arg),*)
                 }
-                if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+                if WIDE.load(Ordering::Relaxed)
+                    && std::is_x86_feature_detected!("avx2")
+                    && std::is_x86_feature_detected!("fma")
+                {
                     // SAFETY: the processor has AVX2 and FMA (checked just above)
                     return unsafe { wide($($arg),*) };
                 }
@@ -282,5 +297,56 @@ fn track_peaks_body(peak: &mut PeakTorque, torque: &[f64], start: usize, reactio
         .chain(peak.nodes[..start].iter_mut())
     {
         *p = if reaction > *p { reaction } else { *p };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::{load_study, Source};
+    use crate::simulation::{simulate, Rotation, RunSpec, Sea};
+
+    #[test]
+    fn the_wide_and_the_baseline_builds_give_the_same_bits() {
+        // Neither build contracts a multiply-add or reorders a sum across vector lanes, so a
+        // base-case connection (sliding at 140 rpm, stick-slip without rotation) must come
+        // out bit for bit the same from both (on a processor without AVX2 both are the
+        // baseline, trivially).
+        let study = load_study(Source::Default, &[]).unwrap();
+        for rpm in [0.0, 140.0] {
+            let rotation = if rpm > 0.0 {
+                Rotation::Constant {
+                    speed: rpm * std::f64::consts::PI / 30.0,
+                }
+            } else {
+                Rotation::None
+            };
+            let spec = RunSpec::new(30.0, rotation, Sea::Regular(study.heave));
+            use_wide(true);
+            let wide = simulate(&study, &study.simulation, &spec).unwrap();
+            use_wide(false);
+            let baseline = simulate(&study, &study.simulation, &spec).unwrap();
+            use_wide(true);
+            assert_eq!(
+                serde_json::to_string(&wide).unwrap(),
+                serde_json::to_string(&baseline).unwrap(),
+                "{rpm} rpm"
+            );
+            assert_eq!(wide.series, baseline.series, "{rpm} rpm");
+        }
+    }
+
+    #[test]
+    fn spring_loads_of_a_chain() {
+        // out[0] = k0·(x0 − top), out[i] = k_i·(x_i − x_{i−1}), out[n] = 0, and the sign
+        let (k, x) = ([2.0, 3.0, 4.0], [1.0, 1.5, 3.5]);
+        let mut out = [9.0; 4];
+        spring_loads(&k, &x, 0.5, 1.0, &mut out);
+        assert_eq!(out, [1.0, 1.5, 8.0, 0.0]);
+        spring_loads(&k, &x, 0.5, -1.0, &mut out);
+        assert_eq!(out, [-1.0, -1.5, -8.0, 0.0]);
+        let mut empty = [9.0];
+        spring_loads(&[], &[], 0.5, 1.0, &mut empty);
+        assert_eq!(empty, [0.0]);
     }
 }

@@ -15,6 +15,8 @@ mod report;
 mod scoring;
 mod sensitivity;
 mod simulation;
+mod simulator_contract;
+mod simulator_drive;
 mod surge;
 mod survey;
 mod util;

@@ -104,13 +104,12 @@ fn quasi_static_limit_with_the_drag_at_the_bit_is_eq_5_17() {
     assert!((x_crit - 1.84).abs() < 0.01, "eq. 5.17 gives {x_crit}");
     let (rate, damping) = (0.01, 0.05);
     let x = first_bit_motion(&model, FrictionLaw::coulomb(0.18), rate, damping, 3.0);
-    // Error model (measured: +2.07e-3, +1.04e-3, +5.3e-4 at 30, 60, 120 elements, ×10 with
-    // 10× the damping, nearly independent of the rate): (1) the Karnopp test follows the
-    // implicit damping, so a node breaks loose at μ·N·(1 + c·Δt), +c·Δt; (2) the moving
-    // string's damping force c·m′·v adds c·M·v/2 of tension on average, +c·M·v/(2·μ·ΣN).
-    let dt = 0.9 * model.stability_limit();
+    // Error model: the moving string's damping force c·m′·v adds c·M·v/2 of tension on
+    // average, +c·M·v/(2·μ·ΣN) = 1.8e-4 (measured +1.11e-4 at 60 elements). The damping acts at the
+    // end velocity, so a stuck node feels none and breaks loose at exactly μ·N (the
+    // integrator module docs; a damping applied before the stick test would add +c·Δt).
     let mass: f64 = model.mass.iter().sum();
-    let predicted = damping * dt + damping * mass * rate / (2.0 * 0.18 * sol.hoisting.total_normal);
+    let predicted = damping * mass * rate / (2.0 * 0.18 * sol.hoisting.total_normal);
     let err = x / x_crit - 1.0;
     eprintln!("drag at the bit: first BHA motion at {x:.5} m, eq. 5.17 {x_crit:.5} m ({err:+.2e}, predicted {predicted:+.2e})");
     assert!(
@@ -139,11 +138,10 @@ fn quasi_static_limit_with_distributed_drag_follows_the_slip_front() {
         damping_drag += damping * mass_below * rate / model.axial_stiffness[i];
     }
     let x = first_bit_motion(&model, FrictionLaw::coulomb(0.18), rate, damping, 3.0);
-    // Error model as for the drag at the bit: +c·Δt from the Karnopp test after the implicit
-    // damping, and the extra top travel Σ c·v·M_below,i/k_i of the damping force of the
-    // string above the slip front (measured +5.8e-4 at 50 m, +3.4e-4 at 25 m elements).
-    let dt = 0.9 * model.stability_limit();
-    let predicted = damping * dt + damping_drag / expected;
+    // Error model as for the drag at the bit: the extra top travel of the damping force of
+    // the moving string, at most Σ c·v·M_below,i/k_i (measured +2.0e-4 of 3.5e-4 at 50 m
+    // elements).
+    let predicted = damping_drag / expected;
     let err = x / expected - 1.0;
     eprintln!("distributed drag: first BHA motion at {x:.5} m, slip-front sum {expected:.5} m ({err:+.2e}, predicted {predicted:+.2e})");
     assert!(
