@@ -1636,3 +1636,88 @@ fn cli_diverging_run_exits_1_and_writes_nothing() {
     assert!(!d.join("out.csv").exists());
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+// ---- sweeps and connections in parallel ----
+
+#[test]
+fn parallel_sweep_and_connections_equal_the_single_runs() {
+    // The sweep and the irregular-sea connections run their cases on rayon's threads; each
+    // case is an independent run of the same model, so every number must equal the one run
+    // alone, bit for bit, in the order asked for, and the progress callback must fire once
+    // per case.
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let (study, model, dt) = short_model();
+    let settings = study.simulation.clone();
+    let spec = regular(&study, 30.0, Rotation::None);
+    let rpms = [140.0, 0.0, 60.0];
+    let calls = AtomicUsize::new(0);
+    let sweep = simulation::sweep_rpm(&study, &settings, &spec, &rpms, &|| {
+        calls.fetch_add(1, Ordering::Relaxed);
+    })
+    .unwrap();
+    assert_eq!(calls.load(Ordering::Relaxed), rpms.len());
+    assert_eq!(sweep.sweep.len(), rpms.len());
+    for (p, &rpm) in sweep.sweep.iter().zip(&rpms) {
+        let rotation = if rpm > 0.0 {
+            Rotation::Constant {
+                speed: rpm * stickslip::units::RAD_PER_S_PER_RPM,
+            }
+        } else {
+            Rotation::None
+        };
+        let alone = simulation::run_model(
+            &model,
+            &settings,
+            &RunSpec { rotation, ..spec },
+            dt,
+            &study.name,
+        )
+        .unwrap();
+        assert_eq!(p.rpm, rpm);
+        assert_eq!(p.axial_slips, alone.axial_slips, "{rpm} rpm");
+        assert_eq!(
+            p.max_bha_axial_velocity_m_s.to_bits(),
+            alone.max_bha_axial_velocity_m_s.to_bits(),
+            "{rpm} rpm"
+        );
+        assert_eq!(p.max_bit_rpm.to_bits(), alone.max_bit_rpm.to_bits());
+    }
+    // without rotation the 8,000 ft string slips (Table 5), with 140 rpm it does not
+    assert!(sweep.sweep[1].axial_slips > 0);
+
+    let sea = Jonswap {
+        seed: 7,
+        ..study.simulation.jonswap
+    };
+    let irregular = RunSpec {
+        sea: Sea::Jonswap(sea),
+        ..spec
+    };
+    calls.store(0, Ordering::Relaxed);
+    let many = simulation::connections(&study, &settings, &irregular, 3, &|| {
+        calls.fetch_add(1, Ordering::Relaxed);
+    })
+    .unwrap();
+    assert_eq!(calls.load(Ordering::Relaxed), 3);
+    let alone: Vec<_> = (0..3u64)
+        .map(|k| {
+            let spec_k = RunSpec {
+                sea: Sea::Jonswap(Jonswap {
+                    seed: 7 + k,
+                    ..sea
+                }),
+                ..spec
+            };
+            simulation::run_model(&model, &settings, &spec_k, dt, &study.name).unwrap()
+        })
+        .collect();
+    assert_eq!(
+        many.axial_slips,
+        alone.iter().map(|r| r.axial_slips).sum::<usize>()
+    );
+    let top = alone
+        .iter()
+        .map(|r| r.max_bha_axial_velocity_m_s)
+        .fold(0.0, f64::max);
+    assert_eq!(many.max_bha_axial_velocity_m_s.to_bits(), top.to_bits());
+}

@@ -229,3 +229,81 @@ fn the_default_simulator_finds_the_distributed_critical_displacement() {
     let m = stickslip::mechanics::analyse(&study).unwrap();
     assert!((m.critical_displacement_distributed_m - X_DISTRIBUTED_M).abs() < 1e-9);
 }
+
+/// The book's convergence table (docs/src/simulator.md, "Convergence"): every number of the
+/// contract against the element length, each from the simulator as it is. Slow in a debug
+/// build (the 10 m rows are 40 M element-steps per connection); regenerate with
+/// `cargo test --release --no-default-features --test it convergence_table -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn convergence_table() {
+    let base = load_study(Source::Default, &[]).unwrap();
+    println!("| element length | elements | time step | element-steps per connection | slips per cycle, 0–200 rpm | peak BHA speed | first slip | energy ledger | x_crit | torque at 150 rpm, DC / DP |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for length in [10.0, 20.0, 30.0, 50.0, 60.0, 91.44, 100.0] {
+        let mut settings = base.simulation.clone();
+        settings.element_length = length;
+        let (model, dt) = simulation::prepare(&base, &settings).unwrap();
+        let runs: Vec<_> = REFERENCE
+            .par_iter()
+            .map(|p| {
+                let rotation = if p.rpm > 0.0 {
+                    Rotation::Constant {
+                        speed: p.rpm * std::f64::consts::PI / 30.0,
+                    }
+                } else {
+                    Rotation::None
+                };
+                let spec = RunSpec::new(120.0, rotation, Sea::Regular(base.heave));
+                simulation::run_model(&model, &settings, &spec, dt, &base.name).unwrap()
+            })
+            .collect();
+        let same = REFERENCE
+            .iter()
+            .zip(&runs)
+            .all(|(p, r)| r.slips_per_cycle == p.slips_per_cycle);
+        let speed = REFERENCE
+            .iter()
+            .zip(&runs)
+            .map(|(p, r)| r.max_bha_axial_velocity_m_s / p.peak_bha_speed_m_s - 1.0)
+            .fold(0.0f64, |a, b| if b.abs() > a.abs() { b } else { a });
+        let first = REFERENCE
+            .iter()
+            .zip(&runs)
+            .filter_map(|(p, r)| Some(r.slip_events.first()?.start_s / p.first_slip_s? - 1.0))
+            .fold(0.0f64, |a, b| if b.abs() > a.abs() { b } else { a });
+        let ledger = runs
+            .iter()
+            .map(|r| {
+                let e = r.energy;
+                e.residual_j.abs()
+                    / (e.heave_work_j.abs()
+                        + e.top_drive_work_j.abs()
+                        + e.stored_start_j.abs()
+                        + e.stored_end_j.abs()
+                        + e.friction_loss_j.abs()
+                        + e.damping_loss_j.abs())
+            })
+            .fold(0.0, f64::max);
+        let law = simulation::friction_law(&settings);
+        let c = 2.0 * settings.axial_damping_ratio * std::f64::consts::PI * model.axial_wave_speed
+            / (2.0 * model.length);
+        let x = first_bit_motion(&model, law, dt, c, 0.01);
+        let torque = &runs[6].max_torque_by_section;
+        let counts: Vec<String> = runs.iter().map(|r| format!("{}", r.slips_per_cycle)).collect();
+        println!(
+            "| {length} m | {} | {:.2} ms | {:.2} M | {} {} | {:+.2} % | {:+.3} % | {:.0e} | {:.4} m | {:.0} / {:.0} N·m |",
+            model.len(),
+            dt * 1e3,
+            model.len() as f64 * runs[0].steps as f64 / 1e6,
+            counts.join(", "),
+            if same { "(as the reference)" } else { "(NOT as the reference)" },
+            100.0 * speed,
+            100.0 * first,
+            ledger,
+            x,
+            torque[0].max_torque_nm,
+            torque[1].max_torque_nm,
+        );
+    }
+}
