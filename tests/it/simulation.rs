@@ -1702,10 +1702,7 @@ fn parallel_sweep_and_connections_equal_the_single_runs() {
     let alone: Vec<_> = (0..3u64)
         .map(|k| {
             let spec_k = RunSpec {
-                sea: Sea::Jonswap(Jonswap {
-                    seed: 7 + k,
-                    ..sea
-                }),
+                sea: Sea::Jonswap(Jonswap { seed: 7 + k, ..sea }),
                 ..spec
             };
             simulation::run_model(&model, &settings, &spec_k, dt, &study.name).unwrap()

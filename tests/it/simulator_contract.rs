@@ -290,7 +290,10 @@ fn convergence_table() {
             / (2.0 * model.length);
         let x = first_bit_motion(&model, law, dt, c, 0.01);
         let torque = &runs[6].max_torque_by_section;
-        let counts: Vec<String> = runs.iter().map(|r| format!("{}", r.slips_per_cycle)).collect();
+        let counts: Vec<String> = runs
+            .iter()
+            .map(|r| format!("{}", r.slips_per_cycle))
+            .collect();
         println!(
             "| {length} m | {} | {:.2} ms | {:.2} M | {} {} | {:+.2} % | {:+.3} % | {:.0e} | {:.4} m | {:.0} / {:.0} N·m |",
             model.len(),
