@@ -461,10 +461,15 @@ pub fn run_model_with(
     if speed > 0.0 || spec.trapped_torque == TrappedTorque::Kept {
         let torques = steady_torques(model, &law, speed, torsional_damping, start);
         let mut phi = 0.0;
-        for i in start..n {
-            phi -= torques[i] / model.torsional_stiffness[i];
-            sim.phi[i] = phi;
-            sim.omega[i] = speed;
+        let below = torques[start..n]
+            .iter()
+            .zip(&model.torsional_stiffness[start..n]);
+        for ((q, k), (p, w)) in
+            below.zip(sim.phi[start..n].iter_mut().zip(&mut sim.omega[start..n]))
+        {
+            phi -= q / k;
+            *p = phi;
+            *w = speed;
         }
     }
     if let Some(d) = drive {

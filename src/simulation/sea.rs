@@ -224,7 +224,7 @@ impl<'a> HeaveSteps<'a> {
             }
         };
         self.k += 1;
-        if self.k % RESYNC_STEPS == 0 {
+        if self.k.is_multiple_of(RESYNC_STEPS) {
             self.resync();
         }
         y
