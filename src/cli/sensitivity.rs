@@ -19,6 +19,8 @@ use crate::results::sensitivity::{self, ConceptOutcome, Input, Outcome, Sensitiv
 pub struct SensitivityArgs {
     #[command(flatten)]
     pub study: StudyArgs,
+    #[command(flatten)]
+    pub catalogs: super::concepts::CatalogArgs,
     /// Print the result as JSON (SI; `inputs`: name, low, high; `outputs`: per input the
     /// deciding quantities at low and at high).
     #[arg(long)]
@@ -26,7 +28,7 @@ pub struct SensitivityArgs {
 }
 
 pub fn run_sensitivity(a: &SensitivityArgs, units: UnitSystem) -> Result<(), CliError> {
-    let loaded = a.study.load()?;
+    let loaded = a.catalogs.over(&a.study)?.load()?;
     let r = sensitivity::run(&loaded.study).map_err(CliError::Study)?;
     if a.json {
         return emitln(&to_json(&r)?);
@@ -141,7 +143,7 @@ pub fn render(loaded: &Loaded, r: &SensitivityResult, units: UnitSystem) -> Stri
                 };
                 if let (Some(a), Some(b)) = (power(&lo), power(&hi)) {
                     power_notes.push(format!(
-                        "{name}: power margin {a} sized for the off-bottom rotating torque, {b} for the hoisting torque"
+                        "{name}: power margin {a} against the off-bottom rotating torque, {b} against the hoisting torque"
                     ));
                 }
             }
