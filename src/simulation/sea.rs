@@ -291,7 +291,7 @@ mod tests {
             seed: 7,
             components: 200,
         };
-        let heave = Heave::new(&Sea::Jonswap(sea), &[]);
+        let heave = Heave::new(&Sea::Jonswap(sea), &crate::metocean::rao::Rao::unity());
         let scale: f64 = match &heave {
             Heave::Irregular { harmonics, .. } => harmonics.iter().map(|h| h.amplitude).sum(),
             Heave::Regular(_) => unreachable!(),
