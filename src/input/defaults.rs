@@ -150,7 +150,7 @@ pub const DEFAULTS: &[FieldDefault] = &[
     v("scoring.seed", "1", "reproducible draws"),
     rule("scoring.spread", "none: weights drawn uniformly on the simplex", "0.2", "Lahdelma & Salminen (2001)"),
     // simulation
-    v("simulation.element_length", "\"10 m\"", SIMULATOR),
+    v("simulation.element_length", "\"50 m\"", "the simulator's convergence study against a 5 m reference"),
     rule("simulation.static_friction", "the study's `friction`", "0.25", "thesis Table 1"),
     rule("simulation.kinetic_friction", "the static friction factor (the thesis's Coulomb model)", "0.2", "thesis section 2.6.1"),
     v("simulation.stribeck_velocity", "\"0.05 m/s\"", "Armstrong-Hélouvry et al. (1994)"),
