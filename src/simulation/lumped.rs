@@ -322,6 +322,7 @@ impl LumpedString {
 /// let section = |name: &str, top: f64, bottom: f64| Section {
 ///     name: name.into(), length: bottom - top, od: 0.127, id: 0.108,
 ///     weight_per_length: 30.0, contact_od: 0.168, top_md: top, bottom_md: bottom,
+///     make_up_torque: None,
 /// };
 /// // DP 0–1000 m, a 10 m jar, collars 1010–1100 m, from the bit upward as a study lists them
 /// let sections = [section("DC", 1010.0, 1100.0), section("jar", 1000.0, 1010.0), section("DP", 0.0, 1000.0)];
