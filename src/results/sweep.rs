@@ -132,6 +132,8 @@ pub fn rpm_sweep(
             duration,
             rotation: super::hydraulics::simulator_rotation(pattern, rpm),
             sea: Sea::Regular(study.heave),
+            drive_md: None,
+            trapped_torque: Default::default(),
         };
         let r = simulation::run_model(&model, &settings, &spec, dt, &study.name)
             .map_err(|e| e.to_string())?;

@@ -21,6 +21,8 @@ mod report;
 mod scoring;
 mod sensitivity;
 mod simulation;
+mod simulator_contract;
+mod simulator_drive;
 mod soft_string;
 mod surge;
 mod survey;
