@@ -65,13 +65,13 @@ fn one_coarse_connection(bencher: divan::Bencher) {
     let (study, _, _) = base(&[]);
     let depth =
         stickslip::results::operating_envelope::depth_model(&study, study.total_depth).unwrap();
-    let spec = stickslip::simulation::RunSpec {
-        duration: 120.0,
-        rotation: stickslip::simulation::Rotation::Constant {
+    let spec = stickslip::simulation::RunSpec::new(
+        120.0,
+        stickslip::simulation::Rotation::Constant {
             speed: 100.0 * stickslip::units::RAD_PER_S_PER_RPM,
         },
-        sea: stickslip::simulation::Sea::Regular(study.heave),
-    };
+        stickslip::simulation::Sea::Regular(study.heave),
+    );
     bencher.bench(|| {
         stickslip::simulation::run_model(
             &depth.model,

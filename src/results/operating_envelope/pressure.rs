@@ -140,11 +140,11 @@ fn transient_extremes(
     wave: Wave,
     duration: f64,
 ) -> Result<Option<(f64, f64)>, String> {
-    let spec = RunSpec {
-        duration: duration + 3.0 * (d.settings.output_interval + d.dt),
-        rotation: simulator_rotation(pattern, rpm * crate::units::RAD_PER_S_PER_RPM),
-        sea: Sea::Regular(wave),
-    };
+    let spec = RunSpec::new(
+        duration + 3.0 * (d.settings.output_interval + d.dt),
+        simulator_rotation(pattern, rpm * crate::units::RAD_PER_S_PER_RPM),
+        Sea::Regular(wave),
+    );
     let options = simulation::RunOptions {
         node_velocities: true,
     };

@@ -155,11 +155,7 @@ impl<'a> Runner<'a> {
             return Ok(o);
         }
         let d = &self.depths[depth];
-        let spec = RunSpec {
-            duration: self.duration,
-            rotation,
-            sea: Sea::Regular(wave),
-        };
+        let spec = RunSpec::new(self.duration, rotation, Sea::Regular(wave));
         let outcome = match simulation::run_model(&d.model, &d.settings, &spec, d.dt, &d.cut.name) {
             Ok(r) => Outcome {
                 slips: counted_slips(&r, &d.settings),
