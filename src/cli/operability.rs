@@ -1,6 +1,7 @@
 //! `stickslip operability`: the share of the year each concept can make connections without
 //! axial stick-slip at the study's site, with its vessel, and the waiting on weather it saves.
 
+use crate::present::text::MONTHS;
 use std::fmt::Write as _;
 use std::io::{IsTerminal as _, Write as _};
 use std::path::{Path, PathBuf};
@@ -283,11 +284,6 @@ pub fn run_operability(a: &OperabilityArgs, units: UnitSystem) -> Result<(), Cli
     }
     emit(&render(&loaded, &r, units))
 }
-
-/// Month names for the table.
-const MONTHS: [&str; 12] = [
-    "Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec",
-];
 
 /// The monthly shares as a table, a row per month the site has, a column for no rotation
 /// and one per concept; `None` for a site without months.

@@ -1568,3 +1568,8 @@ pub fn sensitivity_value(
         _ => amount(v, sensitivity_input(i).1, units),
     }
 }
+
+/// Month names for the monthly tables (the command line's and the report's), January first.
+pub const MONTHS: [&str; 12] = [
+    "Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec",
+];

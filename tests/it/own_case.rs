@@ -209,6 +209,18 @@ fn the_report_takes_the_catalogue_flags_and_a_weights_file() {
         detail(&r["concepts"], "pdm_tool")["sizing"]["pump"].as_str(),
         Some("Shetland 7500")
     );
+    // the inputs chapter names the catalogue used, and the embedded ones where none is given
+    let page = std::fs::read_to_string(d.join("r/report.html")).unwrap();
+    let rig = page
+        .split("PDM motors:")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no rig's files paragraph"));
+    let rig = rig.split("</p>").next().unwrap_or_default();
+    assert!(
+        rig.contains("Mud pumps:") && rig.contains("pumps.ron (the study"),
+        "{rig}"
+    );
+    assert!(rig.contains("the embedded Navi-Drill catalogue"), "{rig}");
     // the weighted scores are the score command's with the same file
     let page: Vec<f64> = r["scoring"]["scores"]
         .as_array()
@@ -743,4 +755,64 @@ fn a_longer_string_has_less_torque_margin_on_the_same_tool() {
         "{high} against {capacity} / {torque} − 1"
     );
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn the_report_shows_a_hindcast_s_months_as_a_table() {
+    // January calm (Hs 0.4 m, Tp 6 s: a rig heave of centimetres, far below x_crit), February
+    // rough (Hs 9 m, Tp 13 s: metres of heave, far above it): without rotation January is
+    // operable throughout and February never
+    let d = scratch("report-months");
+    let mut h = String::from("time,hs_m,tp_s\n");
+    for (month, hs, tp) in [(1, 0.4, 6.0), (2, 9.0, 13.0)] {
+        for hour in 0..48 {
+            h.push_str(&format!(
+                "2001-{month:02}-{:02}T{:02}:00Z,{hs},{tp}\n",
+                1 + hour / 24,
+                hour % 24
+            ));
+        }
+    }
+    std::fs::write(d.join("h.csv"), h).unwrap();
+    std::fs::write(
+        d.join("s.ron"),
+        study_with("operability: (hindcast: \"h.csv\", spot_check_connections: 0),"),
+    )
+    .unwrap();
+    let (code, _, err) = stickslip_in(
+        &[
+            "report", "s.ron", "--format", "html", "--out", "r", "--quiet",
+        ],
+        &d,
+    );
+    assert_eq!(code, 0, "{err}");
+    let page = std::fs::read_to_string(d.join("r/report.html")).unwrap();
+    let start = page
+        .find("id=\"operability-monthly\"")
+        .unwrap_or_else(|| panic!("no monthly table in the report"));
+    let end = start + page[start..].find("</table>").unwrap();
+    // the table's cells as text, in order
+    let mut cells = Vec::new();
+    for part in page[start..end].split("<td").skip(1) {
+        let text = part.split_once('>').map_or("", |x| x.1);
+        let text = text.split("</td>").next().unwrap_or_default();
+        cells.push(text.trim().to_string());
+    }
+    let row = |month: &str| {
+        let i = cells
+            .iter()
+            .position(|c| c == month)
+            .unwrap_or_else(|| panic!("no row {month} in {cells:?}"));
+        cells[i + 1].clone()
+    };
+    assert_eq!(row("Jan"), "100", "{cells:?}");
+    assert_eq!(row("Feb"), "0", "{cells:?}");
+    // a site without months (the default scatter diagram) has no such table
+    let (code, _, err) = stickslip_in(
+        &["report", "--format", "html", "--out", "r0", "--quiet"],
+        &d,
+    );
+    assert_eq!(code, 0, "{err}");
+    let page = std::fs::read_to_string(d.join("r0/report.html")).unwrap();
+    assert!(!page.contains("operability-monthly"));
 }

@@ -97,10 +97,7 @@ fn concepts_table(env: &OperatingEnvelope, cx: &Context) -> Table {
         text_col("Meets the requirement"),
         num_col("Bit stuck [%]"),
         num_col("Peak bit [rpm]"),
-        num_col(format!(
-            "Peak torque / make-up [{}]",
-            cx.symbol(Q::Torque)
-        )),
+        num_col(format!("Peak torque / make-up [{}]", cx.symbol(Q::Torque))),
         num_col(format!("Heave limit [{}]", cx.symbol(Q::Displacement))),
         text_col("Limited by"),
         num_col("Operable [%]"),

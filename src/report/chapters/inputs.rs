@@ -172,5 +172,25 @@ fn build(cx: &Context) -> Result<Content, String> {
         })),
     );
     content.table(assumptions(cx));
-    Ok(content.with_values(context! {}))
+    // the rig's own files, as the study names them (paths relative to it), else the
+    // embedded ones the defaults table names
+    let file = &cx.result.inputs.file;
+    let pdm = file.concepts.as_ref().map(|c| &c.pdm_tool);
+    let named = |path: Option<&String>, embedded: &str| {
+        path.map_or_else(|| embedded.to_string(), |p| format!("{p} (the study's)"))
+    };
+    Ok(content.with_values(context! {
+        motor_catalog => named(
+            pdm.and_then(|p| p.motor_catalog.as_ref()),
+            "the embedded Navi-Drill catalogue (thesis appendix E)",
+        ),
+        pump_catalog => named(
+            pdm.and_then(|p| p.pump_catalog.as_ref()),
+            "the embedded NOV 12-P-160 (thesis appendix E)",
+        ),
+        criteria_file => named(
+            file.scoring.as_ref().and_then(|s| s.criteria.as_ref()),
+            "the embedded thesis criteria (Tables 10–11)",
+        ),
+    }))
 }

@@ -71,6 +71,38 @@ fn table(o: &OperabilityResult) -> Table {
     tb
 }
 
+/// The monthly shares: a row per month the site has, a column for no rotation and one per
+/// concept; `None` for a site without months (a scatter diagram of the whole year).
+fn monthly(o: &OperabilityResult) -> Option<Table> {
+    if o.no_rotation_monthly.is_empty() {
+        return None;
+    }
+    let mut columns = vec![text_col("Month"), num_col("No rotation [%]")];
+    columns.extend(
+        o.concepts
+            .iter()
+            .map(|k| num_col(format!("{} [%]", k.name))),
+    );
+    let mut tb = Table::new("operability-monthly", Vec::new(), columns);
+    let share = |list: &[crate::metocean::operability::MonthlyOperability], m: u8| {
+        list.iter()
+            .find(|x| x.month == m)
+            .map_or_else(|| "–".into(), |x| units::sig3(x.operability * 100.0))
+    };
+    for row in &o.no_rotation_monthly {
+        let mut cells = vec![
+            c(text::MONTHS
+                .get(usize::from(row.month).saturating_sub(1))
+                .copied()
+                .unwrap_or("?")),
+            c(units::sig3(row.operability * 100.0)),
+        ];
+        cells.extend(o.concepts.iter().map(|k| c(share(&k.monthly, row.month))));
+        tb.push(cells);
+    }
+    Some(tb)
+}
+
 /// The share of the year against the speed delivered, each concept's speed a dashed line
 /// named in the legend (labels on the lines would overlap where two concepts deliver nearly
 /// the same speed).
@@ -114,6 +146,10 @@ fn build(cx: &Context) -> Result<Content, String> {
     let o = &cx.result.operability;
     let mut content = Content::new();
     content.table(table(o));
+    match monthly(o) {
+        Some(tb) => content.table(tb),
+        None => content.absent("operability-monthly"),
+    }
     content.chart("operability-rpm", chart(o))?;
     Ok(content.with_values(context! {
         setting => text::operability_setting(o, cx.units),
