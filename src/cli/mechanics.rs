@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
 
-use super::output::{cells, opt, write_atomic, Table};
+use super::output::{cells, opt, write_atomic, write_new_files, Table};
 use super::{emit, emitln, to_json, CliError, StudyArgs, UnitSystem};
 use crate::domain::{Study, WindowMethod};
 use crate::input::Loaded;
@@ -441,13 +441,6 @@ pub fn run_profile(a: &ProfileArgs, units: UnitSystem) -> Result<(), CliError> {
 }
 
 pub fn run_init(a: &InitArgs) -> Result<(), CliError> {
-    let err = |p: &std::path::Path, m: String| CliError::Write {
-        path: p.display().to_string(),
-        message: m,
-    };
-    if a.dir.exists() && !a.dir.is_dir() {
-        return Err(err(&a.dir, "exists and is not a directory".into()));
-    }
     let full = a.full.then(crate::input::defaults::full_study);
     let mut targets: Vec<(PathBuf, &str)> = crate::input::EMBEDDED_FILES
         .iter()
@@ -456,23 +449,7 @@ pub fn run_init(a: &InitArgs) -> Result<(), CliError> {
     if let Some(text) = &full {
         targets.insert(0, (a.dir.join("study.ron"), text.as_str()));
     }
-    if !a.force {
-        let existing: Vec<String> = targets
-            .iter()
-            .filter(|(p, _)| p.exists())
-            .map(|(p, _)| p.display().to_string())
-            .collect();
-        if !existing.is_empty() {
-            return Err(CliError::Write {
-                path: existing.join(", "),
-                message: "already exists; use --force to overwrite".into(),
-            });
-        }
-    }
-    for (p, text) in &targets {
-        write_atomic(p, text.as_bytes())?;
-        emitln(&format!("wrote {}", p.display()))?;
-    }
+    write_new_files(&a.dir, &targets, a.force)?;
     let main = a.dir.join(if a.full {
         "study.ron"
     } else {

@@ -16,6 +16,7 @@ pub mod envelope;
 pub mod friendly;
 pub mod hydraulics;
 pub mod operability;
+pub mod operating_envelope;
 pub mod schema;
 pub mod scoring;
 pub mod sensitivity;

@@ -11,8 +11,8 @@ use std::path::Path;
 
 use crate::util::{scratch, stickslip_in};
 
+use crate::util::THESIS_BASE as DEFAULT_STUDY;
 use stickslip::input::site::{parse_hindcast, parse_rao, parse_scatter};
-use stickslip::input::DEFAULT_STUDY;
 
 /// What kind of mistake.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -691,6 +691,240 @@ const CASES: &[Case] = &[
         "study-file",
         Cli(none, &["mechanics", "absent.ron"]),
         &["absent.ron"],
+    ),
+    // ------------------------------------------------------------------ the envelope section
+    case(
+        I::Study,
+        Malformed,
+        "trapped-torque",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", trapped_torque: sideways,",
+        ),
+        &["s.ron:40:", "sideways", "released"],
+    ),
+    case(
+        I::Study,
+        Malformed,
+        "connections-not-a-count",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", drilling_connections: 12.5,",
+        ),
+        &["s.ron:40:", "drilling_connections"],
+    ),
+    case(
+        I::Study,
+        UnknownField,
+        "envelope-field",
+        Study("    sweeps: (", "    envelope: (stepp: \"500 m\"),\n    sweeps: ("),
+        &["stepp", "rpm_resolution"],
+    ),
+    case(
+        I::Study,
+        WrongUnit,
+        "envelope-step-unit",
+        Study("    sweeps: (", "    envelope: (step: \"500 kg\"),\n    sweeps: ("),
+        &["envelope.step", "\"500 kg\"", "mass", "length"],
+    ),
+    case(
+        I::Study,
+        WrongUnit,
+        "envelope-rpm-unit",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_resolution: \"5 m\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_resolution", "\"5 m\"", "length"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-zero-step",
+        Study("    sweeps: (", "    envelope: (step: \"0 m\"),\n    sweeps: ("),
+        &["envelope.step", "\"0 m\"", "greater than zero"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-zero-resolution",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_resolution: \"0 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_resolution", "\"0 rpm\"", "(0, 100]"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-negative-heave-resolution",
+        Study(
+            "    sweeps: (",
+            "    envelope: (heave_resolution: \"-0.1 m\"),\n    sweeps: (",
+        ),
+        &["envelope.heave_resolution", "\"-0.1 m\"", "(0, 10]"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-zero-excitations",
+        Study(
+            "    sweeps: (",
+            "    envelope: (excitations_per_rotation: 0.0),\n    sweeps: (",
+        ),
+        &["envelope.excitations_per_rotation", "(0, 100]"],
+    ),
+    case(
+        I::Study,
+        ZeroOrNegative,
+        "envelope-negative-scan",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_scan_step: \"-20 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_scan_step", "\"-20 rpm\"", "(0, 500]"],
+    ),
+    case(
+        I::Study,
+        NotFinite,
+        "envelope-nan-rpm-max",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_max: \"NaN rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_max", "NaN", "not finite"],
+    ),
+    case(
+        I::Study,
+        NotFinite,
+        "envelope-nan-stuck-share",
+        Study(
+            "    sweeps: (",
+            "    envelope: (max_bit_stuck_share: NaN),\n    sweeps: (",
+        ),
+        &["envelope.max_bit_stuck_share", "NaN"],
+    ),
+    case(
+        I::Study,
+        HardRange,
+        "envelope-rpm-max",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_max: \"2000 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_max", "\"2000 rpm\"", "(0, 1000]"],
+    ),
+    case(
+        I::Study,
+        HardRange,
+        "envelope-stuck-share",
+        Study(
+            "    sweeps: (",
+            "    envelope: (max_bit_stuck_share: 1.5),\n    sweeps: (",
+        ),
+        &["envelope.max_bit_stuck_share", "1.5", "[0, 1]"],
+    ),
+    case(
+        I::Study,
+        HardRange,
+        "trip-connections",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", trip_connections: 20000000,",
+        ),
+        &["concepts.connection.trip_connections", "20000000", "[0, 10000000]"],
+    ),
+    case(
+        I::Study,
+        Plausible,
+        "envelope-step-plausible",
+        Study("    sweeps: (", "    envelope: (step: \"20 m\"),\n    sweeps: ("),
+        &["warning", "envelope.step", "\"20 m\"", "50 to 2000 m"],
+    ),
+    case(
+        I::Study,
+        Plausible,
+        "drilling-connections-plausible",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", drilling_connections: 5000,",
+        ),
+        &["warning", "concepts.connection.drilling_connections", "5000"],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "envelope-scan-finer-than-resolution",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_scan_step: \"2 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_scan_step", "\"2 rpm\"", "rpm_resolution"],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "envelope-scan-beyond-max",
+        Study(
+            "    sweeps: (",
+            "    envelope: (rpm_max: \"100 rpm\", rpm_scan_step: \"150 rpm\"),\n    sweeps: (",
+        ),
+        &["envelope.rpm_scan_step", "\"150 rpm\"", "rpm_max"],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "envelope-too-many-depths",
+        Study("    sweeps: (", "    envelope: (step: \"2 m\"),\n    sweeps: ("),
+        &["envelope.step", "\"2 m\"", "more than 1,000 bit depths"],
+    ),
+    case(
+        I::Study,
+        UnknownField,
+        "trip-concept",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", trip_concepts: [\"Rotating IRM\"],",
+        ),
+        &[
+            "concepts.connection.trip_concepts.0",
+            "\"Rotating IRM\"",
+            "\"Rotating IRN\"",
+        ],
+    ),
+    case(
+        I::Study,
+        Impossible,
+        "drilling-concept-twice",
+        Study(
+            "irn_make_up: \"10 s\",",
+            "irn_make_up: \"10 s\", drilling_concepts: [\"PDM tool\", \"pdm tool\"],",
+        ),
+        &["concepts.connection.drilling_concepts.1", "listed twice"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "set-envelope-rpm-max",
+        Cli(none, &["envelope", "--set", "envelope.rpm_max=0 rpm"]),
+        &["--set envelope.rpm_max=0 rpm", "(0, 1000]"],
+    ),
+    case(
+        I::Set,
+        UnknownField,
+        "set-envelope-field",
+        Cli(none, &["envelope", "--set", "envelope.rpm=200"]),
+        &["`rpm`", "rpm_resolution"],
+    ),
+    case(
+        I::Flag,
+        Impossible,
+        "envelope-svg-folder",
+        Cli(
+            || vec![("adir/keep", String::new())],
+            &["envelope", "--svg", "adir"],
+        ),
+        &["adir", "directory"],
     ),
     // ------------------------------------------------------------------ --set
     case(
@@ -1507,6 +1741,112 @@ const CASES: &[Case] = &[
         Cli(|| site_study("rao", "").into_iter().take(1).collect(), &["operability", "s.ron"]),
         &["`operability.rao` = \"f.csv\"", "cannot read f.csv"],
     ),
+    // the same readers behind `operability`'s flags, and its settings
+    case(
+        I::Scatter,
+        ZeroOrNegative,
+        "flag-scatter-negative-hs",
+        Cli(
+            || vec![("s.csv", "hs_m,tp_s,probability\n1.25,8.5,0.5\n-1,9.5,0.5\n".into())],
+            &["operability", "--scatter", "s.csv"],
+        ),
+        &["--scatter s.csv: s.csv:3: column 1 (`hs_m`) = \"-1\"", "greater than 0"],
+    ),
+    case(
+        I::Scatter,
+        Malformed,
+        "flag-scatter-probability-word",
+        Cli(
+            || vec![("s.csv", "hs_m,tp_s,probability\n1.25,8.5,abc\n".into())],
+            &["operability", "--scatter", "s.csv"],
+        ),
+        &["s.csv:2: column 3 (`probability`) = \"abc\""],
+    ),
+    case(
+        I::Scatter,
+        Malformed,
+        "flag-scatter-missing-column",
+        Cli(
+            || vec![("s.csv", "hs_m,probability\n1.25,0.5\n".into())],
+            &["operability", "--scatter", "s.csv"],
+        ),
+        &["s.csv:1: no `tp_s` column"],
+    ),
+    case(
+        I::Scatter,
+        Unreadable,
+        "flag-scatter-missing-file",
+        Cli(none, &["operability", "--scatter", "nowhere.csv"]),
+        &["--scatter nowhere.csv", "cannot read nowhere.csv", "operability.scatter"],
+    ),
+    case(
+        I::Rao,
+        Impossible,
+        "flag-rao-order",
+        Cli(
+            || vec![("r.csv", "period_s,heave_rao\n10,0.5\n8,0.4\n".into())],
+            &["operability", "--rao", "r.csv"],
+        ),
+        &["--rao r.csv: r.csv:3: column 1 (`period_s`) = \"8\"", "increase strictly"],
+    ),
+    case(
+        I::Hindcast,
+        Impossible,
+        "flag-hindcast-backwards",
+        Cli(
+            || vec![("h.csv", "time,hs_m,tp_s\n2001-01-01T01:00:00Z,1,8\n2001-01-01T00:00:00Z,1,8\n".into())],
+            &["operability", "--hindcast", "h.csv"],
+        ),
+        &["--hindcast h.csv: h.csv:3: column 1 (`time`)", "times must increase"],
+    ),
+    case(
+        I::Hindcast,
+        Impossible,
+        "flag-hindcast-repeat",
+        Cli(
+            || vec![("h.csv", "time,hs_m,tp_s\n2001-01-01T00:00:00Z,1,8\n2001-01-01T00:00:00Z,1,8\n".into())],
+            &["operability", "--hindcast", "h.csv"],
+        ),
+        &["--hindcast h.csv: h.csv:3: column 1 (`time`)", "without repeats"],
+    ),
+    case(
+        I::Flag,
+        Impossible,
+        "operability-both-sites",
+        Cli(
+            || vec![("s.csv", "hs_m,tp_s,probability\n1,8,1\n".into())],
+            &["operability", "--scatter", "s.csv", "--hindcast", "s.csv"],
+        ),
+        &["--scatter or --hindcast, not both"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "operability-zero-time-in-slips",
+        Cli(none, &["operability", "--set", "operability.time_in_slips=\"0 s\""]),
+        &["--set operability.time_in_slips", "\"0 s\"", "greater than zero"],
+    ),
+    case(
+        I::Set,
+        WrongUnit,
+        "operability-window-unit",
+        Cli(none, &["operability", "--set", "operability.window=\"6 kg\""]),
+        &["operability.window", "6 kg"],
+    ),
+    case(
+        I::Set,
+        ZeroOrNegative,
+        "operability-negative-damping",
+        Cli(none, &["operability", "--set", "operability.damping_ratio=-0.1"]),
+        &["operability.damping_ratio", "-0.1"],
+    ),
+    case(
+        I::Set,
+        UnknownField,
+        "operability-unknown-field",
+        Cli(none, &["operability", "--set", "operability.bogus=1"]),
+        &["bogus"],
+    ),
     // ------------------------------------------------------------------ WITSML trajectories
     case(
         I::Witsml,
@@ -2035,7 +2375,6 @@ fn check_cli(c: &Case, files: Vec<(&'static str, String)>, args: &[&str]) {
     for n in c.needles {
         assert!(err.contains(n), "{what}: `{n}` not in:\n{err}");
     }
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 fn check_study(c: &Case, from: &str, to: &str) {
@@ -2064,7 +2403,6 @@ fn check_study(c: &Case, from: &str, to: &str) {
         "{}: one {kind}, got: {err}",
         c.name
     );
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 fn check_site(c: &Case, reader: Reader, text: &str, at: (usize, usize, &str, &str)) {
@@ -2273,7 +2611,6 @@ fn three_mistakes_are_three_messages_each_with_its_line_and_caret() {
         );
     }
     assert!(!d.join("p.csv").exists());
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -2306,7 +2643,6 @@ fn the_concepts_json_counts_the_trip_and_the_tool_apart() {
         }
     }
     assert_eq!(found, 3, "one connection block per concept: {out}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -2328,7 +2664,6 @@ fn a_criteria_file_error_names_the_flag_the_user_gave() {
         "the user wrote --criteria, not --set: {err}"
     );
     assert!(!err.contains(", got "), "{err}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -2337,7 +2672,6 @@ fn a_mode_shape_beyond_the_envelope_is_an_error() {
     let (code, _, err) = stickslip_in(&["vibration", "--shape", "1e9"], &d);
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("--shape"), "{err}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -2374,7 +2708,6 @@ fn plausible_range_warnings_outside_the_study_file() {
             err.contains("warning") && err.contains(field),
             "{args:?}: no warning: {err}"
         );
-        std::fs::remove_dir_all(&d).unwrap();
     }
 }
 
@@ -2394,5 +2727,4 @@ fn nothing_is_written_when_the_study_is_bad() {
     let (code, _, _) = stickslip_in(&["profile", "s.ron", "--csv", "keep.csv"], &d);
     assert_eq!(code, 1);
     assert_eq!(std::fs::read(d.join("keep.csv")).unwrap(), b"previous");
-    std::fs::remove_dir_all(&d).unwrap();
 }

@@ -3,7 +3,7 @@
 //! three concepts) in `concepts`, `score`, `operability`, `surge` and `report`, with its
 //! numbers worked out by hand from the entry.
 
-use crate::util::{scratch, stickslip_in};
+use crate::util::{num, scratch, stickslip_in};
 
 /// The example's path.
 fn example() -> String {
@@ -16,12 +16,9 @@ const RPM: f64 = std::f64::consts::PI / 30.0;
 /// W per mechanical horsepower (550 ft·lbf/s)
 const W_PER_HP: f64 = 550.0 * 0.3048 * 4.448_221_615_260_5;
 
+/// `stickslip ARGS --json` in a scratch directory of its own.
 fn json(args: &[&str]) -> serde_json::Value {
-    let d = scratch("custom-json");
-    let (code, out, err) = stickslip_in(args, &d);
-    assert_eq!(code, 0, "{}: {err}", args.join(" "));
-    std::fs::remove_dir_all(&d).unwrap();
-    serde_json::from_str(&out).unwrap()
+    crate::util::json(args, &scratch("custom-json"))
 }
 
 fn by_name<'a>(list: &'a serde_json::Value, key: &str) -> &'a serde_json::Value {
@@ -32,14 +29,10 @@ fn by_name<'a>(list: &'a serde_json::Value, key: &str) -> &'a serde_json::Value 
         .unwrap_or_else(|| panic!("{NAME} not in {list}"))
 }
 
-fn num(v: &serde_json::Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
-}
-
 #[test]
 fn the_example_concept_runs_through_concepts_with_its_numbers_by_hand() {
     let path = example();
-    let v = json(&["concepts", &path, "--json"]);
+    let v = json(&["concepts", &path]);
     let names: Vec<&str> = v["concepts"]
         .as_array()
         .unwrap()
@@ -95,14 +88,13 @@ fn the_example_concept_runs_through_concepts_with_its_numbers_by_hand() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("Rotating slips — works"), "{out}");
     assert!(out.contains("limited by its power"), "{out}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn the_example_concept_is_scored_and_judged_at_the_site() {
     let path = example();
     // scoring: its own scores from its entry, equal weights: the mean of its 14 scores
-    let s = json(&["score", &path, "--json", "--samples", "0"]);
+    let s = json(&["score", &path, "--samples", "0"]);
     let k = s["concepts"]
         .as_array()
         .unwrap()
@@ -119,9 +111,9 @@ fn the_example_concept_is_scored_and_judged_at_the_site() {
     );
 
     // operability: judged with its deliverable speed
-    let op = json(&["operability", &path, "--json"]);
+    let op = json(&["operability", &path]);
     let site = by_name(&op["concepts"], "name");
-    let concepts = json(&["concepts", &path, "--json"]);
+    let concepts = json(&["concepts", &path]);
     let c = by_name(&concepts["concepts"], "name");
     assert!((num(&site["rpm_capacity"]) - num(&c["deliverable"]["rpm"])).abs() < 1e-9);
     // its share of the year lies between no rotation and the whole year; the rotating IRN,
@@ -138,7 +130,7 @@ fn the_example_concept_is_scored_and_judged_at_the_site() {
     assert_eq!(num(&irn["operability"]), none);
 
     // surge: it turns the string continuously, with the PDM tool and the rotating IRN
-    let h = json(&["surge", &path, "--json"]);
+    let h = json(&["surge", &path]);
     let continuous = h["patterns"]
         .as_array()
         .unwrap()
@@ -172,7 +164,7 @@ fn the_example_concept_is_in_the_report_and_its_assessment() {
     assert_eq!(code, 0, "{err}");
     let html = std::fs::read_to_string(d.join("r/report.html")).unwrap();
     assert!(
-        html.contains("id=\"concept-rotating_slips\""),
+        html.contains("id=\"concept-rotating-slips\""),
         "its section"
     );
     assert!(html.contains("Rotating slips"));
@@ -185,14 +177,18 @@ fn the_example_concept_is_in_the_report_and_its_assessment() {
         .iter()
         .any(|c| c == NAME));
     let cb = by_name(&v["assessment"]["cost_benefit"], "name");
+    // the example's capex_usd 1,500,000 and development_usd 2,000,000
     let capex = num(&cb["capex_usd"]);
     assert_eq!(capex, 1.5e6);
+    let development = num(&cb["development_usd"]);
+    assert_eq!(development, 2.0e6);
     // no lost time per event in the study: no net, the break-even instead — its cost per
-    // well (capital over the default 10 wells) over the events it avoids at the rig rate
+    // well (capital, bought and developed, over the default 10 wells: 3.5e6 / 10 = 350,000
+    // USD) over the events it avoids at the rig rate
     assert!(cb["net_usd_per_well"].is_null());
     assert!(cb["payback_wells"].is_null());
     let per_well = num(&cb["cost_usd_per_well"]);
-    assert!((num(&cb["capital_usd_per_well"]) - capex / 10.0).abs() < 1e-6);
+    assert!((num(&cb["capital_usd_per_well"]) - 350_000.0).abs() < 1e-6);
     let events = num(&cb["events_avoided_per_well"]);
     if events > 0.0 {
         let even = num(&cb["break_even_lost_time_h"]);
@@ -211,7 +207,6 @@ fn the_example_concept_is_in_the_report_and_its_assessment() {
         .unwrap()
         .iter()
         .any(|c| c["name"] == NAME));
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 /// The example with its pattern replaced by `pattern` (RON).

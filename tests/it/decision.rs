@@ -487,11 +487,7 @@ fn rotation_frees_the_bha_to_follow_the_heave() {
         simulation::simulate(
             study,
             &study.simulation,
-            &RunSpec {
-                duration: 60.0,
-                rotation,
-                sea: Sea::Regular(study.heave),
-            },
+            &RunSpec::new(60.0, rotation, Sea::Regular(study.heave)),
         )
         .unwrap()
     };
