@@ -220,6 +220,34 @@ pub fn answer(env: &OperatingEnvelope, units: UnitSystem) -> Vec<String> {
     out
 }
 
+/// [`answer`] for a reader without the thesis at hand (the executive summary): eq. 5.30 is
+/// named as what it is, the thesis's rule of thumb, instead of by its number.
+pub fn answer_plain(env: &OperatingEnvelope, units: UnitSystem) -> Vec<String> {
+    answer(env, units)
+        .into_iter()
+        .map(|line| {
+            // the requirement's line already quotes the rule's range
+            cut_between(&line, " (eq. 5.30 at TD, the thesis's criterion:", ")")
+                .replace(
+                    "eq. 5.30 (the thesis's criterion)",
+                    "the thesis's rule of thumb",
+                )
+                .replace("(eq. 5.30: ", "(by the thesis's rule of thumb: ")
+        })
+        .collect()
+}
+
+/// `line` without the first piece that starts with `from` and runs to the next `to`.
+fn cut_between(line: &str, from: &str, to: &str) -> String {
+    match line.find(from) {
+        Some(a) => match line[a + from.len()..].find(to) {
+            Some(b) => format!("{}{}", &line[..a], &line[a + from.len() + b + to.len()..]),
+            None => line.to_string(),
+        },
+        None => line.to_string(),
+    }
+}
+
 fn dedup<'a>(v: &[&'a str]) -> Vec<&'a str> {
     let mut out: Vec<&str> = Vec::new();
     for s in v {

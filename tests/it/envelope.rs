@@ -49,13 +49,16 @@ fn base_coarse() -> &'static OperatingEnvelope {
     E.get_or_init(|| envelope_of(COARSE))
 }
 
-/// `stickslip simulate --json` with the study's own (10 m) elements at bit depth `md_m`,
+/// `stickslip simulate --json` with 10 m elements (five times finer than the simulator's
+/// default, fifty times finer than the envelope's search) at bit depth `md_m`,
 /// rotation `rotation` at `rpm`, over the envelope's connection (120 s): the axial slips.
 fn plain_simulate_slips(md_m: f64, rotation: &str, rpm: f64) -> u64 {
     let (code, out, err) = stickslip(&[
         "simulate",
         "--set",
         &format!("well.total_depth=\"{md_m} m\""),
+        "--set",
+        "simulation.element_length=\"10 m\"",
         "--rpm",
         &format!("{rpm}"),
         "--rotation",
@@ -76,7 +79,7 @@ fn plain_simulate_slips(md_m: f64, rotation: &str, rpm: f64) -> u64 {
 #[test]
 fn the_simulated_requirement_holds_in_plain_simulate_runs_at_two_depths() {
     // the envelope searches on the RPM sweep's coarse elements (100 m, the collars as one);
-    // plain `simulate` runs with the study's 10 m elements must agree at the answer: no slip
+    // plain `simulate` runs with 10 m elements must agree at the answer: no slip
     // at min_rpm and one resolution above it, a slip just below it
     let e = base_coarse();
     let res = e.rpm_resolution;

@@ -78,6 +78,8 @@ const CHARTS: &[&str] = &[
     "table9",
     "operability-rpm",
     "surge-bhp",
+    "envelope-speed",
+    "envelope-heave",
     "speed-band",
     "sensitivity-tornado",
     "validation-xcrit",
@@ -1113,13 +1115,22 @@ fn the_pdf_is_a4_with_numbered_pages_contents_equations_and_embedded_fonts() {
             i + 1
         );
     }
-    // page 1: the title and the one-page executive summary, the question and the answer;
-    // the contents start on page 2
+    // page 1: the title and the executive summary, the question and the answer; the
+    // contents follow the summary (on the page after it ends)
     let first = squeezed(&pages[0]);
     assert!(first.contains("Executivesummary"), "{first}");
     assert!(first.contains(&squeezed(text::QUESTION)), "{first}");
     assert!(first.contains("isworthapilot"), "{first}");
     assert!(!first.contains("Contents"), "{first}");
+    let contents_page = pages
+        .iter()
+        .position(|p| squeezed(p).contains("Contents"))
+        .unwrap_or_else(|| panic!("no contents page"));
+    assert!(
+        contents_page <= 2,
+        "the contents on page {}",
+        contents_page + 1
+    );
     let all = pages.join("\n");
     let flat = squeezed(&all);
     // Table 2's surface row as the page's table shows it (oilfield first, SI beside)
@@ -1134,21 +1145,22 @@ fn the_pdf_is_a4_with_numbered_pages_contents_equations_and_embedded_fonts() {
     assert!(flat.contains(&row), "Table 2's surface row {row}");
     // the contents (page 2) list the sections with the page each starts on: the entries'
     // page numbers grow, and each section's heading is on exactly that page
-    let contents = squeezed(&pages[1]);
+    let contents = squeezed(&pages[contents_page]);
     assert!(contents.contains("Contents"), "{contents}");
     let sections = [
-        "1Keyresults",
-        "2Inputs",
-        "3Torque&drag",
-        "4Axialstick-slip",
-        "5Torsionalvibration",
-        "6Concepts",
-        "7Operability",
-        "8Surgeandswab",
-        "9Scoring",
-        "10Whattheanswerdependson",
-        "11Verificationagainstthethesis",
-        "12Whatthethesisgotwrong",
+        "1Theoperatingenvelope",
+        "2Keyresults",
+        "3Inputs",
+        "4Torque&drag",
+        "5Axialstick-slip",
+        "6Torsionalvibration",
+        "7Concepts",
+        "8Operability",
+        "9Surgeandswab",
+        "10Scoring",
+        "11Whattheanswerdependson",
+        "12Verificationagainstthethesis",
+        "13Whatthethesisgotwrong",
         "References",
         "AVerificationrows",
     ];

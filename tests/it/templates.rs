@@ -274,11 +274,14 @@ fn chapters_ron_reorders_drops_and_adds_chapters() {
     assert_eq!(front, ["executive-summary", "disclaimer"]);
     let body: Vec<&str> = doc.body.iter().map(|s| s.id.as_str()).collect();
     assert_eq!(body.first(), Some(&"validation"));
-    assert_eq!(body[1], "summary");
+    // then the registry's order: the operating envelope, the key results
+    assert_eq!(body[1], "envelope");
+    assert_eq!(body[2], "summary");
     assert!(!body.contains(&"thesis-errors"), "{body:?}");
     // the sections are numbered in the new order
     assert_eq!(doc.body[0].number, "1");
-    assert_eq!(doc.label("summary"), "section 2");
+    assert_eq!(doc.label("envelope"), "section 2");
+    assert_eq!(doc.label("summary"), "section 3");
     let name = &default_result().inputs.name;
     assert!(doc.plain_text().contains(&format!(
         "This report on {name} is advice, not an instruction."

@@ -248,7 +248,17 @@ fn build(cx: &Context) -> Result<Content, String> {
         envelope_answer => r
             .envelope
             .as_ref()
-            .map(|e| crate::present::operating_envelope::answer(e, cx.units))
+            .map(|e| {
+                // the requirement and the concept it picks; the chapter has the rest
+                let lines = crate::present::operating_envelope::answer_plain(e, cx.units);
+                let best = lines.iter().position(|l| l.starts_with("By the envelope"));
+                lines
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| *i == 0 || Some(*i) == best)
+                    .map(|(_, l)| l.clone())
+                    .collect::<Vec<_>>()
+            })
             .unwrap_or_default(),
         well_kind => text::well_kind(r.inputs.well_kind),
         pilot => pilot,
