@@ -163,17 +163,7 @@ pub fn render(loaded: &Loaded, env: &OperatingEnvelope, units: UnitSystem) -> St
         show(env.heave_resolution_m, Q::Displacement, units)
     );
 
-    let patterns: Vec<_> = env
-        .depths
-        .first()
-        .map(|d| {
-            d.patterns
-                .iter()
-                .filter(|p| p.pattern.rotates())
-                .map(|p| p.pattern)
-                .collect()
-        })
-        .unwrap_or_default();
+    let patterns = env.rotating_patterns();
     out.push_str("The speed requirement: the lowest surface speed above which the simulator finds no axial slip\n");
     let mut header = vec!["bit depth".to_string(), "eq. 5.30".to_string()];
     header.extend(patterns.iter().map(|p| words::pattern_short(p).to_string()));

@@ -23,17 +23,7 @@ pub const CHAPTER: Chapter = Chapter {
 /// The requirement per bit depth: eq. 5.30, the simulated speed per pattern, the
 /// resonance bands, the heave limits without rotation and of the bottom-hole pressure.
 fn requirement_table(env: &OperatingEnvelope, cx: &Context) -> Table {
-    let patterns: Vec<_> = env
-        .depths
-        .first()
-        .map(|d| {
-            d.patterns
-                .iter()
-                .filter(|p| p.pattern.rotates())
-                .map(|p| p.pattern)
-                .collect()
-        })
-        .unwrap_or_default();
+    let patterns = env.rotating_patterns();
     let mut columns = vec![
         text_col(&format!("Bit depth [{}]", cx.symbol(Q::Length))),
         num_col("Eq. 5.30 (thesis)"),

@@ -135,6 +135,23 @@ pub struct OperatingEnvelope {
     pub summary: summary::EnvelopeSummary,
 }
 
+impl OperatingEnvelope {
+    /// The rotation patterns the envelope simulated (no rotation left out), in the order of
+    /// its depths' entries: the columns of its requirement table.
+    pub fn rotating_patterns(&self) -> Vec<Pattern> {
+        self.depths
+            .first()
+            .map(|d| {
+                d.patterns
+                    .iter()
+                    .filter(|p| p.pattern.rotates())
+                    .map(|p| p.pattern)
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+}
+
 /// Whether the pressure limit was applied, and why not.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(tag = "kind", rename_all = "snake_case")]
