@@ -73,6 +73,7 @@ pub fn spin_time(turns: f64, speed_difference: f64) -> f64 {
 ///     spin_speed_difference: 20.0 * RPM, thread_turns: 6.0,
 ///     conventional_spin_speed: 60.0 * RPM, top_drive_max_speed: 250.0 * RPM,
 ///     mass: 1000.0, installation: 4.0 * 3600.0,
+///     capex_usd: 0.0, development_usd: 0.0, failure_probability: 0.0, failure_recovery: 0.0,
 /// };
 /// let added: f64 = sequence(&s, 141.0 * RPM, 5.0, 10.0).iter().map(|x| x.added_s).sum();
 /// // 5 s of hand-overs + 10 s make-up + 2 × (6/20 − 6/60) min = 15 + 24 s

@@ -150,7 +150,7 @@ fn init_writes_an_editable_copy_that_runs() {
     // the default study beside it, with the vessel table it names
     let default = d.join("mywell/default.ron");
     assert!(d.join("mywell/vessels/mss-semisub-heave.csv").exists());
-    let (code, _, err) = stickslip(&["mechanics", default.to_str().unwrap()], &d);
+    let (code, _, err) = stickslip_in(&["mechanics", default.to_str().unwrap()], &d);
     assert_eq!(code, 0, "{err}");
     // a second init refuses to overwrite
     let (code, _, err) = stickslip_in(&["init", "mywell"], &d);

@@ -580,12 +580,13 @@ fn the_bhp_limit_over_periods_is_simulated_not_scaled() {
     );
     let e = envelope_of_text(&text);
     let td = e.depths.last().unwrap();
+    // a concept whose heave limit is the pressure's (the rotating IRN's kelly bushing fails
+    // its torque check against the make-up torque, so its capacity limits it first)
     let irn = td
         .concepts
         .iter()
-        .find(|c| c.name == "Rotating IRN")
-        .unwrap();
-    assert_eq!(irn.limited_by, LimitedBy::Pressure);
+        .find(|c| c.limited_by == LimitedBy::Pressure)
+        .unwrap_or_else(|| panic!("no concept limited by pressure: {:?}", td.concepts));
     let loaded = input::load_text(&text, "test.ron", None, &[]).unwrap();
     let study = &loaded.study;
     let window = pressure::Window::of(study).unwrap();

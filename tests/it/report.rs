@@ -267,14 +267,7 @@ fn the_executive_summary_answers_in_plain_words() {
     ] {
         assert!(!text.contains(jargon), "jargon {jargon:?} in: {text}");
     }
-    // the recommended concept passes every check; every concept that fails is named with
-    // each check it fails
-    let feasible = &r.summary.feasible;
-    assert!(!feasible.is_empty());
-    assert!(
-        text.contains(&format!("{} is worth a pilot", feasible[0])),
-        "{text}"
-    );
+    // every concept that fails is named with each check it fails
     for c in r.concepts.concepts.iter().filter(|c| !c.feasible) {
         assert!(text.contains(&c.name), "{} not named: {text}", c.name);
         for k in c.failed() {
@@ -288,11 +281,30 @@ fn the_executive_summary_answers_in_plain_words() {
     }
     // the base case: Table 11 with equal weights ranks the swivel sub first (thesis
     // chapter 9); the concept models find it short of its activation-time budget, the PDM
-    // tool short of power and output speed; only the rotating IRN passes every check
+    // tool short of power and output speed, and the rotating IRN's kelly bushing short of
+    // the make-up torque plus the string's (the thesis's review question: 43.6 + 16.6 =
+    // 60.2 kft·lbf against its 40 kft·lbf rating), so none is ready for a pilot
     assert_eq!(r.summary.ranked_first.as_deref(), Some("Swivel sub"));
-    assert_eq!(r.summary.feasible, vec!["Rotating IRN".to_string()]);
-    assert!(text.contains("Rotating IRN is worth a pilot: it is the only concept that passes every check as sized"), "{text}");
-    assert!(text.contains("The trade study ranks Swivel sub first, but as sized it fails one check, activation time budget"), "{text}");
+    assert!(r.summary.feasible.is_empty(), "{:?}", r.summary.feasible);
+    assert!(
+        text.contains("Decision: no concept passes every check"),
+        "{text}"
+    );
+    assert!(!text.contains("is worth a pilot"), "{text}");
+    let irn = r.concepts.concept("Rotating IRN").unwrap();
+    let rkb = irn
+        .checks
+        .iter()
+        .find(|k| k.kind == stickslip::concepts::CheckKind::RkbTorque)
+        .unwrap();
+    let kftlbf = 1_355.817_948;
+    assert!(
+        (rkb.requirement / kftlbf - 60.2).abs() < 0.6,
+        "RKB torque need {} kft·lbf",
+        rkb.requirement / kftlbf
+    );
+    assert!((rkb.capacity / kftlbf - 40.0).abs() < 0.05);
+    assert!(!rkb.pass);
     let pdm = r.concepts.concept("PDM tool").unwrap();
     let pdm_fails: Vec<&str> = pdm.failed().map(|k| text::check_label(k.kind)).collect();
     assert!(
@@ -500,7 +512,7 @@ fn names_from_the_study_render_as_text() {
     assert_eq!(html.matches("<script").count(), 2);
     assert!(html.contains("<script type=\"application/json\" id=\"scoring-data\">"));
     assert!(
-        html.contains("<h1>&lt;script&gt;alert(1)&lt;/script&gt;</h1>"),
+        html.contains("<h1>&lt;script&gt;alert(1)&lt;/script&gt; — "),
         "escaped title"
     );
     // the JSON keeps the name as given (the PDF: names_with_markup_render_as_text_in_the_pdf)
@@ -1120,7 +1132,7 @@ fn the_pdf_is_a4_with_numbered_pages_contents_equations_and_embedded_fonts() {
     let first = squeezed(&pages[0]);
     assert!(first.contains("Executivesummary"), "{first}");
     assert!(first.contains(&squeezed(text::QUESTION)), "{first}");
-    assert!(first.contains("isworthapilot"), "{first}");
+    assert!(first.contains("Decision:"), "{first}");
     assert!(!first.contains("Contents"), "{first}");
     let contents_page = pages
         .iter()

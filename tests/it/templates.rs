@@ -321,7 +321,13 @@ fn a_study_name_with_markup_is_text_wherever_a_template_writes_it() {
     .unwrap();
     let (set, _) = TemplateSet::with_overrides(&dir).unwrap();
     let (doc, _) = chapters::document(&r, UnitSystem::Oilfield, &set).unwrap();
-    assert_eq!(doc.title, name);
+    // the title is the name as written, then the well it is about
+    assert!(
+        doc.title.starts_with(&format!("{name} — ")),
+        "{}",
+        doc.title
+    );
+    assert!(doc.title.contains("18,000 ft MD"), "{}", doc.title);
     let about = doc.front.iter().find(|s| s.id == "about").unwrap();
     assert_eq!(about.title, format!("About {name}"));
     let text = |b: &Block| match b {

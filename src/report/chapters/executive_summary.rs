@@ -204,9 +204,19 @@ fn build(cx: &Context) -> Result<Content, String> {
 
     let mut content = Content::new();
     let mut rows: Vec<(&str, String)> = Vec::new();
+    // the simulator's requirement first: the best physics decides
+    let envelope = r.envelope.as_ref().map(|e| &e.summary);
+    if let Some((rpm, concept)) =
+        envelope.and_then(|s| s.best_concept_required_rpm.zip(s.best_concept.as_deref()))
+    {
+        rows.push((
+            "Speed the simulator needs at the most demanding bit depth",
+            format!("{} ({concept}'s rotation)", cx.prose(rpm, Q::Rpm)),
+        ));
+    }
     if let Some(rpm) = m.windows.t1.min_rpm {
         rows.push((
-            "Speed the string must keep with the bit at total depth",
+            "The thesis's rule of thumb with the bit at total depth",
             cx.prose(rpm, Q::Rpm),
         ));
     }
@@ -218,7 +228,7 @@ fn build(cx: &Context) -> Result<Content, String> {
     }
     if let Some(b) = &r.assessment.speed_band.recommended {
         rows.push((
-            "Speed band over the whole slip interval (eq. 5.30, the thesis's criterion)",
+            "Speed band over the whole slip interval (the thesis's rule of thumb)",
             format!("{}–{} rpm", units::sig3(b.low_rpm), units::sig3(b.high_rpm)),
         ));
     }
