@@ -6,6 +6,7 @@
 //! lost time per event in minutes below an hour.
 
 use crate::concepts::{CheckKind, FloorHazard};
+use crate::results::assessment::basis::BasisSource;
 use crate::results::assessment::{
     CostBenefit, Decision, Measurement, MeasurementMethod, NotWorthReason, Remedy, Verdict,
 };
@@ -173,21 +174,38 @@ pub fn conditions(d: &Decision, u: UnitSystem) -> Vec<String> {
             } else {
                 ""
             };
-            out.push(format!(
-                "The {c} turns the string at {} or more where it is used (it delivers {}) and passes all {} of its checks there{only}.",
-                units::prose(rpm, Q::Rpm, u),
-                d.deliverable_rpm
-                    .map_or("–".into(), |r| units::prose(r, Q::Rpm, u)),
-                d.checks_at_recommended_speed.len()
-            ));
+            let delivers = d
+                .deliverable_rpm
+                .map_or("–".into(), |r| units::prose(r, Q::Rpm, u));
+            let checks = match d.checks_at_recommended_speed.len() {
+                1 => "its one check".to_string(),
+                n => format!("all {n} of its checks"),
+            };
+            out.push(match d.basis {
+                BasisSource::Envelope => format!(
+                    "The connection simulator finds the {c}'s rotation free of axial stick-slip at every bit depth of the trip from {} (it delivers {delivers}), and the {c} passes {checks} at that speed{only}.",
+                    units::prose(rpm, Q::Rpm, u),
+                ),
+                BasisSource::QuasiStatic => format!(
+                    "The {c} turns the string at {} or more where it is used (it delivers {delivers}) and passes {checks} there{only}.",
+                    units::prose(rpm, Q::Rpm, u),
+                ),
+            });
         }
     }
     if let (Some(op), Some(_)) = (d.operability, d.verdict.concept()) {
-        out.push(format!(
-            "It connects without stick-slip in {} of the year's sea states, against {} for today's practice (no rotation in the slips).",
+        let (op, base) = (
             units::prose(op, Q::Fraction, u),
-            units::prose(d.baseline_operability, Q::Fraction, u)
-        ));
+            units::prose(d.baseline_operability, Q::Fraction, u),
+        );
+        out.push(match d.basis {
+            BasisSource::Envelope => format!(
+                "Over the well's drilling and trip connections at the site it connects without stick-slip in {op} of them, against {base} for today's practice (no rotation in the slips)."
+            ),
+            BasisSource::QuasiStatic => format!(
+                "It connects without stick-slip in {op} of the year's sea states, against {base} for today's practice (no rotation in the slips)."
+            ),
+        });
     }
     if let (Some(x), None) = (d.break_even_lost_time_h, d.lost_time_per_event_h) {
         if d.verdict.concept().is_some()

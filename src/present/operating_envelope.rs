@@ -131,7 +131,23 @@ pub fn answer(env: &OperatingEnvelope, units: UnitSystem) -> Vec<String> {
             .filter(|(_, c)| !c.meets_requirement || !c.torsion_pass)
             .map(|(d, _)| prose(d.bit_md_m, Q::Length, units))
             .collect();
-        let sentence = if failing.is_empty() {
+        // the checks that do not depend on the sea and fail: they hold the concept to no
+        // rotation wherever it would be used
+        let mut checks: Vec<&str> = Vec::new();
+        for (_, c) in &rows {
+            for k in &c.failing_checks {
+                let label = super::text::check_label(*k);
+                if !checks.contains(&label) {
+                    checks.push(label);
+                }
+            }
+        }
+        let sentence = if failing.is_empty() && !checks.is_empty() {
+            format!(
+                "{name} meets the simulated requirement and passes the torsional check at every depth, but fails its {} check, so it cannot be used as sized.",
+                checks.join(" and ")
+            )
+        } else if failing.is_empty() {
             format!("{name} meets the simulated requirement and passes the torsional check at every depth.")
         } else if failing.len() == rows.len() {
             let why: Vec<&str> = rows

@@ -546,6 +546,7 @@ pub fn run(
         sensitivity: &sensitivity,
         dynamic: &dynamic,
         hydraulics: &hydraulics,
+        envelope: envelope.as_ref(),
     });
 
     let profile = decimate(full_profile, 600);

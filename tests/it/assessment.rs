@@ -3,7 +3,7 @@
 //! hand calculations written out here, on the thesis base case read from its file.
 
 use stickslip::results::assessment::{
-    series_reliability, Answer, AssumptionSource, BenefitBasis, ReviewQuestion, Verdict,
+    basis, series_reliability, Answer, AssumptionSource, BenefitBasis, ReviewQuestion, Verdict,
 };
 use stickslip::results::StudyResult;
 
@@ -178,15 +178,37 @@ fn speed_band_starts_at_the_interval_requirement_and_skips_resonance() {
 fn cost_benefit_by_hand_and_the_decision() {
     let r = base();
     let a = &r.assessment;
-    let none = r.operability.no_rotation_operability;
-    assert_eq!(a.baseline.operability, none);
+    let env = r
+        .envelope
+        .as_ref()
+        .expect("the envelope runs with the study");
     let trips = r.operability.trips_per_well;
-    for c in &a.cost_benefit {
+    // the quasi-static basis, by hand: events avoided = connections with the tool × (its
+    // operability − today's)
+    let qs = basis::quasi_static(&r.mechanics, &r.concepts, &r.operability);
+    let none_qs = r.operability.no_rotation_operability;
+    assert_eq!(qs.baseline_operability, none_qs);
+    for c in &qs.concepts {
         let concept = r.concepts.concept(&c.name).unwrap();
-        // events avoided = connections with the tool × (its operability − today's)
-        let avoided = concept.connections_with_tool as f64 * (c.operability - none);
+        let avoided = concept.connections_with_tool as f64 * (c.operability - none_qs);
         assert!((c.events_avoided_per_trip - avoided).abs() < 1e-9);
         assert!((c.events_avoided_per_well - avoided * trips).abs() < 1e-9);
+        assert!(c.operability >= none_qs);
+    }
+    // the decision's basis is the envelope's: today's practice over the well's connections
+    let none = env.operability.no_rotation.well;
+    assert_eq!(a.baseline.operability, none);
+    for c in &a.cost_benefit {
+        let concept = r.concepts.concept(&c.name).unwrap();
+        let shares = env
+            .operability
+            .concepts
+            .iter()
+            .find(|s| s.name == c.name)
+            .unwrap();
+        let avoided = shares.events_avoided_per_well.max(0.0);
+        assert!((c.events_avoided_per_well - avoided).abs() < 1e-9);
+        assert!((c.events_avoided_per_trip * trips - avoided).abs() < 1e-9);
         assert!(c.operability >= none);
         // the thesis base gives no lost time per event: no benefit and no net, only the
         // break-even
@@ -209,23 +231,38 @@ fn cost_benefit_by_hand_and_the_decision() {
             (concept.added_cost_per_trip_usd + c.failure_cost_usd_per_trip) * trips + capital;
         assert!((c.cost_usd_per_well - per_well).abs() < 1e-6 * per_well);
         match c.break_even_lost_time_h {
-            Some(even) => assert!(
-                (even * avoided * trips * RIG_RATE_PER_H - per_well).abs() < 1e-6 * per_well
-            ),
+            Some(even) => {
+                assert!((even * avoided * RIG_RATE_PER_H - per_well).abs() < 1e-6 * per_well)
+            }
             None => assert_eq!(avoided, 0.0),
         }
     }
-    // with the RKB reacting make-up plus string torque the IRN fails too; the PDM tool fails
-    // its power and the swivel sub its activation time (checked in the concepts tests):
-    // none is feasible, and each is named with the check it fails
-    assert_eq!(a.decision.verdict, Verdict::NoConceptFeasible);
-    assert!(a.decision.checks_at_recommended_speed.is_empty());
-    for name in ["PDM tool", "Swivel sub", "Rotating IRN"] {
+    // with the RKB reacting make-up plus string torque the IRN fails; the PDM tool fails its
+    // power and output speed at its pattern's simulated requirement; the swivel sub's stop
+    // and restore is slip-free in the simulator within its speed, so it is the one feasible
+    // concept, worth a pilot above its break-even
+    match &a.decision.verdict {
+        Verdict::PilotIfLostTimeExceeds {
+            concept,
+            lost_time_h,
+        }
+        | Verdict::MeasureFirst {
+            concept,
+            lost_time_h,
+        } => {
+            assert_eq!(concept, "Swivel sub");
+            let cb = a.cost_benefit.iter().find(|c| &c.name == concept).unwrap();
+            assert_eq!(Some(*lost_time_h), cb.break_even_lost_time_h);
+        }
+        other => panic!("{other:?}"),
+    }
+    for name in ["PDM tool", "Rotating IRN"] {
         assert!(
             a.decision.fixes.iter().any(|f| f.concept == name),
             "{name} without its fix"
         );
     }
+    assert!(a.decision.fixes.iter().all(|f| f.concept != "Swivel sub"));
 }
 
 #[test]

@@ -45,7 +45,9 @@ fn thesis() -> &'static StudyResult {
 }
 
 /// The default study with every concept held short of what it needs: an RKB of 10 kft·lbf,
-/// a PDM tool of one motor, a swivel sub that stops for the whole T/4.
+/// a PDM tool of one motor, a swivel sub that stops for the whole T/4 and whose lock is
+/// rated for 1 kft·lbf, far below the string's surface torque (the simulator, not eq. 5.30's
+/// time budget, judges the stop, so the lock's rating is what holds it short).
 fn none_feasible() -> &'static StudyResult {
     static R: OnceLock<StudyResult> = OnceLock::new();
     R.get_or_init(|| {
@@ -55,6 +57,7 @@ fn none_feasible() -> &'static StudyResult {
                 "concepts.rotating_irn.rkb_max_torque=10000 ft*lbf",
                 "concepts.pdm_tool.max_motors=1",
                 "concepts.swivel_sub.activation_stop=3 s",
+                "concepts.swivel_sub.locked_torque_rating=1000 ft*lbf",
             ],
         )
     })
@@ -107,14 +110,23 @@ fn walk(name: &str, r: &StudyResult) {
             "{name}: {k}"
         );
     }
-    // the feasible list is the basis's, and its concepts pass every check there
+    // the feasible list is the basis's: its concepts pass every check there, and on the
+    // envelope's basis fall short at no bit depth
     let feasible: Vec<&str> = a
         .basis
         .concepts
         .iter()
-        .filter(|c| c.checks.iter().all(|k| k.pass))
+        .filter(|c| c.checks.iter().all(|k| k.pass) && c.short_at_md_m.is_empty())
         .map(|c| c.name.as_str())
         .collect();
+    for c in &a.basis.concepts {
+        assert_eq!(
+            c.feasible,
+            feasible.contains(&c.name.as_str()),
+            "{name}: {}",
+            c.name
+        );
+    }
     assert_eq!(
         d.feasible.iter().map(String::as_str).collect::<Vec<_>>(),
         feasible,
@@ -602,4 +614,109 @@ fn the_default_vessel_is_the_one_rao_of_simulator_and_operability() {
         .find(|(t, _)| (*t - 12.0).abs() < 1e-9)
         .expect("the curve has 12 s");
     assert!((at12 - 0.4068).abs() < 1e-4, "{at12}");
+}
+
+/// The operating envelope decides: on the thesis base case each concept's recommended speed
+/// is the highest simulated requirement of its own rotation pattern over the trip's bit
+/// depths, its checks are its model's at that speed without eq. 5.30's time budget, and the
+/// events are the envelope's, recounted here by hand from the per-depth shares.
+#[test]
+fn the_envelope_decides_on_the_thesis_base() {
+    use stickslip::concepts::CheckKind;
+    use stickslip::results::assessment::basis::BasisSource;
+    use stickslip::results::operating_envelope::Status;
+    let r = thesis();
+    let env = r
+        .envelope
+        .as_ref()
+        .expect("the report's run computes the envelope");
+    let a = &r.assessment;
+    assert_eq!(a.basis.source, BasisSource::Envelope);
+    assert_eq!(a.decision.basis, BasisSource::Envelope);
+    for c in &a.basis.concepts {
+        // the highest requirement of the pattern that lists the concept, depth by depth
+        let mut highest: Option<f64> = None;
+        for d in &env.depths {
+            let p = d
+                .patterns
+                .iter()
+                .find(|p| p.concepts.contains(&c.name))
+                .unwrap_or_else(|| panic!("{}: no pattern at {} m", c.name, d.bit_md_m));
+            match (p.status, p.min_rpm) {
+                (Status::Found, Some(x)) => highest = Some(highest.map_or(x, |h: f64| h.max(x))),
+                (Status::NotReached, _) => highest = Some(env.rpm_max),
+                _ => {}
+            }
+        }
+        assert_eq!(c.recommended_rpm, highest, "{}", c.name);
+        // the requirement is a multiple of the search's resolution
+        let rpm = c.recommended_rpm.unwrap();
+        let steps = rpm / env.rpm_resolution;
+        assert!((steps - steps.round()).abs() < 1e-9, "{}: {rpm}", c.name);
+        // the simulator ran the stop and restore: eq. 5.30's time budget is not a check
+        assert!(
+            c.checks
+                .iter()
+                .all(|k| k.kind != CheckKind::ActivationTimeBudget),
+            "{}",
+            c.name
+        );
+        // the speed checks are at the simulated requirement
+        for k in c.checks.iter().filter(|k| k.kind == CheckKind::OutputSpeed) {
+            assert!(
+                (k.requirement / stickslip::units::RAD_PER_S_PER_RPM - rpm).abs() < 1e-9,
+                "{}: {k:?}",
+                c.name
+            );
+        }
+        // feasible: every check passes and no depth falls short
+        assert_eq!(
+            c.feasible,
+            c.checks.iter().all(|k| k.pass) && c.short_at_md_m.is_empty(),
+            "{}",
+            c.name
+        );
+    }
+    // today's events over the well: each depth's drilling and trip connections times the
+    // share of the site's sea states in which no rotation slips there
+    let by_hand: f64 = env
+        .depths
+        .iter()
+        .map(|d| (d.drilling_connections + d.trip_connections) * (1.0 - d.no_rotation_operability))
+        .sum();
+    assert!(
+        (a.basis.baseline_events_per_well - by_hand).abs() < 1e-6 * by_hand,
+        "{} against {by_hand}",
+        a.basis.baseline_events_per_well
+    );
+    // per trip is per well over the trips
+    assert!(
+        (a.basis.baseline_events_per_trip * a.basis.trips_per_well
+            - a.basis.baseline_events_per_well)
+            .abs()
+            < 1e-9 * by_hand
+    );
+    // the thesis base: the swivel sub's stop of 1 s and restore is slip-free at every depth
+    // within its 250 rpm, so it is the one feasible concept; the PDM tool's 85 rpm falls
+    // short of its pattern's requirement, and the RKB cannot react the make-up torque
+    // (43.6 kft·lbf) on top of the string's
+    assert_eq!(a.decision.feasible, vec!["Swivel sub".to_string()]);
+    let irn = a.basis.concept("Rotating IRN").unwrap();
+    assert!(irn
+        .checks
+        .iter()
+        .any(|k| k.kind == CheckKind::RkbTorque && !k.pass));
+    let pdm = a.basis.concept("PDM tool").unwrap();
+    assert!(pdm.deliverable_rpm < pdm.recommended_rpm.unwrap());
+    assert!(!pdm.short_at_md_m.is_empty());
+    // the swivel sub needs the top drive, so it is not used on trips: it avoids events on
+    // drilling connections only, never more than today's practice leaves there
+    let swivel = a.basis.concept("Swivel sub").unwrap();
+    let drilling_events: f64 = env
+        .depths
+        .iter()
+        .map(|d| d.drilling_connections * (1.0 - d.no_rotation_operability))
+        .sum();
+    assert!(swivel.events_avoided_per_well > 0.0);
+    assert!(swivel.events_avoided_per_well <= drilling_events + 1e-9);
 }

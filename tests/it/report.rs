@@ -15,7 +15,7 @@ use stickslip::results::{self, KeyId, RotationPattern, StudyResult, Window};
 
 fn result_with(overrides: &[&str]) -> StudyResult {
     let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    let loaded = input::load(Source::Default, &overrides).unwrap();
+    let loaded = input::load(Source::Thesis, &overrides).unwrap();
     results::run(&loaded, &mut |_| {}).unwrap()
 }
 
@@ -216,11 +216,19 @@ fn the_default_report_has_every_section_chart_and_table() {
     assert!((klbf - kn / 4.448_221_6).abs() < 0.06, "{surface:?}");
     let knm: f64 = surface[5].parse().unwrap();
     assert!((knm - 22.4).abs() <= 0.005 * 22.4 + 0.05, "{surface:?}");
-    // the answer: the hand-calculated minimum speed, to three significant figures
-    let answer = element_text(html, "<div class=\"box decision\" id=\"answer\">", "</div>");
+    // the summary: the hand-calculated minimum speed, to three significant figures, as the
+    // thesis's rule of thumb beside the simulator's requirement
+    let summary = element_text(html, "id=\"executive-summary\"", "</section>");
     let rpm = format!("{} rpm", units::sig3(hand_min_rpm()));
     assert_eq!(rpm, "141 rpm");
-    assert!(answer.contains(&rpm), "{answer}");
+    assert!(
+        summary.contains(&format!(
+            "The thesis&#39;s rule of thumb with the bit at total depth {rpm}"
+        )) || summary.contains(&format!(
+            "The thesis's rule of thumb with the bit at total depth {rpm}"
+        )),
+        "{summary}"
+    );
     // axis labels carry the report's units (oilfield by default)
     for label in [
         "Measured depth [ft]",
@@ -267,10 +275,10 @@ fn the_executive_summary_answers_in_plain_words() {
     ] {
         assert!(!text.contains(jargon), "jargon {jargon:?} in: {text}");
     }
-    // every concept that fails is named with each check it fails
-    for c in r.concepts.concepts.iter().filter(|c| !c.feasible) {
+    // every concept that fails on the decision's basis is named with each check it fails
+    for c in r.assessment.basis.concepts.iter().filter(|c| !c.feasible) {
         assert!(text.contains(&c.name), "{} not named: {text}", c.name);
-        for k in c.failed() {
+        for k in c.checks.iter().filter(|k| !k.pass) {
             assert!(
                 text.contains(text::check_label(k.kind)),
                 "{}: {} not named: {text}",
@@ -280,17 +288,27 @@ fn the_executive_summary_answers_in_plain_words() {
         }
     }
     // the base case: Table 11 with equal weights ranks the swivel sub first (thesis
-    // chapter 9); the concept models find it short of its activation-time budget, the PDM
-    // tool short of power and output speed, and the rotating IRN's kelly bushing short of
-    // the make-up torque plus the string's (the thesis's review question: 43.6 + 16.6 =
-    // 60.2 kft·lbf against its 40 kft·lbf rating), so none is ready for a pilot
+    // chapter 9). At eq. 5.30's speed the concept models find it short of its activation-time
+    // budget, the PDM tool short of power and output speed, and the rotating IRN's kelly
+    // bushing short of the make-up torque plus the string's (the thesis's review question:
+    // 43.6 + 16.6 = 60.2 kft·lbf against its 40 kft·lbf rating). The operating envelope
+    // decides instead: the simulator runs the swivel sub's stop and restore itself and finds
+    // it slip-free within its speed, so it is the one concept worth a pilot, on the
+    // condition of the break-even
     assert_eq!(r.summary.ranked_first.as_deref(), Some("Swivel sub"));
     assert!(r.summary.feasible.is_empty(), "{:?}", r.summary.feasible);
+    assert_eq!(
+        r.assessment.decision.feasible,
+        vec!["Swivel sub".to_string()]
+    );
     assert!(
-        text.contains("Decision: no concept passes every check"),
+        text.contains("Decision: the Swivel sub is worth a pilot if a stick-slip event"),
         "{text}"
     );
-    assert!(!text.contains("is worth a pilot"), "{text}");
+    assert!(
+        text.contains("it is the only concept that passes every check"),
+        "{text}"
+    );
     let irn = r.concepts.concept("Rotating IRN").unwrap();
     let rkb = irn
         .checks
@@ -820,11 +838,11 @@ fn cli_report_writes_the_default_report_quietly_when_piped() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    // the default goes to reports/thesis-base
-    let dir = root.join("reports/thesis-base");
+    // the embedded default study goes to reports/default
+    let dir = root.join("reports/default");
     assert_eq!(
         String::from_utf8_lossy(&out.stdout).trim(),
-        "reports/thesis-base"
+        "reports/default"
     );
     // the default formats are html and pdf
     for f in [
@@ -843,9 +861,8 @@ fn cli_report_writes_the_default_report_quietly_when_piped() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
     assert!(
-        stderr.starts_with(
-            "wrote reports/thesis-base (report.pdf, report.html, study.json, tables/)"
-        ) && stderr.contains(" ms, pdf "),
+        stderr.starts_with("wrote reports/default (report.pdf, report.html, study.json, tables/)")
+            && stderr.contains(" ms, pdf "),
         "{stderr}"
     );
     assert!(
@@ -2113,8 +2130,10 @@ fn the_assessment_decides_in_the_summary_and_closes_the_concepts() {
             if let Some(concept) = v.concept() {
                 assert!(summary.contains(concept), "{summary}");
                 if v.recommends_pilot() {
-                    let c = r.concepts.concept(concept).unwrap();
+                    // feasible on the decision's basis (the operating envelope)
+                    let c = a.basis.concept(concept).unwrap();
                     assert!(c.feasible, "{concept} is the decision but fails a check");
+                    assert!(c.checks.iter().all(|k| k.pass), "{concept}");
                 }
             }
         }

@@ -181,10 +181,14 @@ fn build(cx: &Context) -> Result<Content, String> {
         _ => false,
     };
     // the concepts that fall short, except the first ranked when the answer names it
+    // feasibility and the failed checks are the decision's basis's (the operating envelope
+    // where it ran), not the concept models' at the thesis's speed
+    let basis = &r.assessment.basis;
+    let on_basis = |c: &Concept| basis.concept(&c.name);
     let failing_others: Vec<&Concept> = concepts
         .concepts
         .iter()
-        .filter(|c| !c.feasible)
+        .filter(|c| !on_basis(c).map_or(c.feasible, |b| b.feasible))
         .filter(|c| {
             !sum.ranked_first
                 .as_deref()
@@ -197,7 +201,15 @@ fn build(cx: &Context) -> Result<Content, String> {
         .map(|c| {
             (
                 c.name.as_str(),
-                c.failed().map(|k| failure(cx, c, k)).collect(),
+                match on_basis(c) {
+                    Some(b) => b
+                        .checks
+                        .iter()
+                        .filter(|k| !k.pass)
+                        .map(|k| failure(cx, c, k))
+                        .collect(),
+                    None => c.failed().map(|k| failure(cx, c, k)).collect(),
+                },
             )
         })
         .collect();
@@ -205,10 +217,15 @@ fn build(cx: &Context) -> Result<Content, String> {
     let mut content = Content::new();
     let mut rows: Vec<(&str, String)> = Vec::new();
     // the simulator's requirement first: the best physics decides
+    // the decision's concept and speed where it names one, else the envelope's pick
     let envelope = r.envelope.as_ref().map(|e| &e.summary);
-    if let Some((rpm, concept)) =
+    let named = decision
+        .recommended_rpm
+        .zip(decision.verdict.concept())
+        .filter(|_| decision.basis == crate::results::assessment::basis::BasisSource::Envelope);
+    if let Some((rpm, concept)) = named.or_else(|| {
         envelope.and_then(|s| s.best_concept_required_rpm.zip(s.best_concept.as_deref()))
-    {
+    }) {
         rows.push((
             "Speed the simulator needs at the most demanding bit depth",
             format!("{} ({concept}'s rotation)", cx.prose(rpm, Q::Rpm)),
@@ -267,14 +284,11 @@ fn build(cx: &Context) -> Result<Content, String> {
             .envelope
             .as_ref()
             .map(|e| {
-                // the requirement and the concept it picks; the chapter has the rest
-                let lines = crate::present::operating_envelope::answer_plain(e, cx.units);
-                let best = lines.iter().position(|l| l.starts_with("By the envelope"));
-                lines
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, _)| *i == 0 || Some(*i) == best)
-                    .map(|(_, l)| l.clone())
+                // the requirement per rotation pattern, which the decision above rests on;
+                // the chapter has the rest
+                crate::present::operating_envelope::answer_plain(e, cx.units)
+                    .into_iter()
+                    .take(1)
                     .collect::<Vec<_>>()
             })
             .unwrap_or_default(),
@@ -289,6 +303,25 @@ fn build(cx: &Context) -> Result<Content, String> {
         decision_sentences => present::decision::sentences(decision, cx.units),
         failing_others => failing_others,
         failures => failures,
+        // by concept name: the bit depths where its rotation leaves the string slipping or
+        // fails the torsional check (the envelope's basis)
+        short_depths => concepts
+            .concepts
+            .iter()
+            .map(|c| {
+                (
+                    c.name.as_str(),
+                    on_basis(c)
+                        .map(|b| {
+                            b.short_at_md_m
+                                .iter()
+                                .map(|&md| cx.prose(md, Q::Length))
+                                .collect::<Vec<_>>()
+                        })
+                        .unwrap_or_default(),
+                )
+            })
+            .collect::<std::collections::BTreeMap<_, _>>(),
         nearest_flip => nearest_flip(cx),
         simulated => simulated(cx),
         decision_flips => flips,

@@ -219,6 +219,8 @@ pub struct Layers<'a> {
     pub sensitivity: &'a SensitivityResult,
     pub dynamic: &'a DynamicChecks,
     pub hydraulics: &'a super::hydraulics::HydraulicsResult,
+    /// the operating envelope, the decision's basis where it ran
+    pub envelope: Option<&'a super::operating_envelope::OperatingEnvelope>,
 }
 
 /// `[low, high]` without `bands`, in increasing order.
