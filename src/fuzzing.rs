@@ -175,15 +175,18 @@ fn analysed(study: &crate::domain::Study) -> Result<(), Violation> {
     check(T, m.twist_rad.is_finite() && m.twist_rad >= 0.0, || {
         format!("twist {} rad", m.twist_rad)
     })?;
-    let half = m.heave_period_s / 2.0;
-    for (name, t) in [
-        ("T1", m.windows_exact.t1.duration_s),
-        ("T2", m.windows_exact.t2.duration_s),
+    // T1 lies within the half period across mean sea level; T2 spans a crest (or trough),
+    // which with x_crit near the heave's amplitude reaches past the half period, but never
+    // a whole period
+    let period = m.heave_period_s;
+    for (name, t, most) in [
+        ("T1", m.windows_exact.t1.duration_s, period / 2.0),
+        ("T2", m.windows_exact.t2.duration_s, period),
     ] {
         if let Some(t) = t {
             check(
                 T,
-                t.is_finite() && t >= 0.0 && t <= half * (1.0 + 1e-12),
+                t.is_finite() && t >= 0.0 && t <= most * (1.0 + 1e-12),
                 || {
                     format!(
                         "{name} = {t} s for a heave period of {} s",

@@ -450,11 +450,7 @@ pub fn run_init(a: &InitArgs) -> Result<(), CliError> {
         targets.insert(0, (a.dir.join("study.ron"), text.as_str()));
     }
     write_new_files(&a.dir, &targets, a.force)?;
-    let main = a.dir.join(if a.full {
-        "study.ron"
-    } else {
-        "thesis-base.ron"
-    });
+    let main = a.dir.join(if a.full { "study.ron" } else { "default.ron" });
     emitln(&format!(
         "Edit {} and run: stickslip mechanics {}",
         main.display(),

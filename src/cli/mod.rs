@@ -68,7 +68,7 @@ impl From<WindowsArg> for WindowMethod {
     version,
     about = "Heave-driven axial stick-slip of a drill string in slips during a connection: torque & drag, critical windows, minimum RPM, and the tools that keep the string rotating",
     long_about = None,
-    after_help = "Without STUDY every command reads the embedded default study, the thesis base case (concepts/thesis-base.ron). `stickslip init DIR` writes an editable copy; `stickslip init DIR --templates` writes the report's templates for `stickslip report --templates DIR`."
+    after_help = "Without STUDY every command reads the embedded default study (concepts/default.ron: the thesis's well with 93 ft stands, a drilling semi's heave RAO and open-hole friction; concepts/thesis-base.ron is the thesis's exact case). `stickslip init DIR` writes an editable copy; `stickslip init DIR --templates` writes the report's templates for `stickslip report --templates DIR`."
 )]
 pub struct Cli {
     /// Primary unit system of the human output (JSON and CSV are always SI).

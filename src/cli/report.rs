@@ -37,7 +37,7 @@ pub struct ReportArgs {
     #[command(flatten)]
     pub study: StudyArgs,
     /// Output directory (created if missing; a previous report there is replaced as a
-    /// whole). Default: reports/<study file stem>, reports/thesis-base for the default.
+    /// whole). Default: reports/<study file stem>, reports/default for the embedded default study.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Formats besides study.json and tables/*.csv, comma-separated. `pdf` is typeset by the

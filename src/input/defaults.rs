@@ -265,7 +265,7 @@ pub fn full_study() -> String {
          // snake_case (`exact`, `closed`, `total_depth`) is read too.\n\
          Study(\n",
     );
-    let base = super::DEFAULT_STUDY;
+    let base = super::THESIS_STUDY;
     // the base case's required fields and sweeps, verbatim from `name` up to the concepts
     let start = base.find("    name:").unwrap_or(0);
     let end = base.find("    // The tool concepts").unwrap_or(base.len());

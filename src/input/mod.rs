@@ -37,9 +37,12 @@ pub use schema::StudyFile;
 
 use crate::domain::Study;
 
-/// The embedded default study: the thesis base case (Table 1, 18,000 ft, 3 m / 12 s wave).
-pub const DEFAULT_STUDY: &str = include_str!("../../concepts/thesis-base.ron");
-pub const DEFAULT_STUDY_LABEL: &str = "embedded default study (concepts/thesis-base.ron)";
+/// The embedded default study, what `stickslip report` runs without a study file
+/// (`concepts/default.ron`): the thesis's well and string with the settings a drilling
+/// engineer would defend (93 ft stands, the BHA off bottom, a drilling semi's heave RAO,
+/// open-hole friction), each with its reason ([`DEFAULT_STUDY_REASONS`]).
+pub const DEFAULT_STUDY: &str = DEFAULT_STUDY_FILE;
+pub const DEFAULT_STUDY_LABEL: &str = "embedded default study (concepts/default.ron)";
 
 /// The thesis's base case exactly as published (Table 1, 18,000 ft, 3 m / 12 s wave): the
 /// verification runs it, so every published number is reproduced and checked.
@@ -83,7 +86,7 @@ pub const DEFAULT_VESSEL_RAO: &str = include_str!("../../concepts/vessels/mss-se
 
 /// Files `stickslip init` writes: (relative path, contents).
 pub const EMBEDDED_FILES: &[(&str, &str)] = &[
-    ("thesis-base.ron", DEFAULT_STUDY),
+    ("thesis-base.ron", THESIS_STUDY),
     ("default.ron", DEFAULT_STUDY_FILE),
     ("vessels/mss-semisub-heave.csv", DEFAULT_VESSEL_RAO),
     ("criteria.ron", scoring::DEFAULT_CRITERIA),
@@ -401,6 +404,22 @@ pub fn parse_ron<T: DeserializeOwned>(
         Some(l) => Err(syntax_error(origin, map, l.line, l.column, &message)),
         None => Err(InputError::invalid(origin, message)),
     }
+}
+
+/// The text of a file named inside a study: relative to the study's folder, or, for a study
+/// without a folder (the embedded default), the embedded copy of a file it names
+/// ([`EMBEDDED_FILES`], as `stickslip init` writes them beside it), so that the default study
+/// runs the same from any working directory. Returns the path it read (or stands for) too.
+pub fn read_named(base_dir: Option<&Path>, name: &str) -> (PathBuf, std::io::Result<String>) {
+    let resolved = resolve(base_dir, name);
+    if base_dir.is_none() {
+        let wanted = name.trim_start_matches("./");
+        if let Some((_, text)) = EMBEDDED_FILES.iter().find(|(p, _)| *p == wanted) {
+            return (resolved, Ok((*text).to_string()));
+        }
+    }
+    let text = std::fs::read_to_string(&resolved);
+    (resolved, text)
 }
 
 /// A file named inside a study, relative to the study's folder.

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::check::Checker;
 use super::site::{self, SiteError, SiteWarning};
-use super::{resolve, Reads};
+use super::{read_named, Reads};
 use crate::domain::operability::{CriticalBasis, OperabilitySettings, RaoSource, Site};
 use crate::domain::sea::Rao;
 use crate::units::Kind;
@@ -94,8 +94,8 @@ fn read<T>(
     base_dir: Option<&Path>,
     parse: impl Fn(&str) -> Result<site::Parsed<T>, SiteError>,
 ) -> Option<T> {
-    let resolved = resolve(base_dir, path);
-    let text = match std::fs::read_to_string(&resolved) {
+    let (resolved, text) = read_named(base_dir, path);
+    let text = match text {
         Ok(t) => t,
         Err(e) => {
             return c.error(

@@ -114,12 +114,12 @@ pub fn render_with(
     Ok(out)
 }
 
-/// `reports/<stem>`: the study file's stem, or `thesis-base` for the embedded default.
+/// `reports/<stem>`: the study file's stem, or `default` for the embedded default study.
 pub fn default_out_dir(study_path: Option<&Path>) -> PathBuf {
     let stem = study_path
         .and_then(|p| p.file_stem())
         .and_then(|s| s.to_str())
-        .unwrap_or("thesis-base");
+        .unwrap_or("default");
     Path::new("reports").join(stem)
 }
 

@@ -2619,7 +2619,14 @@ fn the_concepts_json_counts_the_trip_and_the_tool_apart() {
     // used where the string sticks, the slip interval (kick-off to where x_crit reaches 2A),
     // 491 of them in the base case.
     let d = scratch("concepts-json");
+    // the embedded default study counts 93 ft stands: ceil(18,000 / 93) = 194 per trip
     let (code, out, err) = stickslip_in(&["concepts", "--json"], &d);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let per_trip = v["concepts"][0]["connections_per_trip"].as_f64();
+    assert_eq!(per_trip, Some((18000.0f64 / 93.0).ceil()), "{v}");
+    let thesis = concat!(env!("CARGO_MANIFEST_DIR"), "/concepts/thesis-base.ron");
+    let (code, out, err) = stickslip_in(&["concepts", thesis, "--json"], &d);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let mut found = 0;

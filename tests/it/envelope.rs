@@ -10,6 +10,9 @@ use std::f64::consts::PI;
 use serde_json::Value;
 
 use crate::util::{scratch, stickslip, stickslip_in};
+
+/// The thesis base case's file: the tests here compare with runs on it.
+const THESIS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/concepts/thesis-base.ron");
 use stickslip::input::{self, Source};
 use stickslip::results::operating_envelope::{
     self as envelope, pressure, search::Runner, LimitedBy, OperatingEnvelope, Pattern, Status,
@@ -18,7 +21,7 @@ use stickslip::results::operating_envelope::{
 /// The envelope of the embedded study with `overrides`.
 fn envelope_of(overrides: &[&str]) -> OperatingEnvelope {
     let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    let loaded = input::load(Source::Default, &overrides).unwrap();
+    let loaded = input::load(Source::Thesis, &overrides).unwrap();
     let study = &loaded.study;
     let mech = stickslip::mechanics::analyse(study).unwrap();
     let concepts = stickslip::concepts::evaluate(study, &mech).unwrap();
@@ -55,6 +58,7 @@ fn base_coarse() -> &'static OperatingEnvelope {
 fn plain_simulate_slips(md_m: f64, rotation: &str, rpm: f64) -> u64 {
     let (code, out, err) = stickslip(&[
         "simulate",
+        THESIS,
         "--set",
         &format!("well.total_depth=\"{md_m} m\""),
         "--set",
@@ -162,6 +166,7 @@ fn the_bands_at_a_depth_are_those_of_vibration_at_that_length() {
         .unwrap();
     let (code, out, err) = stickslip(&[
         "vibration",
+        THESIS,
         "--json",
         "--set",
         "well.total_depth=\"3500 m\"",
@@ -531,7 +536,7 @@ fn with_rotation_the_heave_limit_dips_near_twice_the_torsional_period() {
     // (the axial speed swings through zero), and 10 s is near twice the string's first
     // torsional period with the BHA off bottom.
     let overrides: Vec<String> = COARSE.iter().map(|s| s.to_string()).collect();
-    let loaded = input::load(Source::Default, &overrides).unwrap();
+    let loaded = input::load(Source::Thesis, &overrides).unwrap();
     let md = 3500.0;
     let depth = envelope::depth_model(&loaded.study, md).unwrap();
     let cut = depth.cut.clone();
@@ -627,7 +632,7 @@ fn the_bhp_limit_over_periods_is_simulated_not_scaled() {
 
 #[test]
 fn the_json_contract_of_stickslip_envelope() {
-    let mut args = vec!["envelope", "--json"];
+    let mut args = vec!["envelope", THESIS, "--json"];
     let sets: Vec<String> = COARSE.iter().map(|s| s.to_string()).collect();
     for s in &sets {
         args.push("--set");
@@ -690,7 +695,7 @@ fn the_json_contract_of_stickslip_envelope() {
     assert!(v["summary"]["best_concept"].is_string() || v["summary"]["best_concept"].is_null());
     let e = base_coarse();
     assert_eq!(serde_json::to_value(e).unwrap(), v);
-    let loaded = input::load(Source::Default, &sets).unwrap();
+    let loaded = input::load(Source::Thesis, &sets).unwrap();
     let text = stickslip::cli::envelope::render(&loaded, e, stickslip::present::UnitSystem::Si);
     assert!(
         text.contains("the operating envelope per bit depth"),
@@ -711,6 +716,7 @@ fn the_json_contract_of_stickslip_envelope() {
     let d = scratch("envelope-svg");
     let mut args: Vec<String> = vec![
         "envelope".into(),
+        THESIS.into(),
         "--units".into(),
         "si".into(),
         "--svg".into(),

@@ -9,7 +9,7 @@ use stickslip::domain::well::Station;
 use stickslip::input::site::{parse_hindcast, parse_rao, parse_rao_at};
 use stickslip::input::survey::parse_survey_noted;
 use stickslip::input::witsml::parse_trajectory;
-use stickslip::input::{load_text, DEFAULT_STUDY};
+use stickslip::input::{load_text, THESIS_STUDY};
 
 use crate::util::{scratch, stickslip_in};
 
@@ -28,10 +28,10 @@ const J_SHAPE: &str = "well: JShape(kick_off: \"1000 m\", build_rate: \"2 deg/30
 /// The default study with `well` replaced, read from `tests/data`.
 fn study(well: &str, extra: &[String]) -> stickslip::domain::Study {
     assert!(
-        DEFAULT_STUDY.contains(J_SHAPE),
+        THESIS_STUDY.contains(J_SHAPE),
         "test setup: the J-shape line"
     );
-    let text = DEFAULT_STUDY.replacen(J_SHAPE, well, 1);
+    let text = THESIS_STUDY.replacen(J_SHAPE, well, 1);
     match load_text(&text, "s.ron", Some(data("")), extra) {
         Ok(l) => l.study,
         Err(e) => panic!("{well}: {e}"),
@@ -252,7 +252,7 @@ fn the_cli_reads_each_format_from_the_study() {
     ] {
         std::fs::copy(data(f), d.join(f)).unwrap();
     }
-    let text = DEFAULT_STUDY
+    let text = THESIS_STUDY
         .replacen(J_SHAPE, "well: Witsml(file: \"trajectory-20.xml\")", 1)
         .replacen(
             "    restore_fraction: 0.666667,",

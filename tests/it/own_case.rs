@@ -5,14 +5,14 @@
 use serde_json::Value;
 
 use crate::util::{scratch, stickslip_in};
-use stickslip::input::DEFAULT_STUDY;
+use stickslip::input::THESIS_STUDY;
 
 const ANCHOR: &str = "    restore_fraction: 0.666667,";
 
 /// The default study with `extra` (a field line) put in before `restore_fraction`.
 fn study_with(extra: &str) -> String {
-    assert!(DEFAULT_STUDY.contains(ANCHOR), "test setup: anchor line");
-    DEFAULT_STUDY.replacen(ANCHOR, &format!("    {extra}\n{ANCHOR}"), 1)
+    assert!(THESIS_STUDY.contains(ANCHOR), "test setup: anchor line");
+    THESIS_STUDY.replacen(ANCHOR, &format!("    {extra}\n{ANCHOR}"), 1)
 }
 
 fn json(out: &str) -> Value {
@@ -409,7 +409,7 @@ fn a_mud_too_heavy_is_too_high_not_negative() {
     let d = scratch("heavy-mud");
     std::fs::write(
         d.join("s.ron"),
-        DEFAULT_STUDY.replacen("buoyancy_factor: 0.82,", "mud_density: \"14.5 sg\",", 1),
+        THESIS_STUDY.replacen("buoyancy_factor: 0.82,", "mud_density: \"14.5 sg\",", 1),
     )
     .unwrap();
     let (code, _, err) = stickslip_in(&["mechanics", "s.ron"], &d);
@@ -603,7 +603,7 @@ fn init_full_writes_every_default_and_loads_to_the_same_study() {
             .unwrap_or_else(|e| panic!("{e}\n{text}"));
         serde_json::to_value(&l.study).unwrap()
     };
-    let base = DEFAULT_STUDY;
+    let base = THESIS_STUDY;
     let cut = base.find("    // The tool concepts").unwrap();
     let vib = base.find("    // Torsional vibration").unwrap();
     let minimal = format!("{}{}", &base[..cut], &base[vib..]);

@@ -48,7 +48,7 @@ proptest! {
     /// Randomly mutated copies of the default study: an error or a study, never a panic.
     #[test]
     fn loader_never_panics_on_mutated_studies(edits in proptest::collection::vec((0usize..2000, 0usize..8, "\\PC{0,6}"), 1..6)) {
-        let mut text = input::DEFAULT_STUDY.to_string();
+        let mut text = input::THESIS_STUDY.to_string();
         for (pos, cut, insert) in edits {
             let mut p = pos % (text.len() + 1);
             while !text.is_char_boundary(p) { p -= 1; }
@@ -75,7 +75,7 @@ proptest! {
     /// Random `--set` overrides: never a panic.
     #[test]
     fn overrides_never_panic(path in "[a-z_.0-9]{0,20}", value in "\\PC{0,20}") {
-        let _ = input::load(Source::Default, &[format!("{path}={value}")]);
+        let _ = input::load(Source::Thesis, &[format!("{path}={value}")]);
     }
 }
 
@@ -91,7 +91,7 @@ proptest! {
             format!("friction={mu}"),
             format!("well=JShape(kick_off: \"800 m\", build_rate: \"{build} deg/30 m\", sail_angle: \"{sail} deg\", total_depth: \"{td} m\")"),
         ];
-        let loaded = input::load_study(Source::Default, &sets);
+        let loaded = input::load_study(Source::Thesis, &sets);
         // only the builds that fit in the total depth describe a well; count the others as rejects
         prop_assume!(loaded.is_ok());
         let Ok(study) = loaded else { return Ok(()); };
@@ -203,7 +203,7 @@ proptest! {
     #[test]
     fn plausible_studies_keep_every_layers_invariants(d in draws()) {
         let sets = overrides(&d);
-        let loaded = match input::load(Source::Default, &sets) {
+        let loaded = match input::load(Source::Thesis, &sets) {
             Ok(l) => l,
             Err(e) => return Err(TestCaseError::fail(format!("{sets:?}: a plausible study must load: {e}"))),
         };
@@ -290,7 +290,7 @@ fn straight_study(
     )
     .unwrap();
     match input::load_text(
-        input::DEFAULT_STUDY,
+        input::THESIS_STUDY,
         "straight",
         Some(dir.to_path_buf()),
         &[

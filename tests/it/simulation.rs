@@ -15,7 +15,7 @@ use std::f64::consts::PI;
 use stickslip::domain::Study;
 use stickslip::domain::Wave;
 use stickslip::input::simulation::check_run;
-use stickslip::input::{load_study, load_text, Source, DEFAULT_STUDY};
+use stickslip::input::{load_study, load_text, Source, THESIS_STUDY};
 use stickslip::metocean::rao::Rao;
 use stickslip::simulation::friction::FrictionLaw;
 use stickslip::simulation::integrator::Integrator;
@@ -52,11 +52,11 @@ fn steel_pipe(length: f64, elements: usize) -> LumpedString {
 }
 
 fn base() -> Study {
-    load_study(Source::Default, &[]).unwrap()
+    load_study(Source::Thesis, &[]).unwrap()
 }
 
 fn study_with(extra: &str) -> Study {
-    let text = DEFAULT_STUDY.trim_end().trim_end_matches(')').to_string() + extra + ")";
+    let text = THESIS_STUDY.trim_end().trim_end_matches(')').to_string() + extra + ")";
     load_text(&text, "test study", None, &[]).unwrap().study
 }
 
@@ -442,7 +442,7 @@ fn short_sections_merge_into_a_neighbour() {
     let model = LumpedString::from_study(&coarse, &coarse.simulation).unwrap();
     assert_eq!(model.len(), 1 + 54);
     assert!((model.node_md[53] - 5394.96).abs() < 1e-6);
-    let jarred = load_study(Source::Default, &["string=[(name: \"DC\", length: \"300 ft\", od: \"7 in\", id: \"2.25 in\", weight: \"174.11 kg/m\", contact_od: \"7 in\"), (name: \"jar\", length: \"10 m\", od: \"6.5 in\", id: \"2.75 in\", weight: \"140 kg/m\", contact_od: \"6.5 in\"), (name: \"DP\", length: \"rest\", od: \"5.5 in\", id: \"4.778 in\", weight: \"32.59 kg/m\", contact_od: \"7 in\")]".to_string(), "simulation.element_length=\"50 m\"".to_string()]).unwrap();
+    let jarred = load_study(Source::Thesis, &["string=[(name: \"DC\", length: \"300 ft\", od: \"7 in\", id: \"2.25 in\", weight: \"174.11 kg/m\", contact_od: \"7 in\"), (name: \"jar\", length: \"10 m\", od: \"6.5 in\", id: \"2.75 in\", weight: \"140 kg/m\", contact_od: \"6.5 in\"), (name: \"DP\", length: \"rest\", od: \"5.5 in\", id: \"4.778 in\", weight: \"32.59 kg/m\", contact_od: \"7 in\")]".to_string(), "simulation.element_length=\"50 m\"".to_string()]).unwrap();
     let model = LumpedString::from_study(&jarred, &jarred.simulation).unwrap();
     // DP 5384.96 m in 108 elements, jar + collars 101.44 m in 3
     assert_eq!(model.len(), 108 + 3);
@@ -676,7 +676,7 @@ fn same_seed_same_sea_and_jonswap_hs_tp() {
 fn bad_simulation_settings_name_the_field() {
     // every one of these is rejected when the study is loaded, before any simulation
     let rejected = |extra: &str, overrides: &[String]| -> String {
-        let text = DEFAULT_STUDY.trim_end().trim_end_matches(')').to_string() + extra + ")";
+        let text = THESIS_STUDY.trim_end().trim_end_matches(')').to_string() + extra + ")";
         match load_text(&text, "test study", None, overrides) {
             Ok(_) => panic!("`{extra}` {overrides:?} was accepted"),
             Err(e) => e.to_string(),

@@ -106,7 +106,7 @@ const X_DISTRIBUTED_M: f64 = 1.0677810089889834;
 fn the_default_simulator_keeps_the_reference_answer() {
     // The contract: the same slip count at every speed, the peak BHA speed within 2 %, the
     // first slip within 1 %, the energy ledger as tight as the reference's.
-    let study = load_study(Source::Default, &[]).unwrap();
+    let study = load_study(Source::Thesis, &[]).unwrap();
     let settings = study.simulation.clone();
     assert_eq!(settings.element_length, 50.0);
     let (model, dt) = simulation::prepare(&study, &settings).unwrap();
@@ -195,7 +195,7 @@ fn the_default_simulator_finds_the_distributed_critical_displacement() {
     // Σ c·v·M_below/k = 2.2e-4 m (measured +5.1e-5 m); and the motion is found within one
     // step, v·Δt = 8e-5 m. With the damping implicit at the end velocity, a stuck node's
     // damping force is zero and it breaks loose at exactly μ·N (no +c·Δt).
-    let study = load_study(Source::Default, &[]).unwrap();
+    let study = load_study(Source::Thesis, &[]).unwrap();
     let settings = study.simulation.clone();
     let (model, dt) = simulation::prepare(&study, &settings).unwrap();
     let law = simulation::friction_law(&settings);
@@ -237,7 +237,7 @@ fn the_default_simulator_finds_the_distributed_critical_displacement() {
 #[test]
 #[ignore]
 fn convergence_table() {
-    let base = load_study(Source::Default, &[]).unwrap();
+    let base = load_study(Source::Thesis, &[]).unwrap();
     println!("| element length | elements | time step | element-steps per connection | slips per cycle, 0–200 rpm | peak BHA speed | first slip | energy ledger | x_crit | torque at 150 rpm, DC / DP |");
     println!("|---|---|---|---|---|---|---|---|---|---|");
     for length in [10.0, 20.0, 30.0, 50.0, 60.0, 91.44, 100.0] {

@@ -317,7 +317,7 @@ fn the_base_case_driven_from_below() {
     // peak BHA speed and the torques within 2 % (a torsionally shorter string). Driven at the
     // bit, the whole string above it is held: its drag is not rotated out, and it slips twice
     // a cycle as without rotation.
-    let study = load_study(Source::Default, &[]).unwrap();
+    let study = load_study(Source::Thesis, &[]).unwrap();
     let settings = study.simulation.clone();
     let install = study.concepts.pdm.install_depth;
     assert_eq!(install, 100.0);
@@ -368,7 +368,7 @@ fn the_base_case_driven_from_below() {
 
 #[test]
 fn a_drive_outside_the_string_is_refused() {
-    let study = load_study(Source::Default, &[]).unwrap();
+    let study = load_study(Source::Thesis, &[]).unwrap();
     for md in [-1.0, 6000.0, f64::NAN] {
         let spec = RunSpec::new(10.0, Rotation::None, Sea::Regular(study.heave)).driven_at(md);
         match simulation::simulate(&study, &study.simulation, &spec) {
