@@ -120,3 +120,142 @@ fn whole_report_html_and_pdf(bencher: divan::Bencher) {
     });
     let _ = std::fs::remove_dir_all(&out);
 }
+
+// Where the PDF's time goes: the cold typesetting of the base report with one ingredient
+// changed at a time (the markup edited as text, or the charts' files replaced), and
+// Typst's steps apart. Each compares with `pdf_typeset_cold` of the same run.
+
+/// The base report's Typst source, title and chart files, made once per bench process.
+#[cfg(feature = "pdf")]
+type Typst = (
+    report::pdf::Source,
+    String,
+    std::collections::BTreeMap<String, Vec<u8>>,
+);
+
+#[cfg(feature = "pdf")]
+static SOURCE: std::sync::LazyLock<Typst> = std::sync::LazyLock::new(|| {
+    let r = result();
+    let (doc, c) = report::document(&r, UNITS).unwrap();
+    let set = TemplateSet::shipped();
+    let source = report::pdf::source(&doc, &c, &set).unwrap();
+    let files = report::plot::with_font_family(&c, report::pdf::CHART_FONT)
+        .into_iter()
+        .map(|c| (format!("charts/{}.svg", c.id), c.svg.into_bytes()))
+        .collect();
+    (source, doc.title.clone(), files)
+});
+
+/// The cold typesetting of the base report with its markup through `edit` and, if
+/// `blank_charts`, every chart an empty SVG of the same size.
+#[cfg(feature = "pdf")]
+fn cold_variant(bencher: divan::Bencher, edit: fn(&str) -> String, blank_charts: bool) {
+    let (source, title, files) = &*SOURCE;
+    let mut source = source.clone();
+    source.markup = edit(&source.markup);
+    let mut files = files.clone();
+    if blank_charts {
+        for v in files.values_mut() {
+            *v = br#"<svg xmlns="http://www.w3.org/2000/svg" width="800" height="480" viewBox="0 0 800 480"></svg>"#.to_vec();
+        }
+    }
+    bencher
+        .with_inputs(|| typst::comemo::evict(0))
+        .bench_values(|()| report::pdf::typeset(&source, title, files.clone()).unwrap());
+}
+
+/// `pdf_typeset_cold` through this file's own path (the same work; the baseline of the
+/// variants below).
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_variant_as_is(bencher: divan::Bencher) {
+    cold_variant(bencher, |s| s.to_string(), false);
+}
+
+/// Every chart an empty SVG: what the 27 charts cost (loading, layout, export).
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_variant_blank_charts(bencher: divan::Bencher) {
+    cold_variant(bencher, |s| s.to_string(), true);
+}
+
+/// Every table's body rows left out (captions, headers and labels kept): what the rows cost.
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_variant_no_table_rows(bencher: divan::Bencher) {
+    cold_variant(
+        bencher,
+        |s| {
+            s.lines()
+                .filter(|l| !l.starts_with("  ") || l.starts_with("  table.header("))
+                .collect::<Vec<_>>()
+                .join("\n")
+        },
+        false,
+    );
+}
+
+/// Every `auto` table column a `1fr` one (Typst measures an `auto` column's cells before it
+/// lays them out).
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_variant_fixed_columns(bencher: divan::Bencher) {
+    cold_variant(
+        bencher,
+        |s| {
+            s.lines()
+                .map(|l| {
+                    if l.contains("table(columns: (") {
+                        l.replace("auto", "1fr")
+                    } else {
+                        l.to_string()
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join("\n")
+        },
+        false,
+    );
+}
+
+/// The footer's "of M" and the contents left out: what the introspection (the layout's
+/// second iteration) costs.
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_variant_no_page_total_no_contents(bencher: divan::Bencher) {
+    cold_variant(
+        bencher,
+        |s| {
+            s.replace(" of #counter(page).final().first()", "")
+                .replace("\n#contents\n", "\n")
+        },
+        false,
+    );
+}
+
+/// Typst's compile (evaluation, layout until it converges) alone, memo cache emptied.
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_compile_cold(bencher: divan::Bencher) {
+    let (source, title, files) = &*SOURCE;
+    bencher
+        .with_inputs(|| typst::comemo::evict(0))
+        .bench_values(|()| report::pdf::typeset::compile(source, title, files.clone()).unwrap());
+}
+
+/// The PDF export (krilla: fonts subset, charts converted, streams compressed) of the
+/// compiled base report alone.
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_export(bencher: divan::Bencher) {
+    let (source, title, files) = &*SOURCE;
+    let (world, doc) = report::pdf::typeset::compile(source, title, files.clone()).unwrap();
+    bencher.bench(|| report::pdf::typeset::export(&world, &doc).unwrap());
+}
+
+/// Parsing Typst's bundled fonts (once per process in `stickslip report`).
+#[cfg(feature = "pdf")]
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn pdf_fonts_parse(bencher: divan::Bencher) {
+    bencher.bench(report::pdf::typeset::parse_fonts);
+}

@@ -392,8 +392,10 @@ pub fn render(
     Err(ReportError::User(NO_PDF.into()))
 }
 
+/// The typesetter's steps apart, for the benchmarks.
 #[cfg(feature = "pdf")]
-mod typeset {
+#[doc(hidden)]
+pub mod typeset {
     //! The Typst [`World`]: one main source, a virtual file map, the bundled fonts.
 
     use std::collections::BTreeMap;
@@ -411,15 +413,19 @@ mod typeset {
 
     /// Typst's bundled fonts (Libertinus Serif, New Computer Modern and its math face,
     /// DejaVu Sans Mono), parsed once per process.
-    static FONTS: LazyLock<(LazyHash<FontBook>, Vec<Font>)> = LazyLock::new(|| {
+    static FONTS: LazyLock<(LazyHash<FontBook>, Vec<Font>)> = LazyLock::new(parse_fonts);
+
+    /// Every bundled font parsed, and their book.
+    pub fn parse_fonts() -> (LazyHash<FontBook>, Vec<Font>) {
         let fonts: Vec<Font> = typst_assets::fonts()
             .flat_map(|data| Font::iter(Bytes::new(data)))
             .collect();
         let book = FontBook::from_fonts(&fonts);
         (LazyHash::new(book), fonts)
-    });
+    }
 
-    struct ReportWorld {
+    /// One report's sources, files and fonts for Typst.
+    pub struct ReportWorld {
         library: LazyHash<Library>,
         main: TypstSource,
         files: BTreeMap<String, Bytes>,
@@ -494,6 +500,16 @@ mod typeset {
         title: &str,
         files: BTreeMap<String, Vec<u8>>,
     ) -> Result<Vec<u8>, String> {
+        let (world, document) = compile(source, title, files)?;
+        export(&world, &document)
+    }
+
+    /// The compiled world and document of `source` with `files` beside it.
+    pub fn compile(
+        source: &Source,
+        title: &str,
+        files: BTreeMap<String, Vec<u8>>,
+    ) -> Result<(ReportWorld, PagedDocument), String> {
         let mut inputs = Dict::new();
         let values: Array = source
             .values
@@ -517,12 +533,17 @@ mod typeset {
             let all: Vec<String> = errors.iter().map(|d| describe(&world, d)).collect();
             format!("typesetting the PDF failed: {}", all.join("; "))
         })?;
+        Ok((world, document))
+    }
+
+    /// The PDF of `document` compiled in `world`.
+    pub fn export(world: &ReportWorld, document: &PagedDocument) -> Result<Vec<u8>, String> {
         let options = typst_pdf::PdfOptions {
             creator: Smart::Custom(Some(format!("stickslip {}", env!("CARGO_PKG_VERSION")))),
             ..Default::default()
         };
-        typst_pdf::pdf(&document, &options).map_err(|errors| {
-            let all: Vec<String> = errors.iter().map(|d| describe(&world, d)).collect();
+        typst_pdf::pdf(document, &options).map_err(|errors| {
+            let all: Vec<String> = errors.iter().map(|d| describe(world, d)).collect();
             format!("exporting the PDF failed: {}", all.join("; "))
         })
     }
