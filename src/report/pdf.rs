@@ -392,11 +392,11 @@ pub fn render(
     Err(ReportError::User(NO_PDF.into()))
 }
 
-/// The typesetter's steps apart, for the benchmarks.
 #[cfg(feature = "pdf")]
 #[doc(hidden)]
 pub mod typeset {
-    //! The Typst [`World`]: one main source, a virtual file map, the bundled fonts.
+    //! The Typst [`World`]: one main source, a virtual file map, the bundled fonts; its
+    //! steps (fonts, compile, export) public for the benchmarks.
 
     use std::collections::BTreeMap;
     use std::sync::LazyLock;
