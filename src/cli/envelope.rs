@@ -9,12 +9,13 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use super::output::{write_atomic, Table};
+use super::output::write_atomic;
 use super::{emit, emitln, to_json, CliError, StudyArgs, UnitSystem};
 use crate::input::Loaded;
 use crate::present::operating_envelope as words;
+use crate::present::tables;
 use crate::present::units::{show, Quantity as Q};
-use crate::results::operating_envelope::{self as envelope, OperatingEnvelope, PressureCheck};
+use crate::results::operating_envelope::{self as envelope, OperatingEnvelope};
 
 #[derive(Args, Debug)]
 pub struct EnvelopeArgs {
@@ -163,103 +164,12 @@ pub fn render(loaded: &Loaded, env: &OperatingEnvelope, units: UnitSystem) -> St
         show(env.heave_resolution_m, Q::Displacement, units)
     );
 
-    let patterns = env.rotating_patterns();
     out.push_str("The speed requirement: the lowest surface speed above which the simulator finds no axial slip\n");
-    let mut header = vec!["bit depth".to_string(), "eq. 5.30".to_string()];
-    header.extend(patterns.iter().map(|p| words::pattern_short(p).to_string()));
-    header.push(format!(
-        "resonance (f_e = {})",
-        env.excitations_per_rotation
-    ));
-    header.push("no-rotation heave limit".into());
-    header.push("BHP limit".into());
-    let mut t = Table::new(header);
-    for d in &env.depths {
-        let mut row = vec![
-            words::depth_cell(d.bit_md_m, units),
-            d.quasi_static_rpm
-                .map(|r| format!("{r:.0} rpm"))
-                .unwrap_or_else(|| "none needed".into()),
-        ];
-        for p in &patterns {
-            let cell = d
-                .patterns
-                .iter()
-                .find(|q| q.name == p.name())
-                .map(|q| words::requirement_cell(q.status, q.min_rpm, env.rpm_max))
-                .unwrap_or_default();
-            row.push(cell);
-        }
-        row.push(words::bands_cell(&d.resonance_bands_rpm));
-        row.push(format!(
-            "{}{}",
-            if d.no_rotation_heave_limit_capped {
-                "≥ "
-            } else {
-                ""
-            },
-            show(d.no_rotation_max_heave_m, Q::Displacement, units)
-        ));
-        row.push(match (env.pressure_check.clone(), d.bhp_limit_heave_m) {
-            (PressureCheck::NoWindow, _) => "no window".into(),
-            (_, Some(h)) => show(h, Q::Displacement, units),
-            (_, None) => "none".into(),
-        });
-        t.row(row);
-    }
-    out.push_str(&t.render());
+    out.push_str(&tables::text(&tables::envelope_requirement(env, units)));
     out.push('\n');
 
     out.push_str("The concepts at each depth (heave limits at the study's period)\n");
-    let mut t = Table::new([
-        "bit depth",
-        "concept",
-        "pattern",
-        "deliverable",
-        "meets",
-        "bit stuck",
-        "peak bit",
-        "peak torque / MUT",
-        "max heave",
-        "limited by",
-        "operable",
-        "eq. 5.30",
-    ]);
-    for d in &env.depths {
-        for c in &d.concepts {
-            t.row([
-                words::depth_cell(d.bit_md_m, units),
-                c.name.clone(),
-                c.pattern.clone(),
-                format!("{:.0} rpm", c.deliverable_rpm),
-                if c.meets_requirement { "yes" } else { "NO" }.into(),
-                c.bit_stuck_share
-                    .map(|s| show(s, Q::Fraction, units))
-                    .unwrap_or_else(|| "–".into()),
-                c.peak_bit_rpm
-                    .map(|r| format!("{r:.0} rpm"))
-                    .unwrap_or_else(|| "–".into()),
-                c.peak_torque_nm
-                    .map(|q| {
-                        format!(
-                            "{} / {}",
-                            show(q, Q::Torque, units),
-                            show(c.make_up_torque_nm, Q::Torque, units)
-                        )
-                    })
-                    .unwrap_or_else(|| "–".into()),
-                format!(
-                    "{}{}",
-                    if c.heave_limit_capped { "≥ " } else { "" },
-                    show(c.max_heave_m, Q::Displacement, units)
-                ),
-                words::limited_by_label(c.limited_by).into(),
-                show(c.operability, Q::Fraction, units),
-                show(c.operability_eq530, Q::Fraction, units),
-            ]);
-        }
-    }
-    out.push_str(&t.render());
+    out.push_str(&tables::text(&tables::envelope_concepts(env, units)));
     out.push('\n');
 
     let o = &env.operability;
@@ -268,42 +178,7 @@ pub fn render(loaded: &Loaded, env: &OperatingEnvelope, units: UnitSystem) -> St
         "Operability at the site ({} sea states), the depths weighted by their connections per well ({:.0} drilling, {:.0} trip):",
         o.sea_states, env.connections.drilling_per_well, env.connections.trip_per_well
     );
-    let mut t = Table::new([
-        "",
-        "trip",
-        "eq. 5.30",
-        "well",
-        "eq. 5.30",
-        "events/well",
-        "used on",
-    ]);
-    t.row([
-        "no rotation".to_string(),
-        show(o.no_rotation.trip, Q::Fraction, units),
-        show(o.no_rotation.trip_eq530, Q::Fraction, units),
-        show(o.no_rotation.well, Q::Fraction, units),
-        show(o.no_rotation.well_eq530, Q::Fraction, units),
-        format!("{:.1}", o.no_rotation.events_per_well),
-        "–".into(),
-    ]);
-    for c in &o.concepts {
-        let used = match (c.on_drilling, c.on_trips) {
-            (true, true) => "drilling and trips",
-            (true, false) => "drilling only",
-            (false, true) => "trips only",
-            (false, false) => "nowhere",
-        };
-        t.row([
-            c.name.clone(),
-            show(c.shares.trip, Q::Fraction, units),
-            show(c.shares.trip_eq530, Q::Fraction, units),
-            show(c.shares.well, Q::Fraction, units),
-            show(c.shares.well_eq530, Q::Fraction, units),
-            format!("{:.1}", c.shares.events_per_well),
-            used.into(),
-        ]);
-    }
-    out.push_str(&t.render());
+    out.push_str(&tables::text(&tables::envelope_operability(env)));
     out.push('\n');
     for s in words::answer(env, units) {
         let _ = writeln!(out, "{s}");

@@ -5,13 +5,13 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
 
-use super::output::{cells, opt, write_atomic, write_new_files, Table};
+use super::output::{cells, write_atomic, write_new_files, Table};
 use super::{emit, emitln, to_json, CliError, StudyArgs, UnitSystem};
 use crate::domain::{Study, WindowMethod};
 use crate::input::Loaded;
 use crate::mechanics::{self, LengthRow, MechanicsResult};
 use crate::present::units::{number, show, unit};
-use crate::present::{csv, text, Quantity};
+use crate::present::{csv, tables, text, Quantity};
 
 #[derive(Args, Debug)]
 pub struct MechanicsArgs {
@@ -212,50 +212,8 @@ pub fn render_mechanics(loaded: &Loaded, r: &MechanicsResult, units: UnitSystem)
     );
     out.push_str(&t.render());
 
-    let mut c = Table::new(["Windows and RPM", "exact", "thesis grid", "difference"]);
-    let diff = |a: Option<f64>, b: Option<f64>| match (a, b) {
-        (Some(a), Some(b)) if a > 0.0 => format!("{:+.1} %", (b / a - 1.0) * 100.0),
-        _ => String::new(),
-    };
-    for (label, exact, grid, exact_digits, grid_digits) in [
-        (
-            "T1 [s]",
-            r.windows_exact.t1.duration_s,
-            r.windows_thesis_grid.t1.duration_s,
-            3,
-            2,
-        ),
-        (
-            "T2 [s]",
-            r.windows_exact.t2.duration_s,
-            r.windows_thesis_grid.t2.duration_s,
-            3,
-            2,
-        ),
-        (
-            "min RPM (T1)",
-            r.windows_exact.t1.min_rpm,
-            r.windows_thesis_grid.t1.min_rpm,
-            1,
-            1,
-        ),
-        (
-            "min RPM (T2)",
-            r.windows_exact.t2.min_rpm,
-            r.windows_thesis_grid.t2.min_rpm,
-            1,
-            1,
-        ),
-    ] {
-        c.row([
-            label.to_string(),
-            opt(exact, exact_digits),
-            opt(grid, grid_digits),
-            diff(exact, grid),
-        ]);
-    }
     out.push('\n');
-    out.push_str(&c.render());
+    out.push_str(&tables::text(&tables::windows(r)));
 
     let head = |label: &str, q: Quantity| format!("{label} {}", unit(q, units).symbol);
     let mut k = Table::new([
@@ -306,35 +264,9 @@ pub fn run_mechanics(a: &MechanicsArgs, units: UnitSystem) -> Result<(), CliErro
     }
 }
 
+/// A sweep's rows as the report's length-sweep table, as text.
 fn length_table(rows: &[LengthRow], units: UnitSystem) -> String {
-    let len_head = format!("length {}", unit(Quantity::Length, units).symbol);
-    let mut t = Table::new([
-        len_head.as_str(),
-        "x_crit m",
-        "T1 s",
-        "T1 grid s",
-        "T2 s",
-        "T2 grid s",
-        "twist rad",
-        "RPM1",
-        "RPM1 grid",
-        "RPM2",
-    ]);
-    for r in rows {
-        t.row([
-            number(r.length_m, Quantity::Length, units),
-            format!("{:.3}", r.critical_displacement_m),
-            opt(r.windows_exact.t1.duration_s, 3),
-            opt(r.windows_thesis_grid.t1.duration_s, 2),
-            opt(r.windows_exact.t2.duration_s, 3),
-            opt(r.windows_thesis_grid.t2.duration_s, 2),
-            format!("{:.2}", r.twist_rad),
-            opt(r.windows_exact.t1.min_rpm, 1),
-            opt(r.windows_thesis_grid.t1.min_rpm, 1),
-            opt(r.windows.t2.min_rpm, 1),
-        ]);
-    }
-    t.render()
+    tables::text(&tables::length_sweep(rows, units))
 }
 
 pub fn run_sweep(kind: &SweepKind, units: UnitSystem) -> Result<(), CliError> {
@@ -358,7 +290,7 @@ pub fn run_sweep(kind: &SweepKind, units: UnitSystem) -> Result<(), CliError> {
                 ),
             ))?;
             emit(&length_table(&rows, units))?;
-            emitln(&format!("RPM2 uses the {} windows; \"none required\" means the window is unbounded, so there is no requirement.", method_name(study.windows)))
+            emitln(&format!("T1, T2, RPM1 and RPM2 use the {} windows, the last column the thesis grid; \"none required\" means the window is unbounded, so there is no requirement.", method_name(study.windows)))
         }
         SweepKind::Waves(a) => {
             let loaded = a.study.load_reading(crate::input::Reads::WELL)?;

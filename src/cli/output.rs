@@ -84,14 +84,6 @@ pub fn cells(v: Option<f64>, q: Quantity, units: UnitSystem) -> [String; 2] {
     }
 }
 
-/// A number for a table cell, or "none required".
-pub fn opt(v: Option<f64>, decimals: usize) -> String {
-    match v {
-        Some(x) => present::units::fixed(x, decimals),
-        None => "none required".to_string(),
-    }
-}
-
 /// Write new files (`init`'s copies): into `dir`, which must be a directory or not exist;
 /// none is written when one of them exists already, unless `force`. Names each file written.
 pub fn write_new_files(

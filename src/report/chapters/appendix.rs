@@ -5,8 +5,8 @@ use minijinja::context;
 
 use super::{Chapter, Content, Context, Part};
 use crate::present::document::{c, empty, num_col, text_col, verdict, Row, RowKind, Table};
-use crate::present::text;
 use crate::present::units::{self, Quantity as Q};
+use crate::present::{tables, text};
 
 pub const VERIFICATION_ROWS: Chapter = Chapter {
     name: "verification-rows",
@@ -92,38 +92,8 @@ fn verification_rows(cx: &Context) -> Result<Content, String> {
 }
 
 fn length_sweep(cx: &Context) -> Result<Content, String> {
-    let mut tb = Table::new(
-        "length-sweep",
-        Vec::new(),
-        vec![
-            num_col(cx.header("Length", Q::Length)),
-            num_col(format!("[{}]", cx.symbol_other(Q::Length))),
-            num_col(cx.header("x_crit", Q::Displacement)),
-            num_col("T1 [s]"),
-            num_col("T2 [s]"),
-            num_col("Twist [rad]"),
-            num_col("RPM1"),
-            num_col("RPM2"),
-            num_col("RPM1 thesis grid"),
-        ],
-    );
-    let seconds = |v: Option<f64>| v.map_or("unbounded".into(), |v| units::fixed(v, 3));
-    let rpm = |v: Option<f64>| v.map_or("none required".into(), |v| units::fixed(v, 0));
-    for row in &cx.result.length_sweep {
-        tb.push(vec![
-            c(cx.number(row.length_m, Q::Length)),
-            c(cx.number_other(row.length_m, Q::Length)),
-            c(cx.number(row.critical_displacement_m, Q::Displacement)),
-            c(seconds(row.windows.t1.duration_s)),
-            c(seconds(row.windows.t2.duration_s)),
-            c(units::fixed(row.twist_rad, 2)),
-            c(rpm(row.windows.t1.min_rpm)),
-            c(rpm(row.windows.t2.min_rpm)),
-            c(rpm(row.windows_thesis_grid.t1.min_rpm)),
-        ]);
-    }
     let mut content = Content::new();
-    content.table(tb);
+    content.table(tables::length_sweep(&cx.result.length_sweep, cx.units));
     Ok(content.with_values(context! {}))
 }
 

@@ -5,9 +5,9 @@ use minijinja::context;
 
 use super::{math_parts, Chapter, Content, Context, Part};
 use crate::mechanics::{LengthRow, WaveSweep};
-use crate::present::document::{c, empty, num_col, text_col, Table};
-use crate::present::text;
+use crate::present::document::{c, num_col, Table};
 use crate::present::units::{self, Quantity as Q};
+use crate::present::{tables, text};
 use crate::report::plot::{Axes, Line, Plot};
 
 pub const CHAPTER: Chapter = Chapter {
@@ -286,49 +286,7 @@ fn build(cx: &Context) -> Result<Content, String> {
     equations(cx, &mut content);
     content.chart("heave", heave_chart(cx))?;
     sweep_charts(cx, &mut content)?;
-    let mut windows = Table::new(
-        "windows",
-        Vec::new(),
-        vec![
-            text_col("Window"),
-            text_col("Method"),
-            num_col("Length [s]"),
-            num_col("Minimum speed [rpm]"),
-        ],
-    );
-    let seconds = |v: Option<f64>| v.map_or("unbounded".into(), |v| units::fixed(v, 3));
-    let rpm = |v: Option<f64>| v.map_or("none required".into(), |v| units::fixed(v, 0));
-    // each window by the exact solution, then by the thesis's grid
-    for (window, exact_s, exact_rpm, grid_s, grid_rpm) in [
-        (
-            "T1 (fastest, across mean sea level)",
-            m.windows_exact.t1.duration_s,
-            m.windows_exact.t1.min_rpm,
-            m.windows_thesis_grid.t1.duration_s,
-            m.windows_thesis_grid.t1.min_rpm,
-        ),
-        (
-            "T2 (slowest, over a crest)",
-            m.windows_exact.t2.duration_s,
-            m.windows_exact.t2.min_rpm,
-            m.windows_thesis_grid.t2.duration_s,
-            m.windows_thesis_grid.t2.min_rpm,
-        ),
-    ] {
-        windows.push(vec![
-            c(window),
-            c("exact"),
-            c(seconds(exact_s)),
-            c(rpm(exact_rpm)),
-        ]);
-        windows.push(vec![
-            empty(),
-            c("thesis grid"),
-            c(seconds(grid_s)),
-            c(rpm(grid_rpm)),
-        ]);
-    }
-    content.table(windows);
+    content.table(tables::windows(m));
     let mut drag = Table::new(
         "drag-reduction",
         Vec::new(),
