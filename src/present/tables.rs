@@ -435,6 +435,62 @@ mod tests {
     }
 
     #[test]
+    fn a_length_sweep_row_reads_as_the_thesis_table_5_row() {
+        use crate::mechanics::heave::WindowRegime;
+        use crate::mechanics::{Window, Windows};
+        // the base case's 18,000 ft row: 18,000 ft × 0.3048 = 5,486.4 m; x_crit 1.842 m =
+        // 6.04 ft (÷ 0.3048); T1 2.525 s exact, 2.55 s by the 0.05 s grid; T2 unbounded
+        let exact = Windows {
+            t1: Window {
+                duration_s: Some(2.525),
+                min_rpm: Some(141.0),
+            },
+            t2: Window {
+                duration_s: None,
+                min_rpm: None,
+            },
+        };
+        let grid = Windows {
+            t1: Window {
+                duration_s: Some(2.55),
+                min_rpm: Some(139.6),
+            },
+            ..exact
+        };
+        let row = LengthRow {
+            length_m: 5486.4,
+            length_ft: 18_000.0,
+            surface_torque_nm: 22_440.0,
+            total_drag_n: 252_400.0,
+            critical_displacement_m: 1.842,
+            window_regime: WindowRegime::T2Unbounded,
+            windows: exact,
+            windows_exact: exact,
+            windows_thesis_grid: grid,
+            twist_rad: 55.93,
+        };
+        let shown = text(&length_sweep(&[row], UnitSystem::Oilfield));
+        let cells: Vec<&str> = shown.lines().nth(2).unwrap().split_whitespace().collect();
+        assert_eq!(
+            cells,
+            [
+                "18000",
+                "5486.4",
+                "6.04",
+                "2.525",
+                "unbounded",
+                "55.93",
+                "141",
+                "none",
+                "required",
+                "140"
+            ],
+            "{shown}"
+        );
+        assert!(shown.starts_with("Length [ft]"), "{shown}");
+    }
+
+    #[test]
     fn the_checks_table_marks_a_failed_check() {
         let checks = [Check::new(CheckKind::Power, 2000.0, 1000.0)];
         let t = super::checks(&checks, UnitSystem::Si);
