@@ -697,11 +697,23 @@ mod tests {
             let chart = 0.275 * alpha + 0.25;
             assert!((k - chart).abs() < 0.02, "α = {alpha}: {k} vs {chart}");
         }
-        // near 0.45 for a typical ratio: 5.5 in in 8.5 in → 0.4283 (chart 0.4279)
+        // A typical ratio, 5.5 in in 8.5 in (chart 0.4279): α = 11/17, the closed form in
+        // exact terms 1/(2·ln(17/11)) − 121/168, evaluated to 40 digits (mpmath) as
+        // 0.428 347 348 401 441 54. The f64 evaluation is one logarithm, two divisions and a
+        // subtraction of terms below 1.2, each rounded to half an ulp (≤ 1.3e-16): 1e-15
+        // holds it with room.
         let k = clinging_constant_laminar(5.5 / 8.5);
-        assert!((k - 0.4283).abs() < 1e-3 && (0.40..0.47).contains(&k));
-        // α → 1: the slot's Couette mean, 1/2
-        assert!((clinging_constant_laminar(0.9999) - 0.5).abs() < 1e-3);
+        assert!((k - 0.428_347_348_401_441_5).abs() < 1e-15, "{k}");
+        // α → 1, the slot: with x = 1 − α the closed form expands as
+        // 1/2 − x/6 − x²/12 − 2x³/45 − x⁴/40 − … (the series of −1/(2·ln(1 − x)) −
+        // (1 − x)²/(1 − (1 − x)²)), so at x = 1e-4 it is 0.499 983 332 499 955 56 with a
+        // truncation below 3e-18. The f64 form cancels two terms of 1/(2x) = 5000: α² rounds
+        // to ±1.1e-16, which moves α²/(1 − α²) by up to 1.1e-16/(2x)² = 2.8e-9; the rest (the
+        // logarithm's half ulp on 5000, 1 − α² exact by Sterbenz) is below 1e-12: 3e-9.
+        let x: f64 = 1e-4;
+        let series = 0.5 - x / 6.0 - x * x / 12.0 - 2.0 * x.powi(3) / 45.0;
+        let k = clinging_constant_laminar(1.0 - x);
+        assert!((k - series).abs() < 3e-9, "{k} against {series}");
         // turbulent fit, eq. 2.82: 0.1·0.647 + 0.41 = 0.4747
         assert!((clinging_constant_turbulent(0.647) - 0.4747).abs() < 1e-4);
     }
