@@ -648,3 +648,125 @@ fn a_pattern_the_simulator_cannot_run_puts_every_pattern_on_the_rigid_string() {
     assert_eq!(ranges.len(), 3);
     assert!(ranges.iter().all(|&x| x == ranges[0]), "{ranges:?}");
 }
+
+/// The simulator-driven BHP range of each rotation pattern of the thesis base case [Pa],
+/// a reference of the transient made once at 1.25 m cells, a sixteenth of the default 20 m,
+/// with the same pipe motion (the connection simulator's node velocities on its driver
+/// elements, whose own accuracy is `simulator_contract`'s): the release build of commit
+/// dc93641, run as
+///
+/// ```text
+/// stickslip surge concepts/thesis-base.ron --json --set 'hydraulics.cell_length="1.25 m"'
+/// ```
+///
+/// 4,390 cells of 1.2497 m, Δt = 1.0013 ms (Courant 0.9), 120 s of connection (statistics
+/// from 12 s), no rotation and the eq. 5.30 speed of 141.03 rpm, continuous and with the
+/// swivel sub's stop; 164 s of wall time at a load of 9 on the 2-core machine. The same
+/// command at the other cell lengths gave, against it:
+///
+/// | cell | no rotation | continuous | stop |
+/// |---|---|---|---|
+/// | 20 m (default, 275 cells) | +2.74 % | +2.27 % | +2.36 % |
+/// | 10 m | −0.32 % | −0.14 % | −0.20 % |
+/// | 5 m | −0.36 % | −0.23 % | −0.27 % |
+/// | 2.5 m | +0.40 % | +0.31 % | +0.33 % |
+///
+/// From 10 m down the range stays within 0.8 % (not monotone: the slips' pressure fronts
+/// fall between cells differently); the default's 20 m cells overstate it by 2.3–2.7 %.
+const BHP_RANGE_REFERENCE_PA: [(&str, f64); 3] = [
+    ("no_rotation", 7_250_552.416_247_334),
+    ("continuous", 6_201_743.934_350_237),
+    ("stop", 6_258_935.503_518_324),
+];
+
+/// The base case's patterns, their simulator records, and the BHP range of each on cells of
+/// `cells_m` [m] (the study's hydraulics grid), through the transient the orchestrator runs.
+fn ranges_on_cells(
+    study: &stickslip::domain::Study,
+    patterns: &[(stickslip::results::RotationPattern, f64)],
+    records: &[connection::VelocityRecord],
+    cells_m: f64,
+) -> Vec<f64> {
+    use stickslip::results::hydraulics as rh;
+    let mut s = study.clone();
+    s.hydraulics.cell_length_m = cells_m;
+    let model = connection::model(&s, s.hydraulics.hydraulics.pipe_end).unwrap();
+    let duration = rh::connection_duration(&s);
+    let from = s.heave.period.min(0.25 * duration);
+    assert_eq!(patterns.len(), records.len());
+    records
+        .iter()
+        .map(|rec| {
+            connection::connection_bhp(
+                &s,
+                &model,
+                &rec.view(),
+                duration,
+                from,
+                rh::TRACE_INTERVAL_S,
+            )
+            .unwrap()
+            .range_pa
+        })
+        .collect()
+}
+
+#[test]
+fn the_simulator_driven_bhp_range_keeps_its_reference_and_converges_in_the_cell() {
+    use stickslip::results::hydraulics::{self as rh, VelocityDriver};
+    use stickslip::results::RotationPattern;
+    let (study, rpm, stop) = base_case();
+    let rpm = rpm.expect("the base case needs rotation");
+    assert_eq!(study.hydraulics.cell_length_m, 20.0, "the default cell");
+    // the product's own run, at its default 20 m cells
+    let r = rh::hydraulics(&study, Some(rpm), &groups(&study, stop)).expect("hydraulics");
+    assert_eq!(r.driver, VelocityDriver::Simulator);
+    let names: Vec<&str> = r.patterns.iter().map(|p| p.margins.name.as_str()).collect();
+    assert_eq!(names, ["no_rotation", "continuous", "stop"]);
+    // the same pipe motion, the transient on other cells
+    let patterns: Vec<(RotationPattern, f64)> = r
+        .patterns
+        .iter()
+        .map(|p| (p.pattern, p.surface_rpm))
+        .collect();
+    let (records, driver, _) = rh::pattern_records(&study, &patterns, r.duration_s);
+    assert_eq!(driver, VelocityDriver::Simulator);
+    let at_20 = ranges_on_cells(&study, &patterns, &records, 20.0);
+    let at_10 = ranges_on_cells(&study, &patterns, &records, 10.0);
+    let at_5 = ranges_on_cells(&study, &patterns, &records, 5.0);
+    for (k, (name, reference)) in BHP_RANGE_REFERENCE_PA.iter().enumerate() {
+        let product = r.patterns[k].margins.bhp_range_pa;
+        assert_eq!(r.patterns[k].margins.name, *name);
+        // the orchestrator's range is this transient's on the same records (to rounding)
+        assert!(
+            (product / at_20[k] - 1.0).abs() < 1e-12,
+            "{name}: {product} against {}",
+            at_20[k]
+        );
+        // at 10 m cells: within 1 % of the reference, and halving the cell to 5 m moves it
+        // by under 2 % (the table above: 0.04–0.09 %)
+        let ten = at_10[k] / reference - 1.0;
+        assert!(
+            ten.abs() < 0.01,
+            "{name} at 10 m: {ten:+.4} of the reference"
+        );
+        let halved = at_5[k] / at_10[k] - 1.0;
+        assert!(
+            halved.abs() < 0.02,
+            "{name}: 10 m to 5 m moves it by {halved:+.4}"
+        );
+        // at the default 20 m the discretisation overstates the range by 2.3–2.7 % of the
+        // reference and halving the cell moves it by 2.4–3.1 %: held here to 3 % and 3.5 %
+        // (the 1 % and 2 % need 10 m cells, four times the transient's cost)
+        let twenty = product / reference - 1.0;
+        assert!(
+            twenty > 0.0 && twenty < 0.03,
+            "{name} at 20 m: {twenty:+.4} of the reference"
+        );
+        let halved = at_10[k] / product - 1.0;
+        assert!(
+            halved.abs() < 0.035,
+            "{name}: 20 m to 10 m moves it by {halved:+.4}"
+        );
+    }
+}
