@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use crate::util::scratch;
 use stickslip::input::{self, Source};
-use stickslip::present::document::{Block, Inline, Section};
+use stickslip::present::document::{Block, Callout, CalloutKind, Document, Inline, Section, Table};
 use stickslip::present::units::{self, Quantity as Q};
 use stickslip::present::{text, UnitSystem};
 use stickslip::report::{self, Format};
@@ -95,6 +95,131 @@ pub(crate) fn default_result() -> &'static StudyResult {
 fn default_html() -> &'static str {
     static HTML: std::sync::OnceLock<String> = std::sync::OnceLock::new();
     HTML.get_or_init(|| html_of(default_result()))
+}
+
+/// The default study's typed document (what every renderer draws), built once.
+fn default_document() -> &'static Document {
+    static DOC: std::sync::OnceLock<Document> = std::sync::OnceLock::new();
+    DOC.get_or_init(|| document_of(default_result()))
+}
+
+fn document_of(result: &StudyResult) -> Document {
+    match report::document(result, UnitSystem::Oilfield) {
+        Ok((doc, _)) => doc,
+        Err(e) => panic!("the report's document does not build: {e}"),
+    }
+}
+
+/// The section `id` of `doc` (front, body or appendix, at any depth).
+fn section<'a>(doc: &'a Document, id: &str) -> &'a Section {
+    fn find<'a>(s: &'a Section, id: &str) -> Option<&'a Section> {
+        if s.id == id {
+            return Some(s);
+        }
+        s.subsections.iter().find_map(|x| find(x, id))
+    }
+    doc.front
+        .iter()
+        .chain(&doc.body)
+        .chain(&doc.appendix)
+        .find_map(|s| find(s, id))
+        .unwrap_or_else(|| panic!("the document has no section {id}"))
+}
+
+/// The plain text of the section `id` of `doc` (`Document::plain_text` of it alone: its words
+/// and numbers, cross-references as their labels, no markup).
+fn section_text(doc: &Document, id: &str) -> String {
+    let mut one = Document::new("", "");
+    one.body.push(section(doc, id).clone());
+    one.labels = doc.labels.clone();
+    one.plain_text()
+}
+
+/// The table `id` of `doc`, wherever it stands (in a box, side by side, on screen only).
+fn doc_table<'a>(doc: &'a Document, id: &str) -> &'a Table {
+    fn in_blocks<'a>(blocks: &'a [Block], id: &str) -> Option<&'a Table> {
+        blocks.iter().find_map(|b| match b {
+            Block::Table(t) if t.id == id => Some(t),
+            Block::Callout(c) => in_blocks(&c.blocks, id),
+            Block::Columns(cols) => cols.iter().find_map(|c| in_blocks(c, id)),
+            Block::Screen(inner) => in_blocks(inner, id),
+            _ => None,
+        })
+    }
+    fn in_section<'a>(s: &'a Section, id: &str) -> Option<&'a Table> {
+        in_blocks(&s.blocks, id).or_else(|| s.subsections.iter().find_map(|x| in_section(x, id)))
+    }
+    doc.front
+        .iter()
+        .chain(&doc.body)
+        .chain(&doc.appendix)
+        .find_map(|s| in_section(s, id))
+        .unwrap_or_else(|| panic!("the document has no table {id}"))
+}
+
+/// The chart ids of every figure of `doc`, in order.
+fn doc_figures(doc: &Document) -> Vec<String> {
+    fn walk(blocks: &[Block], out: &mut Vec<String>) {
+        for b in blocks {
+            match b {
+                Block::Figure(f) => out.push(f.id.clone()),
+                Block::Callout(c) => walk(&c.blocks, out),
+                Block::Columns(cols) => cols.iter().for_each(|c| walk(c, out)),
+                Block::Screen(inner) => walk(inner, out),
+                _ => {}
+            }
+        }
+    }
+    fn sec(s: &Section, out: &mut Vec<String>) {
+        walk(&s.blocks, out);
+        s.subsections.iter().for_each(|x| sec(x, out));
+    }
+    let mut out = Vec::new();
+    for s in doc.front.iter().chain(&doc.body).chain(&doc.appendix) {
+        sec(s, &mut out);
+    }
+    out
+}
+
+/// The cells, as plain text, of the first row of the document's table `id` whose first cell
+/// is `first`.
+fn doc_row(doc: &Document, id: &str, first: &str) -> Vec<String> {
+    doc_table(doc, id)
+        .rows
+        .iter()
+        .map(|row| row.cells.iter().map(cell_text).collect::<Vec<_>>())
+        .find(|cells| cells.first().is_some_and(|c| c == first))
+        .unwrap_or_else(|| panic!("table {id} has no row {first:?}"))
+}
+
+/// The plain text of one cell of a document table.
+fn cell_text(cell: &stickslip::present::document::Cell) -> String {
+    let mut s = Section::new("cell", "");
+    s.para(cell.content.clone());
+    let mut one = Document::new("", "");
+    one.body.push(s);
+    one.plain_text()
+}
+
+/// The callout `id` among the blocks of `s` (its own, not its subsections').
+fn callout<'a>(s: &'a Section, id: &str) -> &'a Callout {
+    s.blocks
+        .iter()
+        .find_map(|b| match b {
+            Block::Callout(c) if c.id == id => Some(c),
+            _ => None,
+        })
+        .unwrap_or_else(|| panic!("section {} has no callout {id}", s.id))
+}
+
+/// The plain text of a callout's blocks.
+fn callout_text(doc: &Document, c: &Callout) -> String {
+    let mut s = Section::new("callout", "");
+    s.blocks = c.blocks.clone();
+    let mut one = Document::new("", "");
+    one.body.push(s);
+    one.labels = doc.labels.clone();
+    one.plain_text()
 }
 
 /// The text of the page's element `open` … its closing tag `close`, tags removed.
@@ -216,11 +341,12 @@ fn the_default_report_has_every_section_chart_and_table() {
     assert!((klbf - kn / 4.448_221_6).abs() < 0.06, "{surface:?}");
     let knm: f64 = surface[5].parse().unwrap();
     assert!((knm - 22.4).abs() <= 0.005 * 22.4 + 0.05, "{surface:?}");
-    // the answer: the hand-calculated minimum speed, to three significant figures
-    let answer = element_text(html, "<div class=\"box decision\" id=\"answer\">", "</div>");
+    // the summary states the thesis's criterion's speed, the hand-calculated eq. 5.30, to
+    // three significant figures (the typed document, which the HTML and the PDF both draw)
+    let summary = section_text(default_document(), "executive-summary");
     let rpm = format!("{} rpm", units::sig3(hand_min_rpm()));
     assert_eq!(rpm, "141 rpm");
-    assert!(answer.contains(&rpm), "{answer}");
+    assert!(summary.contains(&rpm), "{summary}");
     // axis labels carry the report's units (oilfield by default)
     for label in [
         "Measured depth [ft]",
@@ -235,25 +361,38 @@ fn the_default_report_has_every_section_chart_and_table() {
 }
 
 /// The executive summary opens the report, before the contents: the question, the answer
-/// in plain words, the numbers that carry it, what would change it; the concept it
-/// recommends passes every check, and each concept that fails is named with what fails.
+/// in a decision box, the numbers that carry it, in plain words; the decision is the typed
+/// one of study.json, and each concept that fails is named with what fails. Checked on the
+/// typed document (what HTML and PDF both draw) and on study.json, not on the page's words.
 #[test]
 fn the_executive_summary_answers_in_plain_words() {
     let r = default_result();
     let html = default_html();
+    // the page's own order: the summary, then the contents, then the numbered body
     let summary = html.find("id=\"executive-summary\"").unwrap();
     let contents = html.find("id=\"contents\"").unwrap();
     let first_section = html.find("id=\"summary\"").unwrap();
     assert!(summary < contents && contents < first_section);
-    let text = element_text(html, "id=\"executive-summary\"", "</section>");
+    let doc = default_document();
+    assert_eq!(
+        doc.front.iter().map(|s| s.id.as_str()).collect::<Vec<_>>(),
+        ["executive-summary"],
+        "the executive summary is the front matter, unnumbered"
+    );
+    let es = section(doc, "executive-summary");
+    assert_eq!(es.number, "");
+    let text = section_text(doc, "executive-summary");
     assert!(text.contains(text::QUESTION), "{text}");
-    for needle in [
-        "The answer",
-        "The numbers that carry the answer",
-        "What would change the answer",
-    ] {
-        assert!(text.contains(needle), "{needle}: {text}");
-    }
+    // the answer is a decision box, and the numbers that carry it a table of the summary
+    let answer = callout(es, "answer");
+    assert_eq!(answer.kind, CalloutKind::Decision);
+    assert!(!callout_text(doc, answer).is_empty());
+    assert!(
+        es.blocks
+            .iter()
+            .any(|b| matches!(b, Block::KeyValue(kv) if kv.id == "carrying-numbers")),
+        "no carrying-numbers table in the summary"
+    );
     // no model jargon
     for jargon in [
         "x_crit",
@@ -267,8 +406,26 @@ fn the_executive_summary_answers_in_plain_words() {
     ] {
         assert!(!text.contains(jargon), "jargon {jargon:?} in: {text}");
     }
-    // every concept that fails is named with each check it fails
-    for c in r.concepts.concepts.iter().filter(|c| !c.feasible) {
+    // the base case: Table 11 with equal weights ranks the swivel sub first (thesis
+    // chapter 9); the concept models find it short of its activation-time budget, the PDM
+    // tool short of power and output speed, and the rotating IRN's kelly bushing short of
+    // the make-up torque plus the string's (the thesis's review question: 43.6 + 16.6 =
+    // 60.2 kft·lbf against its 40 kft·lbf rating), so none is ready for a pilot: study.json's
+    // verdict says so, in its contract's keys
+    let json = serde_json::to_value(r).unwrap();
+    assert_eq!(json["summary"]["ranked_first"], "Swivel sub");
+    assert_eq!(json["summary"]["feasible"], serde_json::json!([]));
+    let verdict = &json["assessment"]["decision"]["verdict"];
+    assert_eq!(verdict["kind"], "no_concept_feasible", "{verdict}");
+    assert!(
+        verdict.get("concept").is_none_or(|c| c.is_null()),
+        "{verdict}"
+    );
+    // every concept fails, and each is named in the summary with each check it fails
+    assert_eq!(r.concepts.concepts.len(), 3);
+    for c in &r.concepts.concepts {
+        assert!(!c.feasible, "{} passes every check", c.name);
+        assert!(c.failed().count() > 0, "{}", c.name);
         assert!(text.contains(&c.name), "{} not named: {text}", c.name);
         for k in c.failed() {
             assert!(
@@ -279,18 +436,6 @@ fn the_executive_summary_answers_in_plain_words() {
             );
         }
     }
-    // the base case: Table 11 with equal weights ranks the swivel sub first (thesis
-    // chapter 9); the concept models find it short of its activation-time budget, the PDM
-    // tool short of power and output speed, and the rotating IRN's kelly bushing short of
-    // the make-up torque plus the string's (the thesis's review question: 43.6 + 16.6 =
-    // 60.2 kft·lbf against its 40 kft·lbf rating), so none is ready for a pilot
-    assert_eq!(r.summary.ranked_first.as_deref(), Some("Swivel sub"));
-    assert!(r.summary.feasible.is_empty(), "{:?}", r.summary.feasible);
-    assert!(
-        text.contains("Decision: no concept passes every check"),
-        "{text}"
-    );
-    assert!(!text.contains("is worth a pilot"), "{text}");
     let irn = r.concepts.concept("Rotating IRN").unwrap();
     let rkb = irn
         .checks
@@ -1362,19 +1507,18 @@ fn cli_weight_reaches_the_scoring_section() {
         serde_json::from_slice(&std::fs::read(root.join("w/study.json")).unwrap()).unwrap();
     assert_eq!(report["scoring"]["recommendation"], "Rotating IRN");
     assert_eq!(report["summary"]["ranked_first"], "Rotating IRN");
-    let html = std::fs::read_to_string(root.join("w/report.html")).unwrap();
-    let answer = element_text(
-        &html,
-        "<div class=\"box decision\" id=\"answer\">",
-        "</div>",
-    );
     // the trade study's first place is not the decision: the IRN fails its RKB torque
-    // (make-up plus string torque), so the answer does not call it worth a pilot
-    assert!(answer.contains("Decision:"), "{answer}");
-    assert!(
-        !answer.contains("Rotating IRN is worth a pilot"),
-        "{answer}"
-    );
+    // (make-up plus string torque against its rating), and a weight changes no check, so
+    // study.json's verdict does not name it
+    let concepts = report["concepts"]["concepts"].as_array().unwrap();
+    let irn = concepts
+        .iter()
+        .find(|c| c["name"] == "Rotating IRN")
+        .unwrap();
+    assert_eq!(irn["feasible"], false);
+    let verdict = &report["assessment"]["decision"]["verdict"];
+    assert!(verdict["kind"].is_string(), "{verdict}");
+    assert_ne!(verdict["concept"], "Rotating IRN", "{verdict}");
     let score = stickslip(
         &["score", "--json", "--weight", "consequence of failure=3"],
         &root,
@@ -1612,11 +1756,6 @@ fn in_section(html: &str, id: &str, section: &str) -> bool {
     }
 }
 
-/// `text` as the page writes it.
-fn escaped(text: &str) -> String {
-    report::html::esc(text)
-}
-
 /// Widths of the `<rect>`s of one fill colour, in drawing order.
 fn rect_widths(svg: &str, fill: &str) -> Vec<f64> {
     svg.split("<rect")
@@ -1720,31 +1859,89 @@ fn the_rpm_sweep_sets_the_simulator_against_eq_5_30() {
             f.contains(&format!("{low:.0} rpm")) && f.contains(&format!("{hand:.0} rpm")),
             "{f}"
         );
-        assert!(html.contains(&escaped(f)), "finding on the page: {f}");
+        let chapter = section_text(default_document(), "rpm-sweep-section");
+        assert!(chapter.contains(f.as_str()), "finding in the chapter: {f}");
     }
-    // the appendix table shows every swept number
-    for p in &sw.patterns {
-        for x in &p.points {
-            let row = format!(
-                "<td>{:.1}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
-                x.rpm,
-                x.axial_slips,
-                x.slips_per_cycle,
+    // the simulated slip-free speed of continuous rotation, pinned to the sweep's resolution
+    // against references the simulator's coarse sweep elements do not make:
+    // - the simulator contract's pinned sweep (simulator_contract::REFERENCE, 5 m elements
+    //   and a quarter step, 0:200:25 rpm on this base case): 2 slips per cycle up to 75
+    //   rpm, none from 100 rpm, so the slip-free tail starts in (75, 100] rpm;
+    // - a bisection made once with the simulator of commit dc93641 at 5 m elements and its
+    //   own step (`stickslip simulate concepts/thesis-base.ron --rpm R --duration "120 s"
+    //   --json --set 'simulation=(element_length: "5 m")'`, 1,098 elements, Δt = 0.8565
+    //   ms): 18 slips at 95 and at 97.5 rpm, none at 100 rpm, so it starts in (97.5, 100];
+    //   a quarter of that step (`time_step: "0.00021412415690842172 s"`) gave the same 18
+    //   slips at 97.5 rpm and none at 100 rpm.
+    // The sweep's bracket (highest slipping, slip-free], no wider than its resolution, must
+    // hold the reference's threshold.
+    let reference = &crate::simulator_contract::REFERENCE;
+    let last_slipping = reference
+        .iter()
+        .filter(|p| p.slips_per_cycle > 0.0)
+        .map(|p| p.rpm)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let first_free = reference
+        .iter()
+        .filter(|p| p.rpm > last_slipping)
+        .map(|p| p.rpm)
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!((last_slipping, first_free), (75.0, 100.0));
+    assert!(reference
+        .iter()
+        .filter(|p| p.rpm >= first_free)
+        .all(|p| p.slips_per_cycle == 0.0));
+    let continuous = sw
+        .patterns
+        .iter()
+        .find(|p| p.pattern == RotationPattern::Continuous)
+        .expect("the sweep of continuous rotation");
+    let (high, low) = (
+        continuous.highest_slipping_rpm.unwrap(),
+        continuous.simulated_min_rpm.unwrap(),
+    );
+    assert!(low - high <= sw.resolution_rpm + 1e-9, "{high}..{low}");
+    assert!(
+        high >= last_slipping && low <= first_free,
+        "the sweep's ({high}, {low}] rpm against the contract's ({last_slipping}, {first_free}]"
+    );
+    let (bisected_slipping, bisected_free) = (97.5, 100.0);
+    assert!(
+        high < bisected_free && low >= bisected_slipping,
+        "the sweep's ({high}, {low}] rpm against the 5 m bisection's ({bisected_slipping}, {bisected_free}]"
+    );
+    // the appendix table shows every swept number, pattern by pattern, in order
+    let shown: Vec<Vec<String>> = doc_table(default_document(), "rpm-sweep")
+        .rows
+        .iter()
+        .map(|row| row.cells.iter().skip(1).map(cell_text).collect())
+        .collect();
+    let swept: Vec<Vec<String>> = sw
+        .patterns
+        .iter()
+        .flat_map(|p| &p.points)
+        .map(|x| {
+            vec![
+                format!("{:.1}", x.rpm),
+                x.axial_slips.to_string(),
+                format!("{:.2}", x.slips_per_cycle),
                 units::number(
                     x.max_bha_axial_velocity_m_s,
                     Q::Velocity,
-                    UnitSystem::Oilfield
-                )
-            );
-            assert!(html.contains(&row), "table row {row}");
-        }
-    }
+                    UnitSystem::Oilfield,
+                ),
+            ]
+        })
+        .collect();
+    assert_eq!(shown, swept);
     // the resolution is stated next to the chart
-    assert!(html.contains(&format!(
+    let stated = format!(
         "{} elements of {}",
         sw.elements,
         units::show(sw.element_length_m, Q::Length, UnitSystem::Oilfield)
-    )));
+    );
+    let chapter = section_text(default_document(), "rpm-sweep-section");
+    assert!(chapter.contains(&stated), "{stated}: {chapter}");
 }
 
 /// The catalogue motor (concepts/catalog/motors.ron, Ultra XL/VS DuraMax, thesis appendix E)
@@ -1841,13 +2038,15 @@ fn the_weight_stability_bars_match_a_hand_calculation() {
     // the table beside it: 0.156 for Consequence of Failure
     let row = table_row(html, "stability", "Consequence of Failure");
     assert_eq!(&row[1..4], ["0.071", "0.000", "0.156"]);
-    // the executive summary names the nearest change of a weight: Consequence of Failure
-    // above 2.4 (the hand calculation) puts the rotating IRN first
-    let summary = element_text(html, "id=\"executive-summary\"", "</section>");
-    assert!(
-        summary.contains(&escaped("\"Consequence of Failure\" weighs more than 2.40 instead of 1.00 (then Rotating IRN ranks first)")),
-        "{summary}"
-    );
+    // the nearest change of a weight: Consequence of Failure above the raw weight 2.4 (the
+    // hand calculation) puts the rotating IRN first; the executive summary names the
+    // criterion, the bound to two decimals and the concept that would lead
+    assert!((cof.upper_raw_weight.unwrap() - 2.4).abs() < 1e-9);
+    assert_eq!(cof.winner_above.as_deref(), Some("Rotating IRN"));
+    let summary = section_text(default_document(), "executive-summary");
+    for needle in ["Consequence of Failure", "2.40", "Rotating IRN"] {
+        assert!(summary.contains(needle), "{needle}: {summary}");
+    }
 }
 
 /// Monte-Carlo rank probabilities as stacked bars, checked against an independent Monte-Carlo
@@ -1907,9 +2106,27 @@ fn the_rank_probability_bars_are_the_monte_carlo_shares() {
         assert!((first[j] / full - p[j][0]).abs() < 0.01, "{j}: {first:?}");
         assert!((second[j] / full - p[j][1]).abs() < 0.01, "{j}: {second:?}");
     }
-    // the table beside it: the swivel sub first in 61.2 % of the draws
-    let row = table_row(html, "rank-probabilities", "Swivel sub");
-    assert_eq!(row[1], "61.2 %");
+    // the table beside it: each concept's share of first places, as the result holds it to
+    // the tenth of a percent shown, and within the 1.5 points of this test's own draws; the
+    // swivel sub (Table 11's winner with equal weights) is first in most of them
+    assert_eq!(
+        doc_table(default_document(), "rank-probabilities")
+            .rows
+            .len(),
+        n_concepts
+    );
+    for (j, name) in sc.concepts.iter().enumerate() {
+        let row = doc_row(default_document(), "rank-probabilities", name);
+        assert_eq!(row[1], format!("{:.1} %", 100.0 * p[j][0]), "{name}");
+        let shown: f64 = row[1].trim_end_matches(" %").parse().unwrap();
+        let ours = 100.0 * counts[j][0] as f64 / draws as f64;
+        assert!((shown - ours).abs() < 1.5, "{name}: {shown} % vs {ours} %");
+    }
+    let swivel = sc.concepts.iter().position(|c| c == "Swivel sub").unwrap();
+    assert!(
+        (0..n_concepts).all(|j| j == swivel || counts[swivel][0] > counts[j][0]),
+        "{counts:?}"
+    );
 }
 
 /// Thesis Table 9 (section 6.2.2) beside this model next to Fig. 30: the thesis's RPM, read
@@ -1969,14 +2186,24 @@ fn table_9_is_beside_fig_30_with_the_thesis_values() {
 fn operability_is_shown_against_doing_nothing() {
     let r = default_result();
     let html = default_html();
+    let doc = default_document();
     let o = &r.operability;
     assert!(in_section(html, "operability-rpm", "operability"));
-    let base = table_row(
-        html,
+    let base = doc_row(
+        doc,
         "operability-table",
         "Do nothing (no rotation in the slips)",
     );
     assert_eq!(base[2], units::sig3(o.no_rotation_operability * 100.0));
+    // a concept that fails a check no sea changes connects no more often than doing nothing:
+    // on the base case the rotating IRN's RKB torque (make-up plus string torque against its
+    // rating) is such a check
+    let irn = o
+        .concepts
+        .iter()
+        .find(|c| c.name == "Rotating IRN")
+        .unwrap();
+    assert!(!irn.failing_sea_independent_checks.is_empty());
     for c in &o.concepts {
         assert!(
             c.operability + 1e-12 >= o.no_rotation_operability,
@@ -1990,10 +2217,10 @@ fn operability_is_shown_against_doing_nothing() {
                 c.name
             );
         }
-        let row = table_row(html, "operability-table", &c.name);
+        let row = doc_row(doc, "operability-table", &c.name);
         assert_eq!(row[2], units::sig3(c.operability * 100.0), "{}", c.name);
     }
-    assert!(html.contains("<figure id=\"fig-operability-rpm\">"));
+    assert!(doc_figures(doc).contains(&"operability-rpm".to_string()));
 }
 
 /// Surge and swab: a row per rotation pattern, the margins by their definitions
@@ -2019,7 +2246,7 @@ fn surge_and_swab_set_each_pattern_against_the_window() {
             text::pattern_phrase(&p.pattern),
             text::pattern_concepts(&p.concepts)
         );
-        let row = table_row(html, "surge-table", &escaped(&first));
+        let row = doc_row(default_document(), "surge-table", &first);
         assert_eq!(
             row.last().unwrap(),
             if m.inside_window { "yes" } else { "no" }
@@ -2034,95 +2261,127 @@ fn surge_and_swab_set_each_pattern_against_the_window() {
 
 /// The sensitivity chapter: one row as given and two per input (low, high), the tornado's
 /// two bars per input, and the executive summary's span of the required speed is the
-/// smallest and largest of the table's.
+/// smallest and largest of the table's. On the typed document, not the page.
 #[test]
 fn the_sensitivity_chapter_has_each_input_at_both_ends() {
     let r = default_result();
-    let html = default_html();
+    let doc = default_document();
     let sr = &r.sensitivity;
     assert!(!sr.outputs.is_empty());
-    let start = html.find("<table id=\"sensitivity-table\"").unwrap();
-    let end = start + html[start..].find("</table>").unwrap();
-    let rows = html[start..end].matches("<tr").count();
-    // the header row, the row as given, and two per input
-    assert_eq!(rows, 1 + 1 + 2 * sr.outputs.len());
+    let table = doc_table(doc, "sensitivity-table");
+    // the row as given, and two per input (the header is the columns')
+    assert_eq!(table.rows.len(), 1 + 2 * sr.outputs.len());
+    // the base case needs rotation over its slip interval, and so does every end of every
+    // range: no end is left out of the span as "no rotation needed"
+    let base = sr.base.required_rpm.expect("the base case needs rotation");
     let rpm: Vec<f64> = sr
         .outputs
         .iter()
-        .flat_map(|o| [o.low.required_rpm, o.high.required_rpm])
-        .map(|v| v.unwrap_or(0.0))
+        .flat_map(|o| [&o.low, &o.high])
+        .map(|end| {
+            end.required_rpm
+                .unwrap_or_else(|| panic!("an end of the ranges needs no rotation: {end:?}"))
+        })
         .collect();
     let lo = rpm.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = rpm.iter().copied().fold(0.0, f64::max);
-    let summary = element_text(html, "id=\"executive-summary\"", "</section>");
+    let hi = rpm.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    assert!(lo < base && base < hi, "{lo} < {base} < {hi}");
+    let summary = section_text(doc, "executive-summary");
+    for v in [base, lo, hi] {
+        let shown = format!("{} rpm", units::sig3(v));
+        assert!(summary.contains(&shown), "{shown}: {summary}");
+    }
+    let mut chapter = Document::new("", "");
+    chapter.body.push(section(doc, "sensitivity").clone());
     assert!(
-        summary.contains(&format!("runs from {} rpm", units::sig3(lo)))
-            && summary.contains(&format!("to {} rpm", units::sig3(hi))),
-        "{summary}"
+        doc_figures(&chapter).contains(&"sensitivity-tornado".to_string()),
+        "the tornado in the sensitivity chapter"
     );
-    assert!(html.contains("<figure id=\"fig-sensitivity-tornado\">"));
 }
 
 /// A study in which no concept passes every check (friction 0.40, the top of the
-/// sensitivity range: the rotating IRN's RKB torque fails too) recommends none, and names
-/// each concept with what it would take.
+/// sensitivity range: the rotating IRN's RKB torque fails too, as on the base case) recommends
+/// none, and names each concept with what it would take: study.json's verdict and the typed
+/// document's summary.
 #[test]
 fn an_infeasible_concept_is_never_recommended_without_its_fix() {
     let r = result_with(&["friction=0.4"]);
-    let html = html_of(&r);
-    let summary = element_text(&html, "id=\"executive-summary\"", "</section>");
+    let doc = document_of(&r);
+    let summary = section_text(&doc, "executive-summary");
+    assert!(!r.concepts.concepts.is_empty());
     for c in &r.concepts.concepts {
-        if !c.feasible {
+        assert!(
+            !c.feasible,
+            "{} passes every check at friction 0.40",
+            c.name
+        );
+        assert!(summary.contains(&c.name), "{}: {summary}", c.name);
+        for k in c.failed() {
             assert!(
-                !summary.contains(&format!("{} is worth a pilot", c.name)),
-                "{}: {summary}",
-                c.name
+                summary.contains(text::check_label(k.kind)),
+                "{}: {} not named: {summary}",
+                c.name,
+                text::check_label(k.kind)
             );
-            assert!(summary.contains(&c.name), "{}: {summary}", c.name);
         }
     }
-    if r.summary.feasible.is_empty() {
+    assert!(r.summary.feasible.is_empty(), "{:?}", r.summary.feasible);
+    let json = serde_json::to_value(&r).unwrap();
+    let verdict = &json["assessment"]["decision"]["verdict"];
+    assert_eq!(verdict["kind"], "no_concept_feasible", "{verdict}");
+    // what it would take: the decision holds a fix for the failed checks, each of a concept
+    // of the study that fails
+    let fixes = &r.assessment.decision.fixes;
+    assert!(!fixes.is_empty(), "no fixes in an infeasible study");
+    for f in fixes {
         assert!(
-            summary.contains("No concept passes every check"),
-            "{summary}"
+            r.concepts.concept(&f.concept).is_some_and(|c| !c.feasible),
+            "a fix for {}, which passes or is not a concept of the study",
+            f.concept
         );
     }
-    assert!(summary.contains("it would take"), "{summary}");
 }
 
-/// The assessment reaches the page: the executive summary opens with the decision and its
-/// conditions, a concept that fails a check is never the decision, the cost–benefit table's
-/// net is benefit − added cost (its definition, docs/src/decision.md; to the three
-/// significant figures shown), and each concept's chapter carries its review questions.
+/// The assessment reaches the document: the decision of study.json in the executive summary
+/// (none on the base case, where every concept fails a check; a concept that passes every
+/// check once its RKB is rated for the make-up torque plus the string's), the cost–benefit
+/// table's net as the result holds it (to the three significant figures shown), and each
+/// concept's chapter with its review questions.
 #[test]
 fn the_assessment_decides_in_the_summary_and_closes_the_concepts() {
     use stickslip::results::assessment::Verdict;
     let r = default_result();
-    let html = default_html();
+    let doc = default_document();
     let a = &r.assessment;
-    let summary = element_text(html, "id=\"executive-summary\"", "</section>");
-    assert!(summary.contains("Decision:"), "{summary}");
-    match &a.decision.verdict {
-        Verdict::NoConceptFeasible => {
-            assert!(
-                summary.contains("no concept passes every check"),
-                "{summary}"
-            )
-        }
-        v => {
-            if let Some(concept) = v.concept() {
-                assert!(summary.contains(concept), "{summary}");
-                if v.recommends_pilot() {
-                    let c = r.concepts.concept(concept).unwrap();
-                    assert!(c.feasible, "{concept} is the decision but fails a check");
-                }
-            }
-        }
+    assert_eq!(a.decision.verdict, Verdict::NoConceptFeasible);
+    // an RKB of 80 kft·lbf passes the IRN's 60.2 kft·lbf (the executive-summary test): a
+    // concept passes every check, the verdict names it, and the summary does too
+    let rated = {
+        let loaded =
+            crate::util::thesis_loaded(&["concepts.rotating_irn.rkb_max_torque=80000 ft*lbf"]);
+        results::run(&loaded, &mut |_| {}).unwrap()
+    };
+    let v = &rated.assessment.decision.verdict;
+    let concept = v
+        .concept()
+        .unwrap_or_else(|| panic!("the rated RKB's verdict names no concept: {v:?}"));
+    assert_ne!(*v, Verdict::NoConceptFeasible);
+    let named = rated.concepts.concept(concept).unwrap();
+    if v.recommends_pilot() {
+        assert!(
+            named.feasible,
+            "{concept} is the decision but fails a check"
+        );
     }
+    assert!(rated.concepts.concept("Rotating IRN").unwrap().feasible);
+    let rated_summary = section_text(&document_of(&rated), "executive-summary");
+    assert!(rated_summary.contains(concept), "{rated_summary}");
+    // the cost–benefit table holds each concept's net per trip, or "–" without a lost time
+    // per event (the thesis base gives none: only the break-even)
+    assert_eq!(a.cost_benefit.len(), 3);
     for cb in &a.cost_benefit {
-        let row = table_row(html, "cost-benefit-table", &cb.name);
+        let row = doc_row(doc, "cost-benefit-table", &cb.name);
         match cb.net_per_trip_usd {
-            // no lost time per event in the study: no net, only the break-even
             None => assert_eq!(row[6], "–", "{}", cb.name),
             Some(want) => {
                 let net: f64 = row[6].replace(',', "").parse().unwrap();
@@ -2134,14 +2393,39 @@ fn the_assessment_decides_in_the_summary_and_closes_the_concepts() {
             }
         }
     }
+    // each concept's chapter lists its review questions, one item each
+    assert_eq!(a.review.len(), 3);
     for rv in &a.review {
-        if !rv.questions.is_empty() {
-            assert!(
-                html.contains("Questions for a pilot review."),
-                "{}",
-                rv.name
-            );
+        assert!(
+            !rv.questions.is_empty(),
+            "{} has no review questions",
+            rv.name
+        );
+        let id = match rv.name.as_str() {
+            "PDM tool" => "pdm-tool",
+            "Swivel sub" => "swivel-sub",
+            "Rotating IRN" => "rotating-irn",
+            other => panic!("a concept the base case does not have: {other}"),
+        };
+        fn lists(s: &Section, out: &mut Vec<usize>) {
+            for b in &s.blocks {
+                if let Block::List(items) = b {
+                    out.push(items.len());
+                }
+            }
+            s.subsections.iter().for_each(|x| lists(x, out));
         }
+        let mut found = Vec::new();
+        lists(section(doc, id), &mut found);
+        assert!(
+            found.contains(&rv.questions.len()),
+            "{}: {} questions, lists of {found:?}",
+            rv.name,
+            rv.questions.len()
+        );
     }
-    assert!(html.contains("<figure id=\"fig-speed-band\">"));
+    assert!(
+        doc_figures(doc).iter().any(|f| f == "speed-band"),
+        "the speed band's figure"
+    );
 }

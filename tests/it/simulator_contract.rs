@@ -31,14 +31,14 @@ use stickslip::simulation::{self, Rotation, RunSpec, Sea};
 
 /// One speed of the reference: rpm, slips per heave cycle, peak BHA speed [m/s], start of
 /// the first counted slip [s].
-struct Point {
-    rpm: f64,
-    slips_per_cycle: f64,
+pub(crate) struct Point {
+    pub(crate) rpm: f64,
+    pub(crate) slips_per_cycle: f64,
     peak_bha_speed_m_s: f64,
     first_slip_s: Option<f64>,
 }
 
-const REFERENCE: [Point; 9] = [
+pub(crate) const REFERENCE: [Point; 9] = [
     Point {
         rpm: 0.0,
         slips_per_cycle: 2.0,
