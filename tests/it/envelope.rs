@@ -696,11 +696,21 @@ fn the_json_contract_of_stickslip_envelope() {
         text.contains("the operating envelope per bit depth"),
         "{text}"
     );
-    for d in &e.depths {
-        let p = d.patterns.iter().find(|p| p.name == "continuous").unwrap();
-        if let Some(r) = p.min_rpm {
-            assert!(text.contains(&format!("{r:.0} rpm")), "{r} not in {text}");
-        }
+    // the base case needs rotation at its deeper depths: the text has a speed to show
+    let needed: Vec<f64> = e
+        .depths
+        .iter()
+        .filter_map(|d| {
+            d.patterns
+                .iter()
+                .find(|p| p.name == "continuous")
+                .unwrap()
+                .min_rpm
+        })
+        .collect();
+    assert!(!needed.is_empty(), "no depth needs a speed");
+    for r in needed {
+        assert!(text.contains(&format!("{r:.0} rpm")), "{r} not in {text}");
     }
     let charts =
         stickslip::present::operating_envelope::charts(e, stickslip::present::UnitSystem::Si);
