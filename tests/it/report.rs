@@ -2311,15 +2311,18 @@ fn an_infeasible_concept_is_never_recommended_without_its_fix() {
     let r = result_with(&["friction=0.4"]);
     let doc = document_of(&r);
     let summary = section_text(&doc, "executive-summary");
-    assert!(!r.concepts.concepts.is_empty());
-    for c in &r.concepts.concepts {
+    // on the decision's basis (the operating envelope) every concept fails, and the summary
+    // names each with each check it fails there
+    let basis = &r.assessment.basis;
+    assert_eq!(basis.concepts.len(), r.concepts.concepts.len());
+    for c in &basis.concepts {
         assert!(
             !c.feasible,
             "{} passes every check at friction 0.40",
             c.name
         );
         assert!(summary.contains(&c.name), "{}: {summary}", c.name);
-        for k in c.failed() {
+        for k in c.checks.iter().filter(|k| !k.pass) {
             assert!(
                 summary.contains(text::check_label(k.kind)),
                 "{}: {} not named: {summary}",
@@ -2338,7 +2341,7 @@ fn an_infeasible_concept_is_never_recommended_without_its_fix() {
     assert!(!fixes.is_empty(), "no fixes in an infeasible study");
     for f in fixes {
         assert!(
-            r.concepts.concept(&f.concept).is_some_and(|c| !c.feasible),
+            basis.concept(&f.concept).is_some_and(|c| !c.feasible),
             "a fix for {}, which passes or is not a concept of the study",
             f.concept
         );
