@@ -57,10 +57,10 @@ use super::laws::{FlowLaw, Rheology};
 use super::steady::Model;
 use super::{HydraulicsError, PipeEnd};
 
-/// Default cell length [m]: two of the connection simulator's default 10 m elements. On the
-/// base case (18,000 ft, 3.5 m / 12 s heave) the bottom-hole pressure extremes differ from
-/// 10 m cells by < 0.5 bar and the largest |dp/dt| by < 1 %, at about a third of the cost
-/// (half the cells, half the steps); a 91 m collar section is taken as 100 m.
+/// Default cell length [m]. On the thesis base case the simulator-driven bottom-hole pressure
+/// range at 20 m cells lies 2.3–2.7 % above a 1.25 m-cell reference, against 0.1–0.3 % at
+/// 10 m (`tests/it/surge.rs` pins both), at about a quarter of the 10 m cost; a 91 m collar
+/// section is taken as 100 m.
 pub const DEFAULT_CELL_LENGTH_M: f64 = crate::domain::hydraulics::DEFAULT_CELL_LENGTH_M;
 
 /// Default window of the pressure rate [s] (module docs).

@@ -377,7 +377,7 @@ pub const ENVELOPE: &[Range] = &[
     r("hydraulics.pore_pressure", SG, Open(0.0), Closed(3.5), (0.5, 2.3), WINDOW, "as an equivalent mud weight: pressure / (g·TVD) at the bit"),
     r("hydraulics.fracture_pressure", SG, Open(0.0), Closed(3.5), (0.8, 2.5), WINDOW, "as an equivalent mud weight: pressure / (g·TVD) at the bit"),
     r("hydraulics.back_pressure", PSI, Closed(0.0), Closed(20000.0), (0.0, 1500.0), "API 16A: BOP stacks are rated 2,000–20,000 psi, so no surface back pressure exceeds 20,000 psi; MPD back pressure during connections is a few hundred psi (above 1,500 psi is an assumption of what is unusual)", "gauge, on the annulus at the surface"),
-    r("hydraulics.cell_length", M, Open(0.0), Closed(1000.0), (1.0, 100.0), "numerical setting of the transient annulus model: 20 m keeps the bottom-hole pressure extremes within 0.5 bar of 10 m cells on the base case", ""),
+    r("hydraulics.cell_length", M, Open(0.0), Closed(1000.0), (1.0, 100.0), "numerical setting of the transient annulus model: at 20 m the bottom-hole pressure range of the base case lies 2.3–2.7 % above a 1.25 m-cell reference (10 m: within 0.3 %)", ""),
     // simulator
     r("simulation.element_length", M, Open(0.0), Closed(1000.0), (1.0, 100.0), SIM, ""),
     r("simulation.static_friction", NONE, Closed(0.0), Open(1.5), (0.1, 0.5), FRICTION, "static friction factor μ_s"),
