@@ -174,6 +174,18 @@ fn overrides(d: &Draw) -> Vec<String> {
     // deg of build per metre, and the sail angle the rest of the well can reach
     let per_m = build / 30.0;
     let sail_deg = sail_deg.min(0.9 * (td - kop) * per_m);
+    // above 90° the tangent climbs: keep the bit below the rig floor, TVD = kop + R·sin θ +
+    // (td − kop − R·θ)·cos θ > 0 with R = 1 / (build per metre in rad)
+    let sail_deg = {
+        let theta = sail_deg.to_radians();
+        let radius = 1.0 / per_m.to_radians();
+        let tvd = kop + radius * theta.sin() + (td - kop - radius * theta) * theta.cos();
+        if tvd > 0.0 {
+            sail_deg
+        } else {
+            sail_deg.min(90.0)
+        }
+    };
     let (dc, _) = at("string.*.length", d.collars);
     let dc = dc.clamp(d.step, td / 3.0);
     vec![
