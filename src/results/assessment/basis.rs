@@ -142,7 +142,6 @@ pub fn from_envelope(
         .iter()
         .map(|c| {
             let mut required: Option<f64> = None;
-            let mut short = Vec::new();
             for d in &env.depths {
                 let pattern = d
                     .patterns
@@ -157,11 +156,15 @@ pub fn from_envelope(
                     }
                     _ => {}
                 }
-                let row = d.concepts.iter().find(|k| k.name == c.name);
-                if row.is_some_and(|k| !k.meets_requirement || !k.torsion_pass) {
-                    short.push(d.bit_md_m);
-                }
             }
+            // the depths where it falls short: the envelope's own summary of them
+            let short: Vec<f64> = env
+                .summary
+                .concepts
+                .iter()
+                .find(|s| s.name == c.name)
+                .map(|s| s.short_at_md_m.clone())
+                .unwrap_or_default();
             let evaluated = required.filter(|r| *r > 0.0).and_then(&mut evaluate);
             let model = evaluated
                 .as_ref()
